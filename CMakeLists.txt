@@ -44,7 +44,9 @@ add_subdirectory(mission)
 add_subdirectory(plant_simbody)
 add_subdirectory(bondgraph)
 add_subdirectory(render)
-add_subdirectory(c_api)
+add_subdirectory(scene)
+add_subdirectory(sim)
+add_subdirectory(c_api)   # after sim/: the shared library takes sim's prelinked object
 add_subdirectory(apps)
 
 add_subdirectory(examples)

@@ -1,42 +1,33 @@
-# The public library. scansim_capi is the static core (used by the CLI and the tests);
-# scansim is the shared library users link (find_package(scansim) -> scansim::scansim),
-# which exports only the SCN_API functions declared in include/scansim/. Both are made of
-# the same objects.
-add_library(scansim_capi_objs OBJECT
-  src/version.c src/error.c                       # version, status names, error record
-  src/yaml_doc.c src/scene_fields.c src/scene.c)  # scene files
-
-# The coupled simulation drives CVODE: it is prelinked with SUNDIALS 6 so that its calls
-# cannot bind to libSimTKmath's old copy (cmake/ScansimHelpers.cmake).
-add_library(scansim_capi_cvode OBJECT src/sim.c src/sim_model.c)
-target_link_libraries(scansim_capi_cvode PRIVATE SUNDIALS::cvode_static)
-scansim_prelink_sundials(NAME scansim_capi_sim OBJECTS scansim_capi_cvode
-  KEEP "scn_*" "sim_*" OUTPUT_VAR SCN_SIM_OBJECT)
-
-foreach(t scansim_capi_objs scansim_capi_cvode)
-  target_include_directories(${t} PUBLIC ${PROJECT_SOURCE_DIR}
-    ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_definitions(${t} PRIVATE SCANSIM_BUILDING_LIBRARY)
-  target_link_libraries(${t} PRIVATE PkgConfig::YAML)
-  scansim_warnings(${t})
-endforeach()
-
-set(SCN_CAPI_LINK scansim_servo scansim_plant PkgConfig::YAML ${MATH_LIBRARY})
-
-add_library(scansim_capi STATIC $<TARGET_OBJECTS:scansim_capi_objs> ${SCN_SIM_OBJECT})
-target_include_directories(scansim_capi PUBLIC
+# The public door: include/scansim/scansim.h, the error record and the version (scansim_error,
+# which scene/ and sim/ use too), and the libraries users link. scansim_capi is the static whole
+# (used by the CLI and the tests); scansim is the shared library users link
+# (find_package(scansim) -> scansim::scansim), which exports only the SCN_API functions
+# declared in include/scansim/. Both are made of the same objects.
+add_library(scansim_error_objs OBJECT src/error.c src/version.c)
+target_include_directories(scansim_error_objs PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(scansim_capi PUBLIC ${SCN_CAPI_LINK})
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_compile_definitions(scansim_error_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
+scansim_warnings(scansim_error_objs)
+add_library(scansim_error STATIC $<TARGET_OBJECTS:scansim_error_objs>)
+target_link_libraries(scansim_error PUBLIC scansim_error_objs)
 
-add_library(scansim SHARED $<TARGET_OBJECTS:scansim_capi_objs> ${SCN_SIM_OBJECT})
+add_library(scansim_capi INTERFACE)
+target_link_libraries(scansim_capi INTERFACE scansim_sim scansim_scene scansim_error)
+
+# sim's prelinked object is made by a custom command in sim/: say so here, and build it first.
+set_source_files_properties(${SCN_SIM_PRELINKED} PROPERTIES GENERATED TRUE EXTERNAL_OBJECT TRUE)
+add_library(scansim SHARED $<TARGET_OBJECTS:scansim_error_objs> $<TARGET_OBJECTS:scansim_scene_objs>
+  ${SCN_SIM_PRELINKED})
 add_library(scansim::scansim ALIAS scansim)
 target_include_directories(scansim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(scansim PRIVATE ${SCN_CAPI_LINK})
-set_target_properties(scansim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(scansim PRIVATE scansim_servo scansim_plant scansim_mission scansim_render
+  PkgConfig::YAML ${MATH_LIBRARY})
+set_target_properties(scansim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINKER_LANGUAGE CXX)
+add_dependencies(scansim scansim_sim)
 scansim_warnings(scansim)
 
 # ---- install: headers, library, CMake package, pkg-config file

@@ -86,12 +86,21 @@ typedef struct scn_scene scn_scene;
 typedef struct scn_sim scn_sim;
 
 /* ---- scenes ------------------------------------------------------------------------ */
-/* Load and validate a scene file (YAML, docs/scene-format.md). Missing keys take MODEL.md's
- * defaults. Returns NULL on failure with err (may be NULL) naming the file, line and key. */
+/* Load and validate a scene file (YAML, docs/scene-format.md). Missing keys take the model's
+ * defaults (docs/model.md). Returns NULL on failure with err (may be NULL) naming the file,
+ * line and key. */
 SCN_API scn_scene *scn_scene_load(const char *path, scn_error *err);
 
-/* A scene with every value at its default (MODEL.md). NULL only if out of memory. */
+/* The same from len bytes of YAML text; name (may be NULL: "(memory)") stands for the text
+ * in errors. */
+SCN_API scn_scene *scn_scene_load_string(const char *text, size_t len, const char *name,
+                                         scn_error *err);
+
+/* A scene with every value at its default (docs/model.md). NULL only if out of memory. */
 SCN_API scn_scene *scn_scene_create_default(void);
+
+/* A copy of scene; NULL for NULL or when out of memory. Free it with scn_scene_free. */
+SCN_API scn_scene *scn_scene_copy(const scn_scene *scene);
 
 /* Free a scene; safe on NULL. A simulation keeps its own copy, so this may follow create. */
 SCN_API void scn_scene_free(scn_scene *scene);
@@ -120,6 +129,49 @@ SCN_API int scn_scene_outputs(const scn_scene *scene, scn_outputs *out);
  * to the same values. Returns 0 or < 0 with err filled. */
 SCN_API int scn_scene_write(const scn_scene *scene, const char *path, scn_error *err);
 
+/* ---- scene parameters by dotted key --------------------------------------------------
+ * Every key of a scene file is reachable by its dotted path: "servo.azimuth.K_p",
+ * "aircraft.initial.position[2]" (one component of a vector), "scanner.alpha_deg" (an angle
+ * in degrees: the value is converted), "demand.azimuth.steps[0].t" (a step the demand has).
+ * A set goes through the same checks as the file (the key's range, then the whole scene as
+ * scn_scene_load checks it); a value that fails leaves the scene unchanged and fills err with
+ * the key and the reason. `scansim scene keys` lists every key with unit, default and
+ * meaning. */
+
+/* Set a numeric key (numbers, vector components, steps; booleans as 0 or 1). Returns 0,
+ * SCN_ERR_INPUT (unknown key, wrong kind), SCN_ERR_PARAMETER (value refused), SCN_ERR_ARGUMENT. */
+SCN_API int scn_scene_set(scn_scene *scene, const char *key, double value, scn_error *err);
+
+/* Read a numeric key (an angle's _deg form gives degrees; booleans and names as their index).
+ * Returns 0 or < 0 with err filled. */
+SCN_API int scn_scene_get(const scn_scene *scene, const char *key, double *value, scn_error *err);
+
+/* Set any key from its text as a scene file would give it: "scan", "true", "[1, 0, 0]",
+ * "120", "0.5". Returns as scn_scene_set. */
+SCN_API int scn_scene_set_text(scn_scene *scene, const char *key, const char *text,
+                               scn_error *err);
+
+/* The value of any key as text (numbers in their shortest exact form) into buf of size len.
+ * Returns 0 or < 0 with err filled. */
+SCN_API int scn_scene_get_text(const scn_scene *scene, const char *key, char *buf, size_t len,
+                               scn_error *err);
+
+/* One key of the scene format, as `scansim scene keys` lists it. */
+typedef struct scn_key_info {
+    char key[160];       /* dotted path, e.g. "servo.azimuth.K_p" (angles without _deg) */
+    const char *kind;    /* "number", "vector", "bool", "name", "text" or "steps" */
+    const char *unit;    /* SI unit; "1" dimensionless; "" for names, text and booleans */
+    const char *doc;     /* what it means, one line */
+    int angle;           /* nonzero: an angle, which files may give as key_deg in degrees */
+    char values[256];    /* for "name" keys the values it takes, "a, b, c"; else "" */
+} scn_key_info;
+
+/* Number of keys of the scene format. */
+SCN_API int scn_scene_key_count(void);
+
+/* Describe key i (0 <= i < scn_scene_key_count()). Returns 0 or SCN_ERR_ARGUMENT. */
+SCN_API int scn_scene_key_info(int i, scn_key_info *out);
+
 /* ---- simulation ---------------------------------------------------------------------- */
 /* The two servo axes. */
 typedef enum scn_axis { SCN_AXIS_AZIMUTH = 0, SCN_AXIS_ELEVATION = 1 } scn_axis;
@@ -146,6 +198,30 @@ typedef struct scn_sensors {
     double pointing_error;       /* angle between boresight and the held direction (rad);
                                     0 unless the scene holds an inertial direction */
 } scn_sensors;
+
+/* ---- the sample table ----------------------------------------------------------------
+ * Every value of scn_sensors has a name, a unit and a description in one table; the columns
+ * of timeseries.csv, the plots and these functions are all made from it. Mode values are
+ * given as numbers (0 position, 1 velocity, 2 external). */
+
+/* One entry of the sample table. */
+typedef struct scn_sensor_info {
+    const char *name;        /* column name, e.g. "alpha" */
+    const char *unit;        /* SI unit, e.g. "rad"; "1" for modes */
+    const char *description; /* one line */
+} scn_sensor_info;
+
+/* Number of entries (columns) of the sample table. */
+SCN_API int scn_sensor_count(void);
+
+/* Describe entry i. Returns 0 or SCN_ERR_ARGUMENT for i out of range. */
+SCN_API int scn_sensor_info_get(int i, scn_sensor_info *out);
+
+/* Index of the entry called name ("alpha"), or -1 if there is none (or name is NULL). */
+SCN_API int scn_sensor_index(const char *name);
+
+/* Value of entry i in a sample; NaN for i out of range or s NULL. */
+SCN_API double scn_sensor_value(const scn_sensors *s, int i);
 
 /* Energy bookkeeping of the whole system since t = 0 (J); see docs/scene-format.md. */
 typedef struct scn_energy {
@@ -235,6 +311,54 @@ SCN_API int scn_sim_set_event_listener(scn_sim *sim, scn_event_fn fn, void *user
 
 /* Output sample interval (s) the scene asks for: 1 / output.rate. */
 SCN_API double scn_sim_output_interval(const scn_sim *sim);
+
+/* The name of the engine that runs the simulation ("simbody"); "" for NULL. */
+SCN_API const char *scn_sim_engine(const scn_sim *sim);
+
+/* Back to the initial state of the scene at t = 0, as just after scn_sim_create: demands,
+ * modes, events and statistics restart; user controllers are removed; observer, event
+ * listener and results stay attached. Returns 0 or < 0 with err filled. */
+SCN_API int scn_sim_reset(scn_sim *sim, scn_error *err);
+
+/* Size of the engine's state vector (its layout: docs/c-api.md); 0 for NULL. */
+SCN_API int scn_sim_state_size(const scn_sim *sim);
+
+/* Copy the state vector into y (n entries, n >= scn_sim_state_size). Returns 0 or
+ * SCN_ERR_ARGUMENT. */
+SCN_API int scn_sim_get_state(const scn_sim *sim, double *y, int n);
+
+/* Replace the state vector by y (n == scn_sim_state_size entries, all finite); the
+ * integrator restarts from it at the current time and the servo modes follow. Returns 0,
+ * SCN_ERR_ARGUMENT, or SCN_ERR_PLANT when the state is impossible (|theta| > 89 deg). */
+SCN_API int scn_sim_set_state(scn_sim *sim, const double *y, int n);
+
+/* ---- results files ---------------------------------------------------------------------
+ * What `scansim run` writes, for any C program: DIR/scene.resolved.yaml at open;
+ * timeseries.csv (one row per output sample, columns from the sample table, written whole and
+ * flushed so a run that stops early leaves complete rows) and events.csv while the
+ * simulation runs; summary.json and the plots at close. The scene's output section says which
+ * files are written. */
+typedef struct scn_results scn_results;
+
+/* Create dir (and its parents) and open the results of scene there (dir NULL: the scene's
+ * output.dir). Returns NULL with err filled (naming the file) on failure. */
+SCN_API scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error *err);
+
+/* Let sim feed res at every output sample and event (res NULL detaches). The user's observer
+ * and event listener are still called, after res. Returns 0 or SCN_ERR_ARGUMENT. */
+SCN_API int scn_sim_set_results(scn_sim *sim, scn_results *res);
+
+/* The directory res writes into ("" for NULL). */
+SCN_API const char *scn_results_dir(const scn_results *res);
+
+/* Output rows written so far; 0 for NULL. */
+SCN_API long scn_results_rows(const scn_results *res);
+
+/* Write summary.json (status "ok" when run_status is 0, else "failed" with message) and the
+ * plots of what was computed, close every file and free res (safe on NULL). wall_s is the
+ * wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
+SCN_API int scn_results_close(scn_results *res, scn_sim *sim, int run_status, const char *message,
+                              double wall_s, scn_error *err);
 
 #ifdef __cplusplus
 }

@@ -22,19 +22,14 @@ int ydoc_fail(ydoc *d, yaml_node_t *node, int status, const char *path, const ch
     return scn_error_set(d->err, status, d->file, node ? ydoc_line(node) : 0, path, "%s", msg);
 }
 
-int ydoc_load(ydoc *d, const char *path, scn_error *err)
+/* Parse from an open file (f) or from memory (text, len). */
+static int load(ydoc *d, const char *path, FILE *f, const char *text, size_t len, scn_error *err)
 {
-    memset(d, 0, sizeof *d);
-    d->file = path;
-    d->err = err;
-    FILE *f = fopen(path, "rb");
-    if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open: %s", strerror(errno));
     yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser)) {
-        fclose(f);
+    if (!yaml_parser_initialize(&parser))
         return scn_error_set(err, SCN_ERR_NOMEM, path, 0, NULL, "cannot initialise the YAML parser");
-    }
-    yaml_parser_set_input_file(&parser, f);
+    if (f) yaml_parser_set_input_file(&parser, f);
+    else yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
     int ok = yaml_parser_load(&parser, &d->doc);
     int rc = SCN_OK;
     if (!ok) {
@@ -47,8 +42,27 @@ int ydoc_load(ydoc *d, const char *path, scn_error *err)
             rc = scn_error_set(err, SCN_ERR_PARSE, path, 0, NULL, "the file holds no YAML document");
     }
     yaml_parser_delete(&parser);
+    return rc;
+}
+
+int ydoc_load(ydoc *d, const char *path, scn_error *err)
+{
+    memset(d, 0, sizeof *d);
+    d->file = path;
+    d->err = err;
+    FILE *f = fopen(path, "rb");
+    if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open: %s", strerror(errno));
+    int rc = load(d, path, f, NULL, 0, err);
     fclose(f);
     return rc;
+}
+
+int ydoc_load_buffer(ydoc *d, const char *name, const char *text, size_t len, scn_error *err)
+{
+    memset(d, 0, sizeof *d);
+    d->file = name;
+    d->err = err;
+    return load(d, name, NULL, text, len, err);
 }
 
 void ydoc_free(ydoc *d)

@@ -1,7 +1,7 @@
 /* A thin layer over libyaml's document API for reading scene files with precise errors.
  * Every accessor that fails fills the scn_error with the file, the line of the offending
  * node and the dotted key path (e.g. "servo.azimuth.L_a"), and returns < 0.
- * Internal to c_api/. */
+ * Internal to scene/. */
 #ifndef SCANSIM_YAML_DOC_H
 #define SCANSIM_YAML_DOC_H
 
@@ -19,6 +19,9 @@ typedef struct ydoc {
 /* Parse path into d. Returns 0, SCN_ERR_IO if it cannot be read, SCN_ERR_PARSE with the
  * line for a YAML syntax error or an empty document. */
 int ydoc_load(ydoc *d, const char *path, scn_error *err);
+
+/* Parse len bytes of text into d; name stands for the text in errors. Returns as ydoc_load. */
+int ydoc_load_buffer(ydoc *d, const char *name, const char *text, size_t len, scn_error *err);
 
 /* Free the document; safe on a zeroed or failed ydoc. */
 void ydoc_free(ydoc *d);

@@ -1,0 +1,216 @@
+/* Scene parameters by dotted key from C (scn_scene_set/get and friends): the same schema and
+ * the same checks as a scene file, on a copy that replaces the scene only if it passes. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error_internal.h"
+#include "scene/scene.h"
+#include "scene_io.h"
+#include "schema.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+static int unknown(scn_error *err, const char *key)
+{
+    return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "unknown key (scansim scene keys lists them)");
+}
+
+/* Replace *s by c if c passes scene_validate. */
+static int commit(scn_scene *s, const scn_scene *c, scn_error *err)
+{
+    int rc = scene_validate(c, NULL, err);
+    if (rc == 0) *s = *c;
+    return rc;
+}
+
+int scn_scene_set(scn_scene *s, const char *key, double value, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!s || !key) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
+    scn_scene *c = scn_scene_copy(s);
+    if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+    void *v;
+    int in_deg, comp, rc = SCN_OK;
+    const scene_key *k = scene_schema_find(key, c, &v, &in_deg, &comp);
+    if (!k) rc = unknown(err, key);
+    else if (!isfinite(value)) rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "must be finite");
+    else if (k->kind == SCENE_K_VEC3 && comp < 0)
+        rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "is a vector: set %s[0], [1] or [2]", key);
+    else if (k->kind == SCENE_K_BOOL) {
+        if (value != 0 && value != 1) rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "must be 0 or 1");
+        else *(int *)v = (int)value;
+    } else if (k->kind == SCENE_K_NUMBER || k->kind == SCENE_K_VEC3 || k->kind == SCENE_K_STEPS) {
+        double x = in_deg ? value * DEG : value;
+        if ((k->flags & SCENE_F_POS) && !(x > 0))
+            rc = scn_error_set(err, SCN_ERR_PARAMETER, NULL, 0, key, "must be > 0 (%s)", k->unit);
+        else if ((k->flags & SCENE_F_NONNEG) && !(x >= 0))
+            rc = scn_error_set(err, SCN_ERR_PARAMETER, NULL, 0, key, "must be >= 0 (%s)", k->unit);
+        else if (k->kind == SCENE_K_STEPS) *(double *)v = x;
+        else ((double *)v)[comp < 0 ? 0 : comp] = x;
+    } else
+        rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "takes a name or text: use scn_scene_set_text");
+    if (rc == 0) {
+        scene_normalize(c);
+        rc = commit(s, c, err);
+    }
+    free(c);
+    return rc;
+}
+
+int scn_scene_get(const scn_scene *s, const char *key, double *value, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!s || !key || !value) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
+    void *v;
+    int in_deg, comp;
+    const scene_key *k = scene_schema_find(key, (void *)s, &v, &in_deg, &comp);
+    if (!k) return unknown(err, key);
+    double x;
+    switch (k->kind) {
+    case SCENE_K_NUMBER: x = *(double *)v; break;
+    case SCENE_K_VEC3:
+        if (comp < 0) return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "is a vector: get %s[i]", key);
+        x = ((double *)v)[comp];
+        break;
+    case SCENE_K_STEPS:
+        if (comp < 0) return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "a list: get %s[i].t or .angle", key);
+        x = *(double *)v;
+        break;
+    case SCENE_K_BOOL:
+    case SCENE_K_ENUM: x = *(int *)v; break;
+    default: return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "is text: use scn_scene_get_text");
+    }
+    *value = in_deg ? x / DEG : x;
+    return SCN_OK;
+}
+
+/* The YAML that sets key to text: "a:\n  b:\n    c: text\n". */
+static int nest(const char *key, const char *text, char *out, size_t len)
+{
+    size_t n = 0;
+    int depth = 0;
+    const char *p = key;
+    for (;;) {
+        const char *dot = strchr(p, '.');
+        size_t seg = dot ? (size_t)(dot - p) : strlen(p);
+        n += (size_t)snprintf(out + n, n < len ? len - n : 0, "%*s%.*s:%s", 2 * depth, "", (int)seg, p,
+                              dot ? "\n" : " ");
+        if (!dot) break;
+        p = dot + 1;
+        depth++;
+    }
+    n += (size_t)snprintf(out + n, n < len ? len - n : 0, "%s\n", text);
+    return n < len ? 0 : -1;
+}
+
+int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!s || !key || !text) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
+    void *v;
+    int in_deg, comp;
+    const scene_key *k = scene_schema_find(key, s, &v, &in_deg, &comp);
+    if (!k) return unknown(err, key);
+    if (comp >= 0) { /* an indexed key is a number */
+        char *end;
+        errno = 0;
+        double x = strtod(text, &end);
+        if (end == text || *end || errno == ERANGE)
+            return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "expected a number, got '%s'", text);
+        return scn_scene_set(s, key, x, err);
+    }
+    if (strchr(text, '\n'))
+        return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "a value on one line, please");
+    char yaml[1024];
+    if (nest(key, text, yaml, sizeof yaml))
+        return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "value too long");
+    scn_scene *c = scn_scene_copy(s);
+    if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+    int rc = scene_overlay_text(c, "", yaml, err);
+    if (rc == 0) rc = commit(s, c, err);
+    if (rc && err) { /* the text was not a file: name the key, not a line of it */
+        err->file[0] = '\0';
+        err->line = 0;
+    }
+    free(c);
+    return rc;
+}
+
+int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!s || !key || !buf || !len) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
+    void *v;
+    int in_deg, comp;
+    const scene_key *k = scene_schema_find(key, (void *)s, &v, &in_deg, &comp);
+    if (!k) return unknown(err, key);
+    char a[32], b[32], c[32];
+    double x;
+    switch (k->kind) {
+    case SCENE_K_STRING: snprintf(buf, len, "%s", (const char *)v); return SCN_OK;
+    case SCENE_K_ENUM: snprintf(buf, len, "%s", k->names[*(int *)v]); return SCN_OK;
+    case SCENE_K_BOOL: snprintf(buf, len, "%s", *(int *)v ? "true" : "false"); return SCN_OK;
+    case SCENE_K_VEC3:
+        if (comp < 0) {
+            const double *d = v, f = in_deg ? 1.0 / DEG : 1.0;
+            snprintf(buf, len, "[%s, %s, %s]", scene_format_number(a, sizeof a, d[0] * f),
+                     scene_format_number(b, sizeof b, d[1] * f), scene_format_number(c, sizeof c, d[2] * f));
+            return SCN_OK;
+        }
+        break;
+    case SCENE_K_STEPS:
+        if (comp < 0) {
+            snprintf(buf, len, "%d steps", *(int *)v);
+            return SCN_OK;
+        }
+        break;
+    default: break;
+    }
+    int rc = scn_scene_get(s, key, &x, err);
+    if (rc == 0) scene_format_number(buf, len, x);
+    return rc;
+}
+
+/* ---- the list of keys ---------------------------------------------------------------- */
+typedef struct nth {
+    int want, at;
+    scn_key_info *out;
+} nth;
+
+static int visit_nth(const char *path, const scene_key *k, void *value, void *ud)
+{
+    (void)value;
+    nth *n = ud;
+    if (n->at++ != n->want) return 0;
+    static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps"};
+    scn_key_info *o = n->out;
+    memset(o, 0, sizeof *o);
+    snprintf(o->key, sizeof o->key, "%s", path);
+    o->kind = kinds[k->kind];
+    o->unit = k->unit;
+    o->doc = k->doc;
+    o->angle = (k->flags & SCENE_F_ANGLE) != 0;
+    if (k->kind == SCENE_K_ENUM) scene_enum_list(k, o->values, sizeof o->values);
+    return 1;
+}
+
+/* The walk only computes addresses inside the struct and never reads them, so any scene
+ * object serves as its base. */
+int scn_scene_key_count(void)
+{
+    scn_scene s;
+    nth n = {-1, 0, NULL};
+    scene_schema_walk(&s, visit_nth, &n);
+    return n.at;
+}
+
+int scn_scene_key_info(int i, scn_key_info *out)
+{
+    if (!out || i < 0) return SCN_ERR_ARGUMENT;
+    scn_scene s;
+    nth n = {i, 0, out};
+    return scene_schema_walk(&s, visit_nth, &n) ? SCN_OK : SCN_ERR_ARGUMENT;
+}

@@ -1,0 +1,28 @@
+/* Helpers shared by the scene's loader, writer and key access. Internal to scene/. */
+#ifndef SCANSIM_SCENE_IO_H
+#define SCANSIM_SCENE_IO_H
+
+#include <stddef.h>
+
+#include "scene/scene.h"
+#include "schema.h"
+
+/* Index of name among an enum key's names, or -1. */
+int scene_enum_index(const scene_key *k, const char *name);
+
+/* "a, b, c": the names of an enum key, for messages. */
+void scene_enum_list(const scene_key *k, char *buf, size_t len);
+
+/* What loading derives after the keys are read: the held direction normalised, the output
+ * directory out/<scene> when none was given. */
+void scene_normalize(scn_scene *s);
+
+/* Read the YAML text (a partial scene; name stands for it in errors) over s with the same
+ * checks as a file, without scene_validate. Returns 0 or < 0 with err filled. */
+int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_error *err);
+
+/* v in its shortest form that reads back to the same double ("0.8", not
+ * "0.80000000000000004"). Returns buf. */
+char *scene_format_number(char *buf, size_t len, double v);
+
+#endif

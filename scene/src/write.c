@@ -1,0 +1,76 @@
+/* The resolved scene: every value a run used, written from the schema (SI units, radians,
+ * numbers in their shortest exact form) so that it loads back to the same scene. */
+#include <stdio.h>
+#include <string.h>
+
+#include "error_internal.h"
+#include "scene/scene.h"
+#include "scene_io.h"
+#include "schema.h"
+
+/* A YAML double-quoted scalar: backslash and double quote escaped, control bytes as \xNN. */
+static void write_quoted(FILE *f, const char *text)
+{
+    fputc('"', f);
+    for (const unsigned char *c = (const unsigned char *)text; *c; c++) {
+        if (*c == '"' || *c == '\\') fprintf(f, "\\%c", *c);
+        else if (*c < 0x20) fprintf(f, "\\x%02x", *c);
+        else fputc(*c, f);
+    }
+    fputc('"', f);
+}
+
+static void write_table(FILE *f, int indent, const scene_key *table, const char *base)
+{
+    char a[32], b[32], c[32];
+    for (const scene_key *k = table; k->name; k++) {
+        const void *v = base + k->offset;
+        fprintf(f, "%*s%s:", indent, "", k->name);
+        switch (k->kind) {
+        case SCENE_K_NUMBER:
+            fprintf(f, " %s    # %s\n", scene_format_number(a, sizeof a, *(const double *)v), k->unit);
+            break;
+        case SCENE_K_VEC3: {
+            const double *x = v;
+            fprintf(f, " [%s, %s, %s]    # %s\n", scene_format_number(a, sizeof a, x[0]),
+                    scene_format_number(b, sizeof b, x[1]), scene_format_number(c, sizeof c, x[2]),
+                    k->unit);
+            break;
+        }
+        case SCENE_K_BOOL: fprintf(f, " %s\n", *(const int *)v ? "true" : "false"); break;
+        case SCENE_K_ENUM: fprintf(f, " %s\n", k->names[*(const int *)v]); break;
+        case SCENE_K_STRING:
+            fputc(' ', f);
+            write_quoted(f, v);
+            fputc('\n', f);
+            break;
+        case SCENE_K_STEPS: {
+            int n = *(const int *)v;
+            const msn_step *st = (const msn_step *)(base + k->aux);
+            fprintf(f, n ? "\n" : " []\n");
+            for (int i = 0; i < n; i++)
+                fprintf(f, "%*s  - {t: %s, angle: %s}\n", indent, "",
+                        scene_format_number(a, sizeof a, st[i].t),
+                        scene_format_number(b, sizeof b, st[i].angle));
+            break;
+        }
+        case SCENE_K_SECTION:
+            fputc('\n', f);
+            write_table(f, indent + 2, k->keys, (const char *)v);
+            break;
+        }
+    }
+}
+
+int scn_scene_write(const scn_scene *s, const char *path, scn_error *err)
+{
+    if (!s || !path) return scn_error_set(err, SCN_ERR_ARGUMENT, path, 0, NULL, "NULL argument");
+    FILE *f = fopen(path, "w");
+    if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open for writing");
+    fprintf(f, "# Resolved scene: every value the run used (SI units, radians).\n");
+    fprintf(f, "# Loaded from: %s\n", s->file[0] ? s->file : "(built in code)");
+    write_table(f, 0, scene_schema, (const char *)s);
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    return SCN_OK;
+}

@@ -1,0 +1,18 @@
+# sim: the simulation object (event schedule, mode switches, observers), the engine seam and
+# the Simbody engine, the sample table and the results writer. Implements the scn_sim_*,
+# scn_sensor_* and scn_results_* functions of the public API.
+# It drives CVODE, so it is prelinked with SUNDIALS 6 (cmake/ScansimHelpers.cmake): only the
+# scn_* and sim_* symbols stay global, so no link order binds its calls to libSimTKmath's copy.
+add_library(scansim_sim_objs OBJECT
+  src/sim.c src/controls.c src/engine_simbody.c src/samples.c src/results.c src/results_plots.c)
+target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
+target_link_libraries(scansim_sim_objs PRIVATE SUNDIALS::cvode_static
+  PUBLIC scansim_scene scansim_error scansim_servo scansim_plant scansim_mission scansim_render)
+scansim_warnings(scansim_sim_objs)
+scansim_prelink_sundials(NAME scansim_sim OBJECTS scansim_sim_objs KEEP "scn_*" "sim_*"
+  OUTPUT_VAR SCN_SIM_PRELINKED)
+set(SCN_SIM_PRELINKED ${SCN_SIM_PRELINKED} PARENT_SCOPE)
+add_library(scansim_sim STATIC ${SCN_SIM_PRELINKED})
+set_target_properties(scansim_sim PROPERTIES LINKER_LANGUAGE C)
+target_link_libraries(scansim_sim PUBLIC scansim_scene scansim_error scansim_servo scansim_plant
+  scansim_mission scansim_render ${MATH_LIBRARY})

@@ -1,0 +1,102 @@
+/* The controls both engines share (see controls.h). */
+#include "controls.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "mission/msn_autopilot.h"
+#include "mission/msn_demand.h"
+
+int sim_holding_direction(const struct scn_sim *sim)
+{
+    return sim->scene.demand.mode == SCENE_DEMAND_HOLD_INERTIAL && !sim->disc.fixed_override[0] &&
+           !sim->disc.fixed_override[1];
+}
+
+void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, const double *plan,
+                       sim_controls *c)
+{
+    const scn_scene *s = &sim->scene;
+    memset(c, 0, sizeof *c);
+    const double alpha = y[PLANT_Y_ALPHA];
+    /* disturbance estimates: the aircraft's inertial rate about each servo axis */
+    c->g_est[0] = y[PLANT_Y_R];
+    c->g_est[1] = -y[PLANT_Y_P] * sin(alpha) + y[PLANT_Y_Q] * cos(alpha);
+
+    double th_d[2], rate_joint[2];
+    if (sim_holding_direction(sim)) {
+        msn_hold_demand(y[PLANT_Y_PSI], y[PLANT_Y_THETA], y[PLANT_Y_PHI], y + PLANT_Y_P,
+                        s->demand.direction, th_d, rate_joint);
+    } else {
+        const msn_axis_demand *ad[2] = {&s->demand.azimuth, &s->demand.elevation};
+        for (int a = 0; a < 2; a++) {
+            if (sim->disc.fixed_override[a]) {
+                th_d[a] = sim->disc.override_angle[a];
+                rate_joint[a] = 0.0;
+            } else {
+                msn_axis_demand_at(ad[a], sim->disc.step_index[a], t, &th_d[a], &rate_joint[a]);
+            }
+        }
+    }
+    const int iq[2] = {PLANT_Y_ALPHA, PLANT_Y_EPSILON}, iu[2] = {PLANT_Y_ALPHA_DOT, PLANT_Y_EPSILON_DOT};
+    for (int a = 0; a < 2; a++) {
+        srv_inputs *in = &c->in[a];
+        in->theta_L = y[iq[a]];
+        in->omega_L = y[iu[a]];
+        in->theta_d = th_d[a];
+        /* the rate demand is inertial (joint rate + aircraft rate about the axis); the
+         * disturbance feedforward K_g g takes the aircraft rate back out (docs/servo.md) */
+        in->rate_d = rate_joint[a] + c->g_est[a];
+        in->g = s->demand.feedforward ? c->g_est[a] : 0.0;
+        in->u_ext = sim->disc.u_ext[a];
+    }
+    msn_flight_demand_at(&sim->plan, &sim->disc.flight, t, plan, &c->flight, c->plan_dot);
+    if (s->aircraft.fixed) return;
+    const plant_body *b = &s->aircraft.body;
+    const scene_aircraft_control *ac = &s->aircraft.control;
+    const msn_autopilot ap = {b->mass, b->Ixx, b->Iyy, b->Izz, s->environment.g,
+                              ac->attitude_wn, ac->attitude_zeta, ac->translation_wn,
+                              ac->translation_zeta, ac->n_max};
+    msn_aircraft_state st;
+    for (int k = 0; k < 3; k++) {
+        st.pos[k] = y[PLANT_Y_X + k];
+        st.vel[k] = y[PLANT_Y_VX + k];
+        st.pqr[k] = y[PLANT_Y_P + k];
+        c->d[k] = s->environment.disturbance[k];
+    }
+    st.psi = y[PLANT_Y_PSI];
+    st.theta = y[PLANT_Y_THETA];
+    st.phi = y[PLANT_Y_PHI];
+    msn_autopilot_loads(&ap, &st, &c->flight, c->F_c, c->tau_c);
+}
+
+void sim_controls_sensors(const struct scn_sim *sim, double t, const double *y,
+                          const sim_controls *c, scn_sensors *o)
+{
+    memset(o, 0, sizeof *o);
+    o->t = t;
+    o->alpha = y[PLANT_Y_ALPHA];
+    o->epsilon = y[PLANT_Y_EPSILON];
+    o->alpha_dot = y[PLANT_Y_ALPHA_DOT];
+    o->epsilon_dot = y[PLANT_Y_EPSILON_DOT];
+    o->alpha_d = c->in[0].theta_d;
+    o->epsilon_d = c->in[1].theta_d;
+    o->alpha_rate_d = c->in[0].rate_d;
+    o->epsilon_rate_d = c->in[1].rate_d;
+    o->mode_az = (int)sim->disc.mode[0];
+    o->mode_el = (int)sim->disc.mode[1];
+    o->g_az = c->g_est[0];
+    o->g_el = c->g_est[1];
+    for (int k = 0; k < 3; k++) {
+        o->pos[k] = y[PLANT_Y_X + k];
+        o->vel[k] = y[PLANT_Y_VX + k];
+        o->pqr[k] = y[PLANT_Y_P + k];
+    }
+    o->psi = y[PLANT_Y_PSI];
+    o->theta = y[PLANT_Y_THETA];
+    o->phi = y[PLANT_Y_PHI];
+    double R[9];
+    msn_cardan_matrix(o->psi, o->theta, o->phi, R);
+    msn_boresight(R, o->alpha, o->epsilon, o->boresight);
+    if (sim_holding_direction(sim)) o->pointing_error = msn_angle_between(o->boresight, sim->scene.demand.direction);
+}

@@ -1,0 +1,429 @@
+/* The Simbody engine: the plant (plant_simbody/) and both servo axes (servo/) coupled through
+ * their power ports as joint torques, with the flight plan and the energy bookkeeping, on
+ * CVODE BDF with a dense direct solver (the coupled Jacobian is full). Mode switches are
+ * found by root finding; outputs come from CVODE's dense output (CVodeGetDky), never by
+ * shortening steps.
+ *
+ * The CVODE state y (SB_NY doubles) is
+ *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
+ *   [SB_Y_AZ, SB_Y_AZ + SRV_NSTATE) the azimuth servo axis (servo/srv_axis.h layout)
+ *   [SB_Y_EL, SB_Y_EL + SRV_NSTATE) the elevation servo axis
+ *   [SB_Y_PLAN, SB_Y_PLAN + 3)      the flight plan (mission/msn_flight.h: north, east, heading)
+ *   [SB_Y_E, SB_NY)                 energy integrals (electrical input, control work, drag
+ *                                   work, disturbance work, servo dissipation, work of the
+ *                                   servo torques on the bodies) */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "controls.h"
+#include "error_internal.h"
+
+enum {
+    SB_Y_AZ = PLANT_NY,
+    SB_Y_EL = PLANT_NY + SRV_NSTATE,
+    SB_Y_PLAN = PLANT_NY + 2 * SRV_NSTATE,
+    SB_Y_E = SB_Y_PLAN + MSN_NPLAN,
+    SB_E_ELECTRICAL = 0, SB_E_CONTROL = 1, SB_E_DRAG = 2, SB_E_DISTURBANCE = 3,
+    SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6,
+    SB_NY = SB_Y_E + SB_NE
+};
+
+typedef struct sb_engine {
+    scn_sim *sim;
+    plant *pl;
+    SUNContext ctx;
+    void *cvode;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    N_Vector y, atol, scratch;
+    long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
+    double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
+} sb_engine;
+
+/* Everything one model evaluation computes. */
+typedef struct sb_eval {
+    sim_controls c;
+    srv_outputs out[2];
+    plant_inputs loads;
+    double power[SB_NE];
+} sb_eval;
+
+static const int sb_base[2] = {SB_Y_AZ, SB_Y_EL};
+
+static const srv_params *axis_params(const sb_engine *e, int a)
+{
+    return a == 0 ? &e->sim->scene.servo.azimuth : &e->sim->scene.servo.elevation;
+}
+
+/* Evaluate the coupled model at (t, y): fills ev and, if ydot is not NULL, the derivatives.
+ * Returns 0, > 0 recoverable, < 0 failure (message in the simulation). */
+static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, double *ydot)
+{
+    scn_sim *sim = e->sim;
+    const scn_scene *s = &sim->scene;
+    sim_controls_eval(sim, t, y, y + SB_Y_PLAN, &ev->c);
+    for (int a = 0; a < 2; a++) {
+        int rc = srv_axis_deriv(axis_params(e, a), sim->disc.mode[a], y + sb_base[a], &ev->c.in[a],
+                                ydot ? ydot + sb_base[a] : e->work, &ev->out[a]);
+        if (rc < 0) {
+            snprintf(sim->message, sizeof sim->message, "servo %s: non-finite state at t = %.9g s",
+                     a ? "elevation" : "azimuth", t);
+            return 1; /* recoverable: CVODE retries with a smaller step */
+        }
+    }
+    memset(&ev->loads, 0, sizeof ev->loads);
+    ev->loads.tau_az = ev->out[0].tau_L;
+    ev->loads.tau_el = ev->out[1].tau_L;
+    for (int k = 0; k < 3; k++) {
+        ev->loads.F_c[k] = ev->c.F_c[k];
+        ev->loads.tau_c[k] = ev->c.tau_c[k];
+        ev->loads.d[k] = ev->c.d[k];
+    }
+    /* integrands of the energy bookkeeping */
+    const double *v = y + PLANT_Y_VX, *w = y + PLANT_Y_P;
+    const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    ev->power[SB_E_ELECTRICAL] = ev->out[0].P_in + ev->out[1].P_in;
+    ev->power[SB_E_CONTROL] = ev->loads.F_c[0] * v[0] + ev->loads.F_c[1] * v[1] +
+                              ev->loads.F_c[2] * v[2] + ev->loads.tau_c[0] * w[0] +
+                              ev->loads.tau_c[1] * w[1] + ev->loads.tau_c[2] * w[2];
+    ev->power[SB_E_DRAG] = s->aircraft.fixed ? 0.0 : -s->aircraft.drag * v2;
+    ev->power[SB_E_DISTURBANCE] = ev->loads.d[0] * v[0] + ev->loads.d[1] * v[1] + ev->loads.d[2] * v[2];
+    ev->power[SB_E_DISSIPATED] = ev->out[0].P_diss + ev->out[1].P_diss;
+    ev->power[SB_E_LOAD] = ev->out[0].P_load + ev->out[1].P_load; /* tau_L omega_L, bonds 19/119 */
+    if (!ydot) return 0;
+    int rc = plant_deriv(e->pl, t, y, &ev->loads, ydot);
+    if (rc != 0) {
+        snprintf(sim->message, sizeof sim->message, "%s", plant_last_error(e->pl));
+        return rc;
+    }
+    for (int k = 0; k < MSN_NPLAN; k++) ydot[SB_Y_PLAN + k] = ev->c.plan_dot[k];
+    for (int k = 0; k < SB_NE; k++) ydot[SB_Y_E + k] = ev->power[k];
+    return 0;
+}
+
+static int sb_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
+{
+    sb_eval ev;
+    return sb_eval_model(user_data, t, N_VGetArrayPointer(y), &ev, N_VGetArrayPointer(ydot));
+}
+
+/* One root function per axis: the servo mode switch with hysteresis. */
+static int sb_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *user_data)
+{
+    sb_engine *e = user_data;
+    sb_eval ev;
+    const double *yy = N_VGetArrayPointer(y);
+    if (sb_eval_model(e, t, yy, &ev, NULL) < 0) return -1;
+    for (int a = 0; a < 2; a++)
+        srv_axis_switch_functions(axis_params(e, a), e->sim->disc.mode[a], yy + sb_base[a],
+                                  &ev.c.in[a], &gout[SIM_ROOT_MODE_AZ + a]);
+    return 0;
+}
+
+/* CVODE's messages go into the simulation's message, not to stderr: a library stays quiet
+ * and the caller decides what to print. */
+static void sb_error_handler(int code, const char *module, const char *function, char *msg,
+                             void *user_data)
+{
+    scn_sim *sim = user_data;
+    (void)code;
+    if (!sim->message[0]) snprintf(sim->message, sizeof sim->message, "%s %s: %s", module, function, msg);
+}
+
+static void sb_destroy(void *self)
+{
+    sb_engine *e = self;
+    if (!e) return;
+    if (e->cvode) CVodeFree(&e->cvode);
+    if (e->LS) SUNLinSolFree(e->LS);
+    if (e->A) SUNMatDestroy(e->A);
+    if (e->y) N_VDestroy(e->y);
+    if (e->atol) N_VDestroy(e->atol);
+    if (e->scratch) N_VDestroy(e->scratch);
+    if (e->ctx) SUNContext_Free(&e->ctx);
+    plant_destroy(e->pl);
+    free(e);
+}
+
+static int sb_setup_cvode(sb_engine *e, scn_error *err)
+{
+    const scene_solver *so = &e->sim->scene.solver;
+    if (SUNContext_Create(NULL, &e->ctx) != 0)
+        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "SUNContext_Create failed");
+    e->y = N_VNew_Serial(SB_NY, e->ctx);
+    e->atol = N_VNew_Serial(SB_NY, e->ctx);
+    e->scratch = e->y ? N_VClone(e->y) : NULL;
+    if (!e->y || !e->atol || !e->scratch)
+        return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "cannot allocate CVODE vectors");
+    double *a = N_VGetArrayPointer(e->atol);
+    for (int i = 0; i < SB_NY; i++) a[i] = so->atol;
+    /* the energy integrals are bookkeeping in joules: an absolute floor of 1 uJ, well below
+     * the servo's energy flows (tens to hundreds of J in a manoeuvre) */
+    for (int k = 0; k < SB_NE; k++) a[SB_Y_E + k] = fmax(so->atol, 1e-6);
+    memset(N_VGetArrayPointer(e->y), 0, SB_NY * sizeof(double));
+    e->cvode = CVodeCreate(CV_BDF, e->ctx);
+    e->A = SUNDenseMatrix(SB_NY, SB_NY, e->ctx);
+    e->LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
+    if (!e->cvode || !e->A || !e->LS)
+        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
+    int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);
+    rc |= CVodeSetUserData(e->cvode, e);
+    rc |= CVodeSetErrHandlerFn(e->cvode, sb_error_handler, e->sim);
+    rc |= CVodeSVtolerances(e->cvode, so->rtol, e->atol);
+    rc |= CVodeSetLinearSolver(e->cvode, e->LS, e->A);
+    rc |= CVodeRootInit(e->cvode, SIM_NROOTS, sb_roots);
+    rc |= CVodeSetMaxNumSteps(e->cvode, 100000);
+    if (so->max_step > 0) rc |= CVodeSetMaxStep(e->cvode, so->max_step);
+    /* a zero of a switch function at the start of an interval is not a new root */
+    rc |= CVodeSetNoInactiveRootWarn(e->cvode);
+    if (rc != CV_SUCCESS) return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE set-up failed");
+    return SCN_OK;
+}
+
+/* The scene's initial state: plant, servos at rest with their gearbox springs holding the
+ * static gravity loads (docs/model.md, initial conditions), the plan's initial states. */
+static int sb_initial_state(sb_engine *e, scn_error *err)
+{
+    scn_sim *sim = e->sim;
+    const scn_scene *s = &sim->scene;
+    double *y = N_VGetArrayPointer(e->y);
+    memset(y, 0, SB_NY * sizeof *y);
+    char msg[512];
+    plant_initial ic = scene_plant_initial(s);
+    if (plant_set_initial(e->pl, &ic, y, msg, sizeof msg))
+        return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "aircraft.initial", "%s", msg);
+    double tau_static[2] = {0.0, 0.0};
+    if (plant_static_joint_torques(e->pl, y, tau_static) != 0)
+        return scn_error_set(err, SCN_ERR_PLANT, s->file, 0, NULL, "%s", plant_last_error(e->pl));
+    srv_axis_rest_state(&s->servo.azimuth, y[PLANT_Y_ALPHA], tau_static[0], y + SB_Y_AZ);
+    srv_axis_rest_state(&s->servo.elevation, y[PLANT_Y_EPSILON], tau_static[1], y + SB_Y_EL);
+    memcpy(y + SB_Y_PLAN, sim->plan0, sizeof sim->plan0);
+    memset(e->cv_seen, 0, sizeof e->cv_seen);
+    if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
+        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
+    return SCN_OK;
+}
+
+static int sb_create(scn_sim *sim, void **self, scn_error *err)
+{
+    sb_engine *e = calloc(1, sizeof *e);
+    if (!e) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+    e->sim = sim;
+    *self = e;
+    char msg[512];
+    plant_params pp = scene_plant_params(&sim->scene);
+    e->pl = plant_create(&pp, msg, sizeof msg);
+    if (!e->pl) return scn_error_set(err, SCN_ERR_PARAMETER, sim->scene.file, 0, NULL, "%s", msg);
+    int rc = sb_setup_cvode(e, err);
+    return rc ? rc : sb_initial_state(e, err);
+}
+
+/* CVODE's counters restart at every CVodeReInit: fold them into acc first. */
+static void sb_harvest(void *self, scn_stats *acc)
+{
+    sb_engine *e = self;
+    long v[7] = {0};
+    CVodeGetNumSteps(e->cvode, &v[0]);
+    CVodeGetNumRhsEvals(e->cvode, &v[1]);
+    CVodeGetNumJacEvals(e->cvode, &v[2]);
+    CVodeGetNumLinSolvSetups(e->cvode, &v[3]);
+    CVodeGetNumErrTestFails(e->cvode, &v[4]);
+    CVodeGetNumNonlinSolvConvFails(e->cvode, &v[5]);
+    CVodeGetNumLinRhsEvals(e->cvode, &v[6]);
+    long *dst[7] = {&acc->steps, &acc->rhs_evals, &acc->jac_evals, &acc->lin_setups,
+                    &acc->err_test_fails, &acc->nonlin_conv_fails, &acc->rhs_evals};
+    for (int i = 0; i < 7; i++) {
+        *dst[i] += v[i] - e->cv_seen[i];
+        e->cv_seen[i] = v[i];
+    }
+    sunrealtype h = 0;
+    if (CVodeGetLastStep(e->cvode, &h) == CV_SUCCESS && h > 0) acc->last_step = h;
+}
+
+static int sb_restart(void *self, double t)
+{
+    sb_engine *e = self;
+    sb_harvest(e, &e->sim->stats);
+    memset(e->cv_seen, 0, sizeof e->cv_seen);
+    if (CVodeReInit(e->cvode, t, e->y) != CV_SUCCESS) {
+        snprintf(e->sim->message, sizeof e->sim->message, "CVodeReInit failed at t = %.9g s", t);
+        return SCN_ERR_SOLVER;
+    }
+    return SCN_OK;
+}
+
+static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_NROOTS])
+{
+    sb_engine *e = self;
+    scn_sim *sim = e->sim;
+    CVodeSetStopTime(e->cvode, t_stop);
+    sunrealtype tret = sim->t;
+    int flag = CVode(e->cvode, t_stop, e->y, &tret, CV_ONE_STEP);
+    if (flag < 0) {
+        int rc = (flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR ||
+                  flag == CV_UNREC_RHSFUNC_ERR) && sim->message[0] ? SCN_ERR_PLANT : SCN_ERR_SOLVER;
+        char why[400];
+        snprintf(why, sizeof why, "%.399s", sim->message);
+        char *name = CVodeGetReturnFlagName(flag); /* allocated by SUNDIALS */
+        snprintf(sim->message, sizeof sim->message, "CVODE %s at t = %.9g s%s%s",
+                 name ? name : "failure", sim->t, why[0] ? ": " : "", why);
+        free(name);
+        return rc;
+    }
+    sim->message[0] = '\0'; /* a recoverable failure CVODE got past is no news */
+    *t_reached = tret;
+    if (flag != CV_ROOT_RETURN) return SIM_STEP_OK;
+    CVodeGetRootInfo(e->cvode, roots);
+    return SIM_STEP_ROOT;
+}
+
+/* Sensors from (t, y). Returns 0, or != 0 if the model cannot be evaluated there. */
+static int sb_sensors_at(sb_engine *e, double t, const double *y, scn_sensors *o)
+{
+    sb_eval ev;
+    int rc = sb_eval_model(e, t, y, &ev, NULL);
+    sim_controls_sensors(e->sim, t, y, &ev.c, o);
+    o->alpha_tach = ev.out[0].theta_m_dot;
+    o->epsilon_tach = ev.out[1].theta_m_dot;
+    o->i_az = ev.out[0].i;
+    o->i_el = ev.out[1].i;
+    o->u_az = ev.out[0].u;
+    o->u_el = ev.out[1].u;
+    o->v_m_az = ev.out[0].v_m;
+    o->v_m_el = ev.out[1].v_m;
+    o->tau_az = ev.out[0].tau_L;
+    o->tau_el = ev.out[1].tau_L;
+    return rc;
+}
+
+/* The state at t: the present one, or CVODE's interpolant inside the last step. */
+static const double *sb_state_at(sb_engine *e, double t)
+{
+    const double slack = 1e-12 * fmax(1.0, fabs(t));
+    if (fabs(t - e->sim->t) <= slack) return N_VGetArrayPointer(e->y);
+    sunrealtype tcur = 0;
+    CVodeGetCurrentTime(e->cvode, &tcur);
+    if (fabs(t - tcur) <= slack) return N_VGetArrayPointer(e->y);
+    if (CVodeGetDky(e->cvode, t, 0, e->scratch) != CV_SUCCESS) {
+        snprintf(e->sim->message, sizeof e->sim->message, "CVodeGetDky failed at t = %.9g s", t);
+        return NULL;
+    }
+    return N_VGetArrayPointer(e->scratch);
+}
+
+static int sb_sample(void *self, double t, scn_sensors *out)
+{
+    sb_engine *e = self;
+    const double *y = sb_state_at(e, t);
+    if (!y) return SCN_ERR_SOLVER;
+    return sb_sensors_at(e, t, y, out) ? SCN_ERR_SOLVER : SCN_OK;
+}
+
+static int sb_rewind(void *self, double t)
+{
+    sb_engine *e = self;
+    const double *y = sb_state_at(e, t);
+    if (!y) return SCN_ERR_SOLVER;
+    if (y != N_VGetArrayPointer(e->y)) N_VScale(1.0, e->scratch, e->y);
+    return SCN_OK;
+}
+
+static int sb_energy(void *self, scn_energy *out)
+{
+    sb_engine *e = self;
+    const double *y = N_VGetArrayPointer(e->y);
+    plant_outputs po;
+    if (plant_query(e->pl, e->sim->t, y, &po) != 0) return SCN_ERR_PLANT;
+    memset(out, 0, sizeof *out);
+    out->kinetic = po.kinetic;
+    out->potential = po.potential;
+    out->servo_stored = srv_axis_energy(axis_params(e, 0), y + SB_Y_AZ) +
+                        srv_axis_energy(axis_params(e, 1), y + SB_Y_EL);
+    out->electrical_in = y[SB_Y_E + SB_E_ELECTRICAL];
+    out->control_work = y[SB_Y_E + SB_E_CONTROL];
+    out->drag_work = y[SB_Y_E + SB_E_DRAG];
+    out->disturbance_work = y[SB_Y_E + SB_E_DISTURBANCE];
+    out->dissipated = y[SB_Y_E + SB_E_DISSIPATED];
+    out->servo_work = y[SB_Y_E + SB_E_LOAD];
+    out->initial_total = e->sim->energy0;
+    return SCN_OK;
+}
+
+static srv_mode sb_wanted_mode(void *self, int a)
+{
+    sb_engine *e = self;
+    double *y = N_VGetArrayPointer(e->y);
+    sb_eval ev;
+    sb_eval_model(e, e->sim->t, y, &ev, NULL);
+    return srv_axis_wanted_mode(axis_params(e, a), e->sim->disc.mode[a], y + sb_base[a], &ev.c.in[a]);
+}
+
+static int sb_switch_mode(void *self, int a, srv_mode want)
+{
+    sb_engine *e = self;
+    double *y = N_VGetArrayPointer(e->y);
+    sb_eval ev;
+    sb_eval_model(e, e->sim->t, y, &ev, NULL);
+    return srv_axis_switch(axis_params(e, a), &e->sim->disc.mode[a], want, y + sb_base[a], &ev.c.in[a]);
+}
+
+static void sb_set_external(void *self, int a, int on)
+{
+    sb_engine *e = self;
+    double *x = N_VGetArrayPointer(e->y) + sb_base[a];
+    if (on) x[SRV_U_I] = x[SRV_X_B] = 0.0; /* the amplifier sees exactly the user's command */
+}
+
+static int sb_state_size(void *self)
+{
+    (void)self;
+    return SB_NY;
+}
+
+static void sb_get_state(void *self, double *y)
+{
+    sb_engine *e = self;
+    memcpy(y, N_VGetArrayPointer(e->y), SB_NY * sizeof *y);
+}
+
+static int sb_set_state(void *self, const double *y)
+{
+    sb_engine *e = self;
+    if (fabs(y[PLANT_Y_THETA]) > PLANT_THETA_MAX) {
+        snprintf(e->sim->message, sizeof e->sim->message,
+                 "theta = %.6g deg is beyond the Cardan limit of 89 deg", y[PLANT_Y_THETA] * 180.0 / 3.14159265358979323846);
+        return SCN_ERR_PLANT;
+    }
+    memcpy(N_VGetArrayPointer(e->y), y, SB_NY * sizeof *y);
+    return SCN_OK;
+}
+
+static int sb_reset(void *self, scn_error *err) { return sb_initial_state(self, err); }
+
+const sim_engine_ops sim_engine_simbody = {
+    .name = "simbody",
+    .integrator = "CVODE BDF, dense",
+    .create = sb_create,
+    .destroy = sb_destroy,
+    .reset = sb_reset,
+    .restart = sb_restart,
+    .step = sb_step,
+    .sample = sb_sample,
+    .rewind = sb_rewind,
+    .energy = sb_energy,
+    .harvest = sb_harvest,
+    .wanted_mode = sb_wanted_mode,
+    .switch_mode = sb_switch_mode,
+    .set_external = sb_set_external,
+    .state_size = sb_state_size,
+    .get_state = sb_get_state,
+    .set_state = sb_set_state,
+};

@@ -1,0 +1,24 @@
+/* The results writer as the simulation feeds it (results.c). Internal to sim/. */
+#ifndef SCANSIM_SIM_RESULTS_INTERNAL_H
+#define SCANSIM_SIM_RESULTS_INTERNAL_H
+
+#include "scansim/scansim.h"
+
+/* One output sample: a timeseries row and the kept plot columns. Returns 0 or < 0 when the
+ * file cannot be written (sim_results_error says which and why). */
+int sim_results_sample(scn_results *res, const scn_sensors *s);
+
+/* One event row. Returns 0 or < 0 as above. */
+int sim_results_event(scn_results *res, double t, const char *kind, const char *detail);
+
+/* Nonzero after a write failed; the message names the file. */
+int sim_results_failed(const scn_results *res);
+const char *sim_results_error(const scn_results *res);
+
+/* The plots of a run from its kept columns (results_plots.c): scanner.png, aircraft.png,
+ * track.png in dir. col holds n values of each sample-table column. Returns 0 or < 0 with a
+ * message naming the file in err. */
+int sim_results_plots(const char *dir, const char *title, double *const *col, size_t n, char *err,
+                      size_t errlen);
+
+#endif
