@@ -46,11 +46,18 @@ static void test_law(void **state)
         /* beyond e_int: w dth = e_int (2 - e_int / |dth|) sign(dth) */
         double r = srv_position_integrator_gain(&p, -1.5 * e) * (-1.5 * e);
         assert_true(fabs(r - (-e * (2.0 - 1.0 / 1.5))) < 1e-12 * e);
-        /* C1 at e_int: slope of w dth is 1 on both sides (central differences, 1e-6 rel) */
+        /* C1 at e_int: the slope of f(dth) = w(dth) dth is 1 on both sides, from one-sided
+         * differences of the function itself over h = 1e-6 e_int. Left: f is linear there,
+         * so only rounding counts (about 1e-16 / 1e-6 = 1e-10), bound 1e-6. Right: f =
+         * e_int (2 - e_int / dth) has f'' = -2 / e_int, so the forward difference is off by
+         * h / e_int = 1e-6, bound 1e-5. A kink at e_int from either side (say the band
+         * edge moved, or f flattening just inside it) changes a slope by O(1). */
         double h = 1e-6 * e;
-        double sl = (e - (e - h)) / h;
-        double sr = (srv_position_integrator_gain(&p, e + h) * (e + h) - e) / h;
-        assert_true(fabs(sl - 1.0) < 1e-6 && fabs(sr - 1.0) < 1e-5);
+        double f_e = srv_position_integrator_gain(&p, e) * e;
+        double sl = (f_e - srv_position_integrator_gain(&p, e - h) * (e - h)) / h;
+        double sr = (srv_position_integrator_gain(&p, e + h) * (e + h) - f_e) / h;
+        assert_true(fabs(sl - 1.0) < 1e-6);
+        assert_true(fabs(sr - 1.0) < 1e-5);
         /* slew gate: 0 at and beyond the slew band, half-way down the smoothstep at 3/4 of it */
         assert_true(srv_position_integrator_gain(&p, d_s) == 0.0);
         assert_true(srv_position_integrator_gain(&p, -2.0 * d_s) == 0.0);
