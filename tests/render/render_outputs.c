@@ -48,6 +48,7 @@ static void csv_round_trips(void **st)
     assert_int_equal(rnd_csv_close(NULL), 0);
 }
 
+/* Width and height of a PNG as its header (IHDR) gives them, read by libpng. */
 static void png_size(const char *path, unsigned *w, unsigned *h)
 {
     png_image img;
@@ -93,10 +94,10 @@ static void figure_is_a_png_of_the_asked_size(void **st)
     rnd_panel three[] = {{"P (W)", s3, 1}, {"E (J)", s4, 1}, {"Q (W)", s5, 1}};
     rnd_figure deflt = {.title = "flat", .xlabel = "t (s)"}; /* default size, as bg simulate */
     assert_int_equal(rnd_plot_panels("flat.png", &deflt, tx, M, three, 3, err, sizeof err), 0);
+    /* the default size of render/plot.h: 1000 wide, 260 per panel + 80 high */
     png_size("flat.png", &w, &h);
+    assert_int_equal(w, 1000);
     assert_int_equal(h, 3 * 260 + 80);
-    w = 640; /* the size check below is for the first figure */
-    assert_int_equal(w, 640);
     assert_true(rnd_plot_panels("no/such/dir/f.png", &fig, x, N, panels, 2, err, sizeof err) < 0);
     assert_non_null(strstr(err, "no/such/dir/f.png"));
     assert_true(rnd_plot_panels("f.png", &fig, x, 1, panels, 2, err, sizeof err) < 0);
