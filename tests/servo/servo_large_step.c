@@ -15,7 +15,7 @@
  *   acceleration at the current limit (a_max = N_2 K_t 10 A / J_tot) needs |step| / slew_max +
  *   slew_max / (2 a_max) to get there; the last part of it, from inside the linear region
  *   (|K_p dth| < K_v slew_max, 8.7 deg az, 4.1 deg el), is the small-signal loop's response,
- *   which MODEL.md's 5 deg step spec bounds at 0.25 s;
+ *   which the 5 deg step spec (docs/model.md section 5) bounds at 0.25 s;
  * - no slow tail: |error| <= 0.1 deg from T to 3 s, the 2 % band of the spec's 5 deg step
  *   (after a slew the axis points as well as after the spec step). The tail left by the
  *   integral wound in the final approach is about (K_i / K_p) e_int tau (1 + 2 ln(d_s / 2
