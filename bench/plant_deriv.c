@@ -1,5 +1,5 @@
 /* Benchmark: the cost of one plant_deriv (Simbody realize through the C shim), in
- * microseconds, median over many batches. Reference (ARCHITECTURE.md): one Simbody realize of
+ * microseconds, median over many batches. Reference (docs/architecture.md): one Simbody realize of
  * this model measured about 9.5 us; a hand-written articulated-body algorithm for 8 degrees
  * of freedom would be well under 1 us. Run: build-plant/bin/plant_bench_deriv [batches] */
 #define _POSIX_C_SOURCE 199309L

@@ -1,5 +1,5 @@
 // Benchmark: a bare Simbody realize(Acceleration) of the plant's tree (Free + two Pins,
-// uniform gravity, MODEL.md masses), with q and u written in place before each call, no
+// uniform gravity, docs/model.md masses), with q and u written in place before each call, no
 // C shim and no custom loads. Compare with plant_bench_deriv: the difference is the shim's
 // cost (state mapping, loads). Run: build-plant/bin/plant_bench_realize [batches]
 #include <Simbody.h>

@@ -16,7 +16,7 @@ endfunction()
 
 # Simbody 3.7 (Debian) changes struct layouts under NDEBUG and the library was built
 # without it: every translation unit that includes Simbody headers must be compiled
-# with NDEBUG undefined, whatever the build type (see ARCHITECTURE.md, "Known traps").
+# with NDEBUG undefined, whatever the build type (see docs/architecture.md, "Known traps").
 function(scansim_use_simbody target)
   target_compile_options(${target} PRIVATE -UNDEBUG)
   target_include_directories(${target} SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -1,4 +1,4 @@
-/* Plant parameters: the MODEL.md defaults and their validation. */
+/* Plant parameters: the docs/model.md defaults and their validation. */
 #include "plant_simbody/plant.h"
 
 #include <math.h>
@@ -10,7 +10,7 @@ plant_params plant_params_default(void)
 {
     plant_params p;
     memset(&p, 0, sizeof p);
-    /* MODEL.md section 2: aircraft, F-16 class; xz tensor entry is -Jxz = -1331. */
+    /* docs/model.md section 2: aircraft, F-16 class; xz tensor entry is -Jxz = -1331. */
     p.aircraft.mass = 9295.0;
     p.aircraft.Ixx = 12875.0;
     p.aircraft.Iyy = 75674.0;

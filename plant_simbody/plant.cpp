@@ -47,7 +47,7 @@ inline Vec3 perm(double a, double b, double c)
     return Vec3(c, -b, a);
 }
 
-// Cardan rates from body rates (MODEL.md section 1): out = (psi', theta', phi').
+// Cardan rates from body rates (docs/model.md section 1): out = (psi', theta', phi').
 void cardan_rates(double th, double ph, const double w[3], double out[3])
 {
     const double cp = std::cos(ph), sp = std::sin(ph), ct = std::cos(th), tt = std::tan(th);
@@ -180,7 +180,7 @@ int load_state(plant *pl, const double *y, double R[9])
     if (std::fabs(th) > PLANT_THETA_MAX) {
         std::snprintf(pl->err, sizeof pl->err,
                       "plant: aircraft elevation theta = %.3f deg beyond +-89 deg: Cardan "
-                      "angles are singular at +-90 deg (MODEL.md section 7)",
+                      "angles are singular at +-90 deg (docs/model.md section 7)",
                       th * 180.0 / Pi);
         return PLANT_ERR_PLANT;
     }

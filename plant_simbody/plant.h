@@ -1,5 +1,5 @@
 /* The scanner plant: aircraft (free body), gimbal box (azimuth pin) and antenna (elevation
- * pin) in Simbody, behind a C interface (plant_ prefix). MODEL.md sections 1 to 3 and 7.
+ * pin) in Simbody, behind a C interface (plant_ prefix). docs/model.md sections 1 to 3 and 7.
  *
  * The state is a flat array y of PLANT_NY doubles, y = [q..., u...], laid out by the
  * PLANT_Y_* indices below, with physical meaning and no Simbody convention in it:
@@ -52,7 +52,7 @@ enum plant_y_index {
     PLANT_NY = 16             /* size of y */
 };
 
-/* Largest |theta| (rad) the plant accepts: 89 deg (MODEL.md section 7). */
+/* Largest |theta| (rad) the plant accepts: 89 deg (docs/model.md section 7). */
 #define PLANT_THETA_MAX (89.0 * 3.14159265358979323846 / 180.0)
 
 /* Mass properties of one body: mass (kg), CG in the body frame (m), central inertia in the
@@ -63,7 +63,7 @@ typedef struct plant_body {
     double Ixx, Iyy, Izz, Ixy, Ixz, Iyz;
 } plant_body;
 
-/* Every parameter of MODEL.md sections 2 and 3. */
+/* Every parameter of docs/model.md sections 2 and 3. */
 typedef struct plant_params {
     plant_body aircraft; /* B; its cg must be (0,0,0): B's origin is the aircraft CG */
     plant_body gimbal;   /* G, frame origin at the axes crossing (S origin) */
@@ -74,7 +74,7 @@ typedef struct plant_params {
     int fixed_aircraft;  /* nonzero: the aircraft is held fixed at the pose in y (servo tests) */
 } plant_params;
 
-/* The MODEL.md defaults (F-16 class aircraft, 0.7 m antenna). */
+/* The docs/model.md defaults (F-16 class aircraft, 0.7 m antenna). */
 plant_params plant_params_default(void);
 
 /* Check p: returns 0, or PLANT_ERR_PARAMETER with "field: message" in err (may be NULL)

@@ -5,7 +5,7 @@ scansim_module(scansim_servo SOURCES
 target_link_libraries(scansim_servo PUBLIC ${MATH_LIBRARY})
 
 # The rig: one axis on a rigid load inertia, CVODE BDF with root finding for mode switches.
-# Platform trap (ARCHITECTURE.md): libSimTKmath.so exports an old SUNDIALS under SUNDIALS 6's
+# Platform trap (docs/architecture.md): libSimTKmath.so exports an old SUNDIALS under SUNDIALS 6's
 # names, and in an executable that also links Simbody the link order decides which copy a
 # call binds to (scansim_cli put libSimTKmath before the static SUNDIALS and crashed in
 # N_VDestroy). So the rig is prelinked: its objects and the SUNDIALS 6 archives are combined
@@ -17,7 +17,7 @@ target_include_directories(scansim_servo_rig_objs PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(scansim_servo_rig_objs PRIVATE SUNDIALS::cvode_static)
 scansim_warnings(scansim_servo_rig_objs)
 scansim_prelink_sundials(NAME scansim_servo_rig OBJECTS scansim_servo_rig_objs
-  KEEP_FILE ${CMAKE_CURRENT_SOURCE_DIR}/rig/exported_symbols.txt OUTPUT_VAR SRV_RIG_PRELINKED)
+  KEEP "srv_*" OUTPUT_VAR SRV_RIG_PRELINKED)
 add_library(scansim_servo_rig STATIC ${SRV_RIG_PRELINKED})
 set_target_properties(scansim_servo_rig PROPERTIES LINKER_LANGUAGE C)
 target_include_directories(scansim_servo_rig PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

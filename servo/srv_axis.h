@@ -1,7 +1,7 @@
 /* One servo axis (azimuth or elevation) as a pure function of
  * (params, discrete mode, continuous state, inputs): no hidden state, no allocation.
  *
- * Bond-graph structure (paper figure 8; MODEL.md section 4):
+ * Bond-graph structure (paper figure 8; docs/model.md section 4):
  *   SE_3 (command u) -> current amplifier [error amplifier PI, power stage TF_1 (A_p,
  *   clamp +-V_bus), winding R_dc + L_a, current sensor R_cs + diff. amp G_cs]
  *   -> motor GY_2 (K_t) -> 1-junction rotor I (J_m) with R_6 (R_vm)
@@ -10,7 +10,7 @@
  * rate omega_L (flow on bond 19/119: the relative joint rate), the axis gives the load
  * torque tau_L (effort on bond 19/119) through its spring, so no algebraic loop crosses.
  *
- * Controls (paper figures 4 and 6; MODEL.md section 5):
+ * Controls (paper figures 4 and 6; docs/model.md section 5):
  *   position mode: u_mp = clamp(K_p dth, +-K_v slew_max) + K_v dth' + u_i + K_gp g,
  *                  u_i' = K_i w(dth) dth (clamped; w = 1 near the target, 0 while slewing:
  *                  srv_position_integrator_gain)
@@ -150,7 +150,7 @@ srv_mode srv_axis_wanted_mode(const srv_params *p, srv_mode mode, const double *
 int srv_axis_switch(const srv_params *p, srv_mode *mode, srv_mode new_mode, double *x,
                     const srv_inputs *in);
 
-/* Rest state for initial conditions (MODEL.md section 7): i = 0, rotor at rest, twist from
+/* Rest state for initial conditions (docs/model.md section 7): i = 0, rotor at rest, twist from
  * the static load delta = tau_L_static / (N_2 k_s) (tau_L_static = the effort on bond 19/119
  * that holds the static load, N m), integrators and x_b = 0. x[SRV_NSTATE]; theta_L (rad)
  * is the load angle (not a state of the axis, kept for interface symmetry). */

@@ -1,4 +1,4 @@
-/* Parameters of one servo axis (srv_ prefix): MODEL.md section 4 and 5, SI units.
+/* Parameters of one servo axis (srv_ prefix): docs/model.md section 4 and 5, SI units.
  *
  * A plain struct: fill it with srv_params_default_azimuth() or _elevation(), override
  * any field (the scene loader does), then check it with srv_params_check(). Element
@@ -62,18 +62,18 @@ typedef struct srv_params {
     double T_bump; /* decay time of the bumpless-transfer state after a switch (s), > 0 */
 } srv_params;
 
-/* Fill p with the azimuth defaults of MODEL.md and the project's tuned gains (docs/servo.md).
+/* Fill p with the azimuth defaults of docs/model.md and the project's tuned gains (docs/servo.md).
  * p must not be NULL. */
 void srv_params_default_azimuth(srv_params *p);
 
-/* Fill p with the elevation defaults of MODEL.md and the project's tuned gains. p not NULL. */
+/* Fill p with the elevation defaults of docs/model.md and the project's tuned gains. p not NULL. */
 void srv_params_default_elevation(srv_params *p);
 
 /* Check p for impossible values. Returns 0 if valid; otherwise < 0 and writes
  * "field: message" (e.g. "L_a: must be > 0 (H)") into err (err may be NULL). */
 int srv_params_check(const srv_params *p, char *err, size_t errlen);
 
-/* Load inertia of the scanner about each axis from MODEL.md section 2 (kg m^2):
+/* Load inertia of the scanner about each axis from docs/model.md section 2 (kg m^2):
  * azimuth = gimbal box + antenna about Z_S at epsilon = 0, with their CG offsets. */
 double srv_load_inertia_azimuth(void);
 

@@ -184,7 +184,7 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
         yy[k] = 0.0;
     {
         double r0 = cfg->base_rate ? cfg->base_rate(0.0, cfg->user) : 0.0;
-        /* MODEL.md section 7: i = 0, twist from the static load (tau_L balances tau_ext) */
+        /* docs/model.md section 7: i = 0, twist from the static load (tau_L balances tau_ext) */
         double tau0 = cfg->load ? cfg->load(0.0, cfg->theta0, r0, cfg->user) : 0.0;
         srv_axis_rest_state(cfg->p, cfg->theta0, -tau0, yy);
         yy[SRV_RIG_THETA_L] = cfg->theta0;

@@ -66,7 +66,7 @@ typedef struct srv_rig_config {
     double J_L;                /* load inertia about the axis (kg m^2), > 0 */
     srv_mode mode0;            /* initial mode */
     double theta0;             /* initial joint angle (rad); the axis starts at rest with the
-                                  twist that balances the load torque at t = 0 (MODEL.md 7) */
+                                  twist that balances the load torque at t = 0 (docs/model.md 7) */
     double t_end;              /* end time (s) */
     double dt_out;             /* observer interval (s); 0 gives 1e-3 */
     double rtol, atol;         /* CVODE tolerances; 0 gives 1e-8 and 1e-10 */

@@ -26,7 +26,7 @@ static void common_defaults(srv_params *p)
     p->T_bump = 0.02;
 }
 
-/* The per-axis plant values of MODEL.md section 4 and the tuned gains (docs/servo.md);
+/* The per-axis plant values of docs/model.md section 4 and the tuned gains (docs/servo.md);
  * K_vv = K_v; K_fv cancels the rotor's viscous friction at a steady load rate; K_gp, K_gv turn
  * the inertial rate demand into a joint rate demand. */
 static void axis_defaults(srv_params *p, double K_t, double R_dc, double L_a, double J_m,
@@ -66,7 +66,7 @@ void srv_params_default_elevation(srv_params *p)
     axis_defaults(p, 0.10, 1.4, 1.8e-3, 4.5e-5, 6.0, 50.0, 700.0, 24.0, 300.0, 8.0);
 }
 
-/* MODEL.md section 2: gimbal box m 12 kg, CG (-0.05, 0, 0.04) m, Izz 0.35; antenna m 9 kg,
+/* docs/model.md section 2: gimbal box m 12 kg, CG (-0.05, 0, 0.04) m, Izz 0.35; antenna m 9 kg,
  * CG (0.06, 0, 0.01) m, Iyy = Izz = 0.32. Parallel-axis theorem about the axis through the
  * origin: J = I_c + m (distance of the CG from the axis)^2. */
 double srv_load_inertia_azimuth(void)

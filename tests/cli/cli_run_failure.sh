@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A run that fails part-way (the aircraft pitches through the 89 deg Cardan limit, MODEL.md
+# A run that fails part-way (the aircraft pitches through the 89 deg Cardan limit, docs/model.md
 # section 7) ends with exit code 1 and a clear message, and leaves valid results: complete
 # CSV rows up to the failure and a summary that says it failed and when.
 set -euo pipefail

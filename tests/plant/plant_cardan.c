@@ -143,7 +143,7 @@ static void test_grid(void **state)
     plant_destroy(pl);
 }
 
-/* |theta| > 89 deg is refused with a message that names theta (MODEL.md section 7). */
+/* |theta| > 89 deg is refused with a message that names theta (docs/model.md section 7). */
 static void test_singularity(void **state)
 {
     (void)state;

@@ -27,7 +27,7 @@ static void test_defaults_ok(void **state)
     char err[256] = "x";
     assert_int_equal(plant_params_check(&p, err, sizeof err), 0);
     assert_string_equal(err, "");
-    /* the MODEL.md numbers */
+    /* the docs/model.md numbers */
     assert_true(p.aircraft.mass == 9295.0 && p.aircraft.Ixz == -1331.0);
     assert_true(p.gimbal.cg[0] == -0.05 && p.antenna.cg[0] == 0.06 && p.r_S[0] == 5.8);
     assert_true(p.c_d == 120.0 && p.g == 9.80665 && p.fixed_aircraft == 0);

@@ -4,7 +4,7 @@
 
 #include "plant_simbody/plant.h"
 
-/* The MODEL.md defaults with gravity g (m/s^2), drag c_d (N s/m), and the gimbal's and the
+/* The docs/model.md defaults with gravity g (m/s^2), drag c_d (N s/m), and the gimbal's and the
  * antenna's masses and inertias multiplied by scanner_scale (1 keeps them). */
 plant_params tu_params(double g, double c_d, double scanner_scale);
 

@@ -1,4 +1,4 @@
-# Tests of the platform traps listed in ARCHITECTURE.md ("Known traps on this platform").
+# Tests of the platform traps listed in docs/architecture.md ("Known traps on this platform").
 scansim_add_test(NAME plant_simbody_without_ndebug SOURCES simbody_without_ndebug.cpp)
 scansim_use_simbody(plant_simbody_without_ndebug)
 target_compile_definitions(plant_simbody_without_ndebug PRIVATE SCANSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

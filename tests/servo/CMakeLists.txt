@@ -1,5 +1,5 @@
 # Servo layer tests: each against something independent (analytic solutions, conservation of
-# energy, the specs of MODEL.md section 5). Names: servo_*.
+# energy, the specs of docs/model.md section 5). Names: servo_*.
 # The element tests need only the servo library; the others run the axis on the CVODE rig.
 foreach(t servo_current_loop servo_motor_noload servo_resonance servo_params)
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_servo)

@@ -1,4 +1,4 @@
-/* Parameters: the defaults are those of MODEL.md section 4 and pass the check; impossible
+/* Parameters: the defaults are those of docs/model.md section 4 and pass the check; impossible
  * values are rejected with a message naming the field; the load inertias match the
  * parallel-axis sums worked out by hand in docs/servo.md. */
 #include "servo/srv_params.h"
@@ -15,7 +15,7 @@ static void test_defaults(void **state)
     srv_params_default_elevation(&el);
     assert_int_equal(srv_params_check(&az, err, sizeof err), 0);
     assert_int_equal(srv_params_check(&el, err, sizeof err), 0);
-    /* MODEL.md section 4 table */
+    /* docs/model.md section 4 table */
     assert_true(az.K_t == 0.12 && el.K_t == 0.10);
     assert_true(az.R_dc == 1.2 && el.R_dc == 1.4);
     assert_true(az.L_a == 2.0e-3 && el.L_a == 1.8e-3);

@@ -1,5 +1,5 @@
 /* Initial conditions and static loads.
- * - srv_axis_rest_state (MODEL.md section 7): i = 0, integrators 0, twist from the static load:
+ * - srv_axis_rest_state (docs/model.md section 7): i = 0, integrators 0, twist from the static load:
  *   the load torque tau_L equals the requested static torque to rounding, the twist rate is 0,
  *   and (since i = 0) the rotor sees only the spring: omega_m' = -tau_s / J_m.
  * - A static unbalance (the elevation antenna's CG offset under 1 g: tau = -m g (0.06 cos e +

@@ -1,4 +1,4 @@
-/* The performance specs of MODEL.md section 5 on the scanner's load inertia about each axis
+/* The performance specs of docs/model.md section 5 on the scanner's load inertia about each axis
  * (azimuth: gimbal + antenna about Z_S with CG offsets; elevation: antenna about Y_G),
  * simulated by the rig (CVODE BDF, rtol 1e-8) with the default gains:
  * - 5 deg position step: overshoot <= 10 %, 2 % settling <= 0.25 s (both signs);

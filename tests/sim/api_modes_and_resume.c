@@ -1,7 +1,7 @@
 /* The servo modes follow the state whatever changes it, and a run stopped by an observer
  * resumes exactly. The scene: aircraft fixed, azimuth scanning +-50 deg at 0.6 Hz, so the
  * demanded rate (188 deg/s at t = 0) is above the 120 deg/s limit near the centre: velocity
- * control there, position control near the ends (MODEL.md section 5). */
+ * control there, position control near the ends (docs/model.md section 5). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -86,7 +86,7 @@ static void modes_follow_the_demand(void **st)
  * 0.1 deg of the demand. T: the axis is already moving towards the target at about the
  * 120 deg/s rate limit (velocity mode; checked below), the position loop slews on at that rate
  * (its virtual rate limit, docs/servo.md "Large moves"), and the last part of the move, from
- * inside the linear region, is the small-signal loop's response that MODEL.md's 5 deg step
+ * inside the linear region, is the small-signal loop's response that docs/model.md's 5 deg step
  * spec bounds at 0.25 s (0.174 + 0.25 s here). 0.1 deg is the 2 % band of that spec step.
  * Before the mode was matched to the state after a demand jump, the axis stayed in velocity
  * mode and never reached the new demand; before the large-move remedy the integral, wound up
