@@ -2,7 +2,7 @@
 # Implements the scn_scene_* functions of the public API (c_api/include/scansim/scansim.h).
 add_library(scansim_scene_objs OBJECT
   src/schema.c src/defaults.c src/keylines.c src/yaml_doc.c src/load.c src/write.c
-  src/validate.c src/keys.c)
+  src/validate.c src/keys.c src/derived.c)
 target_include_directories(scansim_scene_objs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(scansim_scene_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
 target_link_libraries(scansim_scene_objs PUBLIC scansim_error scansim_plant scansim_servo

@@ -95,6 +95,9 @@ typedef struct scene_output {
     int timeseries, events, summary, plots, frames;
 } scene_output;
 
+/* Number of derived gains per servo axis (scene/src/derived.c). */
+#define SCENE_NDERIVED 4
+
 /* engine: which engine runs the scene. */
 typedef enum scene_engine { SCENE_ENGINE_SIMBODY = 0 } scene_engine;
 
@@ -112,6 +115,9 @@ struct scn_scene {
     scene_environment environment;
     scene_solver solver;
     scene_output output;
+    /* which derived gains (K_vv, K_fv, K_gp, K_gv per axis: bit axis * SCENE_NDERIVED + k) the
+     * scene set itself; the others follow their base values (scene/src/derived.c) */
+    unsigned derived_explicit;
 };
 
 /* Fill s with the model's defaults (a level, straight flight with the scanner at rest). */

@@ -53,6 +53,7 @@ void scene_normalize(scn_scene *s)
     if (n > 0)
         for (int i = 0; i < 3; i++) d[i] /= n;
     if (!s->output.dir[0]) snprintf(s->output.dir, sizeof s->output.dir, "out/%s", s->scene);
+    scene_apply_derived(s);
 }
 
 plant_params scene_plant_params(const scn_scene *s)

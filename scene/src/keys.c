@@ -53,6 +53,7 @@ int scn_scene_set(scn_scene *s, const char *key, double value, scn_error *err)
     } else
         rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "takes a name or text: use scn_scene_set_text");
     if (rc == 0) {
+        scene_mark_explicit(c, key);
         scene_normalize(c);
         rc = commit(s, c, err);
     }

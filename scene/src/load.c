@@ -18,6 +18,7 @@
 typedef struct loader {
     ydoc d;
     scene_keylines kl;
+    scn_scene *s; /* the scene being filled */
 } loader;
 
 static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const scene_key *table,
@@ -159,6 +160,7 @@ static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const s
         snprintf(canon, sizeof canon, "%s%s%s", path, path[0] ? "." : "", k->name);
         /* a section is located at its first key, as the checks' messages read best there */
         scene_keylines_add(&L->kl, canon, ydoc_line(k->kind == SCENE_K_SECTION ? vn : kn));
+        scene_mark_explicit(L->s, canon);
     }
     return SCN_OK;
 }
@@ -167,6 +169,7 @@ int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_err
 {
     loader *L = calloc(1, sizeof *L);
     if (!L) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+    L->s = s;
     int rc = ydoc_load_buffer(&L->d, name, yaml, strlen(yaml), err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     ydoc_free(&L->d);
@@ -193,6 +196,7 @@ static scn_scene *load(const char *path, const char *text, size_t len, scn_error
     }
     scene_defaults(s);
     snprintf(s->file, sizeof s->file, "%s", path);
+    L->s = s;
     int rc = text ? ydoc_load_buffer(&L->d, path, text, len, err) : ydoc_load(&L->d, path, err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     if (rc == 0) {

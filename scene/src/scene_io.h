@@ -21,6 +21,14 @@ void scene_normalize(scn_scene *s);
  * checks as a file, without scene_validate. Returns 0 or < 0 with err filled. */
 int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_error *err);
 
+/* Derived gains (derived.c): the bit of a key (-1 if not derived); mark a key as set by the
+ * scene; recompute the gains the scene did not set; the base of a derived key still following
+ * it (NULL when the key is not derived or was set explicitly). */
+int scene_derived_bit(const char *key);
+void scene_mark_explicit(scn_scene *s, const char *key);
+void scene_apply_derived(scn_scene *s);
+const char *scene_derived_from(const scn_scene *s, const char *key);
+
 /* v in its shortest form that reads back to the same double ("0.8", not
  * "0.80000000000000004"). Returns buf. */
 char *scene_format_number(char *buf, size_t len, double v);

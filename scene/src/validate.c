@@ -56,6 +56,74 @@ static void plant_field_to_key(const char *msg, char *out, size_t len)
     }
 }
 
+/* Angles beyond the travel: almost always radians where degrees were meant. */
+static int check_travel(scn_error *err, const scene_keylines *kl, const char *key, double angle,
+                        double travel)
+{
+    if (fabs(angle) <= travel * (1.0 + 1e-12)) return SCN_OK;
+    return fail(err, kl, key,
+                "%.6g rad (%.1f deg) is beyond the travel of +-%.1f deg (angles without _deg are "
+                "in radians: key_deg takes degrees)", angle, angle / DEG, travel / DEG);
+}
+
+static int check_rate(scn_error *err, const scene_keylines *kl, const char *key, double rate,
+                      double limit, const char *what)
+{
+    if (fabs(rate) <= limit) return SCN_OK;
+    return fail(err, kl, key,
+                "%.6g rad/s (%.0f deg/s) is beyond what %s can follow (%.0f deg/s; rates without "
+                "_deg are in rad/s)", rate, rate / DEG, what, limit / DEG);
+}
+
+/* Values that parse and pass each module's checks but make no sense for this system
+ * (docs/scene-format.md, "values that make no sense"). */
+static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *err)
+{
+    const srv_params *sp[2] = {&s->servo.azimuth, &s->servo.elevation};
+    static const char *const sname[2] = {"servo.azimuth", "servo.elevation"};
+    static const char *const dname[2] = {"demand.azimuth", "demand.elevation"};
+    const double q0[2] = {s->scanner.alpha, s->scanner.epsilon};
+    const double r0[2] = {s->scanner.alpha_dot, s->scanner.epsilon_dot};
+    static const char *const qkey[2] = {"scanner.alpha", "scanner.epsilon"};
+    static const char *const rkey[2] = {"scanner.alpha_dot", "scanner.epsilon_dot"};
+    const double servo_rate_limit = 360.0 * DEG; /* a mechanical scanner's joints */
+    char key[96];
+    int rc;
+    for (int a = 0; a < 2; a++) {
+        snprintf(key, sizeof key, "%s.rate_max", sname[a]);
+        if ((rc = check_rate(err, kl, key, sp[a]->rate_max, servo_rate_limit, "a scanner joint"))) return rc;
+        snprintf(key, sizeof key, "%s.slew_max", sname[a]);
+        if ((rc = check_rate(err, kl, key, sp[a]->slew_max, servo_rate_limit, "a scanner joint"))) return rc;
+        if ((rc = check_travel(err, kl, qkey[a], q0[a], sp[a]->travel))) return rc;
+        if ((rc = check_rate(err, kl, rkey[a], r0[a], sp[a]->rate_max, "the servo (its rate_max)"))) return rc;
+        const msn_axis_demand *d = a == 0 ? &s->demand.azimuth : &s->demand.elevation;
+        if (s->demand.mode != SCENE_DEMAND_AXES) continue;
+        snprintf(key, sizeof key, "%s.angle", dname[a]);
+        if (d->type != MSN_DEMAND_SCAN && (rc = check_travel(err, kl, key, d->angle, sp[a]->travel)))
+            return rc;
+        for (int i = 0; d->type == MSN_DEMAND_STEPS && i < d->nsteps; i++) {
+            snprintf(key, sizeof key, "%s.steps[%d].angle", dname[a], i);
+            if ((rc = check_travel(err, kl, key, d->steps[i].angle, sp[a]->travel))) return rc;
+        }
+        if (d->type == MSN_DEMAND_SCAN) {
+            snprintf(key, sizeof key, "%s.amplitude", dname[a]);
+            if ((rc = check_travel(err, kl, key, fabs(d->center) + fabs(d->amplitude), sp[a]->travel)))
+                return rc;
+        }
+    }
+    const scene_flight *f = &s->aircraft.flight;
+    const double n_max = s->aircraft.control.n_max;
+    if (f->type == SCENE_FLIGHT_TURN && f->load_factor > n_max)
+        return fail(err, kl, "aircraft.flight.load_factor",
+                    "a level turn at %.3g g needs more than the control force limit n_max = %.3g g",
+                    f->load_factor, n_max);
+    /* fighter roll rates stay below about 300 deg/s */
+    if ((rc = check_rate(err, kl, "aircraft.flight.roll_rate_max", f->roll_rate_max, 360.0 * DEG,
+                         "the aircraft")))
+        return rc;
+    return SCN_OK;
+}
+
 int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
 {
     char msg[256], mapped[300];
@@ -95,5 +163,5 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
                 snprintf(key, sizeof key, "%s.steps[%d]", axis[a], i);
                 return fail(err, kl, key, "step times must increase");
             }
-    return SCN_OK;
+    return check_sense(s, kl, err);
 }

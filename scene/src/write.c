@@ -20,16 +20,21 @@ static void write_quoted(FILE *f, const char *text)
     fputc('"', f);
 }
 
-static void write_table(FILE *f, int indent, const scene_key *table, const char *base)
+static void write_table(FILE *f, int indent, const scene_key *table, const char *base,
+                        const char *prefix, const scn_scene *s)
 {
-    char a[32], b[32], c[32];
+    char a[32], b[32], c[32], path[160];
     for (const scene_key *k = table; k->name; k++) {
         const void *v = base + k->offset;
+        snprintf(path, sizeof path, "%s%s%s", prefix, prefix[0] ? "." : "", k->name);
         fprintf(f, "%*s%s:", indent, "", k->name);
         switch (k->kind) {
-        case SCENE_K_NUMBER:
-            fprintf(f, " %s    # %s\n", scene_format_number(a, sizeof a, *(const double *)v), k->unit);
+        case SCENE_K_NUMBER: {
+            const char *from = scene_derived_from(s, path);
+            fprintf(f, " %s    # %s%s%s\n", scene_format_number(a, sizeof a, *(const double *)v), k->unit,
+                    from ? ", derived: " : "", from ? from : "");
             break;
+        }
         case SCENE_K_VEC3: {
             const double *x = v;
             fprintf(f, " [%s, %s, %s]    # %s\n", scene_format_number(a, sizeof a, x[0]),
@@ -56,7 +61,7 @@ static void write_table(FILE *f, int indent, const scene_key *table, const char 
         }
         case SCENE_K_SECTION:
             fputc('\n', f);
-            write_table(f, indent + 2, k->keys, (const char *)v);
+            write_table(f, indent + 2, k->keys, (const char *)v, path, s);
             break;
         }
     }
@@ -69,7 +74,7 @@ int scn_scene_write(const scn_scene *s, const char *path, scn_error *err)
     if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open for writing");
     fprintf(f, "# Resolved scene: every value the run used (SI units, radians).\n");
     fprintf(f, "# Loaded from: %s\n", s->file[0] ? s->file : "(built in code)");
-    write_table(f, 0, scene_schema, (const char *)s);
+    write_table(f, 0, scene_schema, (const char *)s, "", s);
     int bad = ferror(f);
     if (fclose(f) != 0 || bad) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
     return SCN_OK;

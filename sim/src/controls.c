@@ -98,5 +98,8 @@ void sim_controls_sensors(const struct scn_sim *sim, double t, const double *y,
     double R[9];
     msn_cardan_matrix(o->psi, o->theta, o->phi, R);
     msn_boresight(R, o->alpha, o->epsilon, o->boresight);
-    if (sim_holding_direction(sim)) o->pointing_error = msn_angle_between(o->boresight, sim->scene.demand.direction);
+    o->alpha_error = o->alpha_d - o->alpha;
+    o->epsilon_error = o->epsilon_d - o->epsilon;
+    o->pointing_error = sim_holding_direction(sim) ? msn_angle_between(o->boresight, sim->scene.demand.direction)
+                                                   : NAN;
 }

@@ -19,6 +19,24 @@
  * and the stride doubles, so memory stays bounded on long runs (a plot is ~1000 px wide). */
 #define PLOT_POINTS_MAX 16384
 
+/* The response of one axis to one demand step, followed sample by sample. */
+typedef struct step_track {
+    double t, from, to;       /* step time (s), angle before and after (rad) */
+    double t_end;             /* next step or HUGE_VAL */
+    double over;              /* largest excursion past `to`, towards the move (rad) */
+    double t10, t90;          /* first times 10 % and 90 % of the move were reached (NaN: not yet) */
+    double last_out;          /* last time outside the 2 % band (s) */
+    int seen;                 /* samples inside [t, t_end) */
+} step_track;
+
+/* The response figures of one axis (summary.json "response"). */
+typedef struct axis_response {
+    double peak_error, sum_sq_error, peak_current;
+    long n;
+    int nsteps;
+    step_track steps[MSN_MAX_STEPS];
+} axis_response;
+
 struct scn_results {
     char dir[512];
     char scene_file[512];
@@ -32,7 +50,47 @@ struct scn_results {
     size_t n, stride, skipped;
     int failed;
     char error[1700];
+    axis_response resp[2];
+    double peak_pointing;     /* NaN while the pointing error was never defined */
+    double t_last;
 };
+
+/* Prepare the step responses of an axis whose demand is a list of steps. */
+static void response_init(axis_response *r, const msn_axis_demand *d, int steps_demand)
+{
+    memset(r, 0, sizeof *r);
+    if (!steps_demand || d->type != MSN_DEMAND_STEPS) return;
+    r->nsteps = d->nsteps;
+    for (int k = 0; k < d->nsteps; k++) {
+        step_track *st = &r->steps[k];
+        st->t = d->steps[k].t;
+        st->from = k == 0 ? d->angle : d->steps[k - 1].angle;
+        st->to = d->steps[k].angle;
+        st->t_end = k + 1 < d->nsteps ? d->steps[k + 1].t : HUGE_VAL;
+        st->t10 = st->t90 = NAN;
+        st->last_out = st->t;
+    }
+}
+
+static void response_sample(axis_response *r, double t, double theta, double error, double current)
+{
+    if (fabs(error) > r->peak_error) r->peak_error = fabs(error);
+    if (fabs(current) > r->peak_current) r->peak_current = fabs(current);
+    r->sum_sq_error += error * error;
+    r->n++;
+    for (int k = 0; k < r->nsteps; k++) {
+        step_track *st = &r->steps[k];
+        double move = st->to - st->from;
+        if (t < st->t || t >= st->t_end || move == 0) continue;
+        st->seen++;
+        double progress = (theta - st->from) / move;
+        if (isnan(st->t10) && progress >= 0.1) st->t10 = t;
+        if (isnan(st->t90) && progress >= 0.9) st->t90 = t;
+        double past = (theta - st->to) * (move > 0 ? 1.0 : -1.0);
+        if (past > st->over) st->over = past;
+        if (fabs(theta - st->to) > 0.02 * fabs(move)) st->last_out = t;
+    }
+}
 
 static int fail(scn_results *r, const char *path, const char *what)
 {
@@ -81,6 +139,10 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
     snprintf(r->scene_file, sizeof r->scene_file, "%s", scene->file);
     snprintf(r->scene_name, sizeof r->scene_name, "%s", scene->scene);
     r->stride = 1;
+    r->peak_pointing = NAN;
+    int axes = scene->demand.mode == SCENE_DEMAND_AXES;
+    response_init(&r->resp[0], &scene->demand.azimuth, axes);
+    response_init(&r->resp[1], &scene->demand.elevation, axes);
     char path[1100];
     if (sim_mkdir_p(r->dir) != 0) {
         scn_error_set(err, SCN_ERR_IO, r->dir, 0, NULL, "cannot create directory: %s", strerror(errno));
@@ -160,6 +222,10 @@ int sim_results_sample(scn_results *r, const scn_sensors *s)
         }
     }
     if (r->outs.plots && keep_for_plots(r, s) < 0) r->outs.plots = 0; /* out of memory: no plots */
+    response_sample(&r->resp[0], s->t, s->alpha, s->alpha_error, s->i_az);
+    response_sample(&r->resp[1], s->t, s->epsilon, s->epsilon_error, s->i_el);
+    if (isfinite(s->pointing_error) && !(s->pointing_error <= r->peak_pointing)) r->peak_pointing = s->pointing_error;
+    r->t_last = s->t;
     r->rows++;
     return 0;
 }
@@ -189,6 +255,51 @@ static void json_string(FILE *f, const char *s)
         else fputc(*s, f);
     }
     fputc('"', f);
+}
+
+#define R2D (180.0 / 3.14159265358979323846)
+
+/* A number, or null where it is undefined. */
+static void json_number(FILE *f, double v, double scale)
+{
+    if (isfinite(v)) fprintf(f, "%.6g", v * scale);
+    else fputs("null", f);
+}
+
+/* "response": per axis the peak and rms tracking error, the peak current and each step's
+ * overshoot, 10-90 % rise and 2 % settling times (null where the run ended first). */
+static void write_response(FILE *f, const scn_results *r)
+{
+    static const char *const name[2] = {"azimuth", "elevation"};
+    fprintf(f, ",\n  \"response\": {");
+    for (int a = 0; a < 2; a++) {
+        const axis_response *ar = &r->resp[a];
+        fprintf(f, "%s\n    \"%s\": {\"peak_error_deg\": ", a ? "," : "", name[a]);
+        json_number(f, ar->n ? ar->peak_error : NAN, R2D);
+        fprintf(f, ", \"rms_error_deg\": ");
+        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, R2D);
+        fprintf(f, ", \"peak_current_A\": ");
+        json_number(f, ar->n ? ar->peak_current : NAN, 1.0);
+        fprintf(f, ", \"steps\": [");
+        for (int k = 0; k < ar->nsteps; k++) {
+            const step_track *st = &ar->steps[k];
+            double move = st->to - st->from;
+            /* settled: the last time outside the band is followed by samples inside it */
+            int settled = st->seen > 0 && st->last_out < fmin(st->t_end, r->t_last);
+            fprintf(f, "%s\n      {\"t_s\": %.6g, \"from_deg\": %.6g, \"to_deg\": %.6g, \"overshoot_pct\": ",
+                    k ? "," : "", st->t, st->from * R2D, st->to * R2D);
+            json_number(f, st->seen && move != 0 ? 100.0 * st->over / fabs(move) : NAN, 1.0);
+            fprintf(f, ", \"rise_s\": ");
+            json_number(f, st->t90 - st->t10, 1.0);
+            fprintf(f, ", \"settling_s\": ");
+            json_number(f, settled ? st->last_out - st->t : NAN, 1.0);
+            fputc('}', f);
+        }
+        fprintf(f, "%s]}", ar->nsteps ? "\n    " : "");
+    }
+    fprintf(f, ",\n    \"peak_pointing_error_deg\": ");
+    json_number(f, r->peak_pointing, R2D);
+    fprintf(f, "\n  }");
 }
 
 static int write_summary(const scn_results *r, const char *path, scn_sim *sim, int rc,
@@ -226,6 +337,7 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
                 e.kinetic, e.potential, e.servo_stored, e.electrical_in, e.control_work, e.drag_work,
                 e.disturbance_work, e.dissipated, e.servo_work, in - e.dissipated - change);
     }
+    write_response(f, r);
     fprintf(f, "\n}\n");
     int bad = ferror(f);
     return fclose(f) == 0 && !bad ? 0 : -1;

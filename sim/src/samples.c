@@ -31,6 +31,8 @@ const sim_sample_column sim_sample_table[] = {
     D("epsilon_tach", epsilon_tach, "rad/s", "elevation tachometer omega_m / N_2"),
     D("alpha_d", alpha_d, "rad", "azimuth position demand"),
     D("epsilon_d", epsilon_d, "rad", "elevation position demand"),
+    D("alpha_error", alpha_error, "rad", "azimuth tracking error alpha_d - alpha"),
+    D("epsilon_error", epsilon_error, "rad", "elevation tracking error epsilon_d - epsilon"),
     D("alpha_rate_d", alpha_rate_d, "rad/s", "azimuth rate demand (inertial about the axis)"),
     D("epsilon_rate_d", epsilon_rate_d, "rad/s", "elevation rate demand (inertial about the axis)"),
     D("i_az", i_az, "A", "azimuth winding current"),
@@ -45,7 +47,8 @@ const sim_sample_column sim_sample_table[] = {
     I("mode_el", mode_el, "1", "elevation servo mode (0 position, 1 velocity, 2 external)"),
     D("g_az", g_az, "rad/s", "azimuth disturbance estimate (aircraft rate about the axis)"),
     D("g_el", g_el, "rad/s", "elevation disturbance estimate (aircraft rate about the axis)"),
-    D("pointing_error", pointing_error, "rad", "angle between boresight and the held direction"),
+    D("pointing_error", pointing_error, "rad",
+      "angle between boresight and the held direction (empty where undefined)"),
 };
 
 const int sim_sample_count = (int)(sizeof sim_sample_table / sizeof sim_sample_table[0]);

@@ -183,6 +183,7 @@ typedef struct scn_sensors {
     double alpha_tach, epsilon_tach; /* tachometer rates omega_m / N_2 (rad/s) */
     double alpha_dot, epsilon_dot;   /* true joint rates (rad/s) */
     double alpha_d, epsilon_d;       /* position demands (rad) */
+    double alpha_error, epsilon_error; /* tracking errors: demand minus resolver angle (rad) */
     double alpha_rate_d, epsilon_rate_d; /* rate demands, inertial about the axis (rad/s) */
     double i_az, i_el;           /* winding currents (A) */
     double u_az, u_el;           /* command voltages to the current amplifiers (V) */
@@ -196,7 +197,7 @@ typedef struct scn_sensors {
     double pqr[3];               /* aircraft body rates (rad/s) */
     double boresight[3];         /* antenna boresight +X_A as a unit vector in N */
     double pointing_error;       /* angle between boresight and the held direction (rad);
-                                    0 unless the scene holds an inertial direction */
+                                    NaN (undefined) unless the scene holds an inertial direction */
 } scn_sensors;
 
 /* ---- the sample table ----------------------------------------------------------------
