@@ -25,6 +25,9 @@ typedef struct msn_axis_demand {
     msn_step steps[MSN_MAX_STEPS]; /* times increasing */
     double center, amplitude;     /* scan (rad) */
     double frequency, phase;      /* scan (Hz, rad) */
+    double ramp;                  /* scan: the amplitude ramps in over this time from t = 0 as
+                                     (1 - cos(pi t / ramp)) / 2, so the scan starts from rest (s);
+                                     0 = full amplitude at once */
 } msn_axis_demand;
 
 /* The demand at t once `taken` steps have been taken: angle (rad) and joint rate (rad/s). */

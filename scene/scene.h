@@ -95,8 +95,8 @@ typedef struct scene_output {
     int timeseries, events, summary, plots, frames;
 } scene_output;
 
-/* Number of derived gains per servo axis (scene/src/derived.c). */
-#define SCENE_NDERIVED 4
+/* Number of derived values (scene/src/derived.c). */
+#define SCENE_NDERIVED 10
 
 /* engine: which engine runs the scene. */
 typedef enum scene_engine { SCENE_ENGINE_SIMBODY = 0 } scene_engine;
@@ -115,8 +115,8 @@ struct scn_scene {
     scene_environment environment;
     scene_solver solver;
     scene_output output;
-    /* which derived gains (K_vv, K_fv, K_gp, K_gv per axis: bit axis * SCENE_NDERIVED + k) the
-     * scene set itself; the others follow their base values (scene/src/derived.c) */
+    /* which derived values (bit k: entry k of scene/src/derived.c) the scene set itself; the
+     * others follow their base values */
     unsigned derived_explicit;
 };
 

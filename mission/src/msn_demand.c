@@ -13,9 +13,14 @@ void msn_axis_demand_at(const msn_axis_demand *d, int taken, double t, double *t
     case MSN_DEMAND_FIXED: *theta_d = d->angle; break;
     case MSN_DEMAND_STEPS: *theta_d = taken == 0 ? d->angle : d->steps[taken - 1].angle; break;
     case MSN_DEMAND_SCAN: {
-        double w = 2.0 * PI * d->frequency;
-        *theta_d = d->center + d->amplitude * sin(w * t + d->phase);
-        *rate = d->amplitude * w * cos(w * t + d->phase);
+        double w = 2.0 * PI * d->frequency, env = 1.0, env_dot = 0.0;
+        if (d->ramp > 0 && t < d->ramp) { /* half-cosine envelope: smooth in rate */
+            env = 0.5 * (1.0 - cos(PI * t / d->ramp));
+            env_dot = 0.5 * PI / d->ramp * sin(PI * t / d->ramp);
+        }
+        double sn = sin(w * t + d->phase), cs = cos(w * t + d->phase);
+        *theta_d = d->center + env * d->amplitude * sn;
+        *rate = d->amplitude * (env * w * cs + env_dot * sn);
         break;
     }
     }

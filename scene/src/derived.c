@@ -1,49 +1,59 @@
-/* Gains defined from others (docs/scene-format.md, "derived gains"): unless a scene sets them,
+/* Values defined from others (docs/scene-format.md, "derived values"): unless a scene sets
+ * them, they follow their base values, so changing a base alone keeps them consistent:
  *   K_vv = K_v                         (velocity loop gain = the position loop's rate gain)
  *   K_fv = N_2 R_vm G_cs R_cs / K_t    (cancels the rotor's viscous friction at a steady rate)
  *   K_gp = -K_v, K_gv = -(K_vv + K_fv) (turn the inertial rate demand into a joint rate demand)
- * follow their base values, so changing K_v alone does not double the feedforward. */
+ *   demand.<axis>.ramp = 1 / frequency (a scan's amplitude ramps in over one period, so the
+ *                                       servo is not asked for full rate from rest) */
 #include <stdio.h>
 #include <string.h>
 
 #include "scene/scene.h"
 #include "scene_io.h"
 
-typedef struct derived_gain {
-    const char *name;           /* key below servo.<axis>. */
-    const char *from;           /* for the resolved scene's comment */
-    double (*value)(const srv_params *p);
-} derived_gain;
+typedef struct derived_value {
+    const char *key;
+    const char *from;                         /* for the resolved scene's comment */
+    double (*value)(const scn_scene *s);
+    double *(*member)(scn_scene *s);
+} derived_value;
 
-static double k_vv(const srv_params *p) { return p->K_v; }
-static double k_fv(const srv_params *p) { return p->N_2 * p->R_vm * p->G_cs * p->R_cs / p->K_t; }
-static double k_gp(const srv_params *p) { return -p->K_v; }
-static double k_gv(const srv_params *p) { return -(p->K_vv + p->K_fv); }
+#define SERVO_GAIN(axis, name, expr, text)                                                   \
+    static double axis##_##name(const scn_scene *s) { const srv_params *p = &s->servo.axis; return expr; } \
+    static double *axis##_##name##_m(scn_scene *s) { return &s->servo.axis.name; }
+SERVO_GAIN(azimuth, K_vv, p->K_v, "K_v")
+SERVO_GAIN(azimuth, K_fv, p->N_2 * p->R_vm * p->G_cs * p->R_cs / p->K_t, "")
+SERVO_GAIN(azimuth, K_gp, -p->K_v, "")
+SERVO_GAIN(azimuth, K_gv, -(p->K_vv + p->K_fv), "")
+SERVO_GAIN(elevation, K_vv, p->K_v, "K_v")
+SERVO_GAIN(elevation, K_fv, p->N_2 * p->R_vm * p->G_cs * p->R_cs / p->K_t, "")
+SERVO_GAIN(elevation, K_gp, -p->K_v, "")
+SERVO_GAIN(elevation, K_gv, -(p->K_vv + p->K_fv), "")
+
+static double scan_ramp(const msn_axis_demand *d) { return d->frequency > 0 ? 1.0 / d->frequency : 0.0; }
+static double az_ramp(const scn_scene *s) { return scan_ramp(&s->demand.azimuth); }
+static double el_ramp(const scn_scene *s) { return scan_ramp(&s->demand.elevation); }
+static double *az_ramp_m(scn_scene *s) { return &s->demand.azimuth.ramp; }
+static double *el_ramp_m(scn_scene *s) { return &s->demand.elevation.ramp; }
 
 /* In dependency order: K_gv uses K_vv and K_fv. */
-static const derived_gain gains[SCENE_NDERIVED] = {
-    {"K_vv", "K_v", k_vv},
-    {"K_fv", "N_2 R_vm G_cs R_cs / K_t", k_fv},
-    {"K_gp", "-K_v", k_gp},
-    {"K_gv", "-(K_vv + K_fv)", k_gv},
+static const derived_value values[SCENE_NDERIVED] = {
+    {"servo.azimuth.K_vv", "K_v", azimuth_K_vv, azimuth_K_vv_m},
+    {"servo.azimuth.K_fv", "N_2 R_vm G_cs R_cs / K_t", azimuth_K_fv, azimuth_K_fv_m},
+    {"servo.azimuth.K_gp", "-K_v", azimuth_K_gp, azimuth_K_gp_m},
+    {"servo.azimuth.K_gv", "-(K_vv + K_fv)", azimuth_K_gv, azimuth_K_gv_m},
+    {"servo.elevation.K_vv", "K_v", elevation_K_vv, elevation_K_vv_m},
+    {"servo.elevation.K_fv", "N_2 R_vm G_cs R_cs / K_t", elevation_K_fv, elevation_K_fv_m},
+    {"servo.elevation.K_gp", "-K_v", elevation_K_gp, elevation_K_gp_m},
+    {"servo.elevation.K_gv", "-(K_vv + K_fv)", elevation_K_gv, elevation_K_gv_m},
+    {"demand.azimuth.ramp", "1 / frequency", az_ramp, az_ramp_m},
+    {"demand.elevation.ramp", "1 / frequency", el_ramp, el_ramp_m},
 };
 
-static double *member(srv_params *p, int k)
-{
-    double *m[SCENE_NDERIVED] = {&p->K_vv, &p->K_fv, &p->K_gp, &p->K_gv};
-    return m[k];
-}
-
-/* The bit of a dotted key in scene.derived_explicit, or -1 when the key is not derived. */
 int scene_derived_bit(const char *key)
 {
-    static const char *const axes[2] = {"servo.azimuth.", "servo.elevation."};
-    for (int a = 0; a < 2; a++) {
-        size_t n = strlen(axes[a]);
-        if (strncmp(key, axes[a], n)) continue;
-        for (int k = 0; k < SCENE_NDERIVED; k++)
-            if (!strcmp(key + n, gains[k].name)) return a * SCENE_NDERIVED + k;
-    }
+    for (int k = 0; k < SCENE_NDERIVED; k++)
+        if (!strcmp(key, values[k].key)) return k;
     return -1;
 }
 
@@ -55,16 +65,15 @@ void scene_mark_explicit(scn_scene *s, const char *key)
 
 void scene_apply_derived(scn_scene *s)
 {
-    srv_params *axis[2] = {&s->servo.azimuth, &s->servo.elevation};
-    for (int a = 0; a < 2; a++)
-        for (int k = 0; k < SCENE_NDERIVED; k++)
-            if (!(s->derived_explicit & (1u << (a * SCENE_NDERIVED + k))))
-                *member(axis[a], k) = gains[k].value(axis[a]);
+    for (int k = 0; k < SCENE_NDERIVED; k++)
+        if (!(s->derived_explicit & (1u << k))) *values[k].member(s) = values[k].value(s);
 }
 
 const char *scene_derived_from(const scn_scene *s, const char *key)
 {
     int bit = scene_derived_bit(key);
     if (bit < 0 || (s->derived_explicit & (1u << bit))) return NULL;
-    return gains[bit % SCENE_NDERIVED].from;
+    return values[bit].from;
 }
+
+const char *scene_derived_key(int i) { return i >= 0 && i < SCENE_NDERIVED ? values[i].key : NULL; }

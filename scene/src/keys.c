@@ -168,6 +168,17 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
             return SCN_OK;
         }
         break;
+    case SCENE_K_DERIVED: {
+        size_t n = (size_t)snprintf(buf, len, "[");
+        const char *key_i;
+        for (int i = 0, first = 1; (key_i = scene_derived_key(i)) && n < len; i++)
+            if (scene_derived_from(s, key_i)) {
+                n += (size_t)snprintf(buf + n, len - n, "%s%s", first ? "" : ", ", key_i);
+                first = 0;
+            }
+        if (n < len) snprintf(buf + n, len - n, "]");
+        return SCN_OK;
+    }
     default: break;
     }
     int rc = scn_scene_get(s, key, &x, err);
@@ -186,7 +197,8 @@ static int visit_nth(const char *path, const scene_key *k, void *value, void *ud
     (void)value;
     nth *n = ud;
     if (n->at++ != n->want) return 0;
-    static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps"};
+    static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps",
+                                        "list"};
     scn_key_info *o = n->out;
     memset(o, 0, sizeof *o);
     snprintf(o->key, sizeof o->key, "%s", path);

@@ -18,7 +18,8 @@
 typedef struct loader {
     ydoc d;
     scene_keylines kl;
-    scn_scene *s; /* the scene being filled */
+    scn_scene *s;      /* the scene being filled */
+    unsigned derived;  /* the derived values the `derived:` list names */
 } loader;
 
 static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const scene_key *table,
@@ -127,6 +128,21 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         break;
     }
     case SCENE_K_STEPS: rc = load_steps(L, vn, path, k, base); break;
+    case SCENE_K_DERIVED: {
+        int n = ydoc_seq_len(vn);
+        if (n < 0) return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "expected a list of keys");
+        for (int i = 0; i < n; i++) {
+            char ipath[200];
+            snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+            yaml_node_t *item = ydoc_seq_item(d, vn, i);
+            const char *key = ydoc_string(d, item, ipath);
+            if (!key) return SCN_ERR_INPUT;
+            int bit = scene_derived_bit(key);
+            if (bit < 0) return ydoc_fail(d, item, SCN_ERR_INPUT, ipath, "'%s' is not a derived value", key);
+            L->derived |= 1u << bit;
+        }
+        break;
+    }
     case SCENE_K_SECTION: rc = scene_load_map(L, vn, path, k->keys, (char *)dst); break;
     }
     return rc;
@@ -172,6 +188,7 @@ int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_err
     L->s = s;
     int rc = ydoc_load_buffer(&L->d, name, yaml, strlen(yaml), err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
+    s->derived_explicit &= ~L->derived;
     ydoc_free(&L->d);
     free(L);
     if (rc == 0) scene_normalize(s);
@@ -200,6 +217,7 @@ static scn_scene *load(const char *path, const char *text, size_t len, scn_error
     int rc = text ? ydoc_load_buffer(&L->d, path, text, len, err) : ydoc_load(&L->d, path, err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     if (rc == 0) {
+        s->derived_explicit &= ~L->derived; /* listed values follow their base again */
         scene_normalize(s);
         rc = scene_validate(s, &L->kl, err);
         if (rc && err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", path);

@@ -28,6 +28,7 @@ int scene_derived_bit(const char *key);
 void scene_mark_explicit(scn_scene *s, const char *key);
 void scene_apply_derived(scn_scene *s);
 const char *scene_derived_from(const scn_scene *s, const char *key);
+const char *scene_derived_key(int i); /* key of derived value i, NULL past the last */
 
 /* v in its shortest form that reads back to the same double ("0.8", not
  * "0.80000000000000004"). Returns buf. */

@@ -129,6 +129,7 @@ static const scene_key axis_demand_keys[] = {
     NUM(msn_axis_demand, amplitude, SCENE_F_ANGLE, "rad", "scan amplitude"),
     NUM(msn_axis_demand, frequency, SCENE_F_NONNEG, "Hz", "scan frequency"),
     NUM(msn_axis_demand, phase, SCENE_F_ANGLE, "rad", "scan phase"),
+    NUM(msn_axis_demand, ramp, SCENE_F_NONNEG, "s", "scan amplitude ramp-in time from t = 0 (0 = none)"),
     END};
 
 static const char *const demand_modes[] = {"axes", "hold_inertial", NULL};
@@ -178,6 +179,8 @@ const scene_key scene_schema[] = {
     SEC(scn_scene, environment, environment_keys, "gravity and disturbance"),
     SEC(scn_scene, solver, solver_keys, "integrator settings"),
     SEC(scn_scene, output, output_keys, "what a run writes"),
+    {"derived", SCENE_K_DERIVED, offsetof(scn_scene, derived_explicit), 0, "",
+     "the derived values that follow their base (written by the resolved scene)", NULL, 0, 0, NULL},
     END};
 
 const scene_key *scene_schema_find(const char *key, void *s, void **value, int *in_deg,

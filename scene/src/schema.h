@@ -13,7 +13,8 @@ typedef enum scene_kind {
     SCENE_K_ENUM,    /* int index into names */
     SCENE_K_STRING,  /* char[size] */
     SCENE_K_SECTION, /* a mapping: children */
-    SCENE_K_STEPS    /* the list of demand steps: int count at offset, msn_step[] at aux */
+    SCENE_K_STEPS,   /* the list of demand steps: int count at offset, msn_step[] at aux */
+    SCENE_K_DERIVED  /* the list of derived values that follow their base (unsigned mask) */
 } scene_kind;
 
 enum {

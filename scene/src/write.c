@@ -59,6 +59,19 @@ static void write_table(FILE *f, int indent, const scene_key *table, const char 
                         scene_format_number(b, sizeof b, st[i].angle));
             break;
         }
+        case SCENE_K_DERIVED: {
+            const char *sep = " [";
+            for (int i = 0; i < 64; i++) {
+                const char *key = scene_derived_key(i);
+                if (!key) break;
+                if (scene_derived_from(s, key)) {
+                    fprintf(f, "%s%s", sep, key);
+                    sep = ", ";
+                }
+            }
+            fprintf(f, "%s\n", sep[0] == ' ' ? " []" : "]");
+            break;
+        }
         case SCENE_K_SECTION:
             fputc('\n', f);
             write_table(f, indent + 2, k->keys, (const char *)v, path, s);

@@ -20,8 +20,9 @@ static const char *scene_file(void)
     const char *path = "fast-scan.yaml";
     FILE *f = fopen(path, "w");
     assert_non_null(f);
+    /* ramp: 0, the scan at full amplitude from t = 0: the rate demand starts above the limit */
     fputs("scene: fast-scan\nuntil: 2\naircraft: {fixed: true}\n"
-          "demand:\n  mode: axes\n  azimuth: {type: scan, amplitude_deg: 50, frequency: 0.6}\n"
+          "demand:\n  mode: axes\n  azimuth: {type: scan, amplitude_deg: 50, frequency: 0.6, ramp: 0}\n"
           "output: {rate: 1000}\n", f);
     fclose(f);
     return path;
