@@ -1,0 +1,116 @@
+/* Scanner pointing demand: scans, line-of-sight tracking, and the bumpless blend. */
+#include <math.h>
+#include <string.h>
+
+#include "mission/msn_pointing.h"
+#include "msn_vec.h"
+
+/* Peak |b'| T and |b''| T^2 of the quintic smooth step (at u = 1/2 and u = 1/2 -+ sqrt(3)/6). */
+#define STEP_RATE_PEAK 1.875
+#define STEP_ACCEL_PEAK 5.773502691896258
+
+void msn_pointing_params_default(msn_pointing_params *p)
+{
+    const double deg = MSN_PI / 180.0;
+    memset(p, 0, sizeof *p);
+    p->scan[0] = (msn_scan_axis){0.0, 55.0 * deg, 0.25, 0.0};
+    p->scan[1] = (msn_scan_axis){0.0, 10.0 * deg, 0.5, 0.0};
+    p->travel[0] = p->travel[1] = 60.0 * deg;
+    p->rate_max = 120.0 * deg;
+    p->accel_max = 20.0;
+    p->blend_min = 0.4;
+}
+
+int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t len)
+{
+    static const char *const axis[2] = {"azimuth", "elevation"};
+    char f[64];
+    if (!p) return msn_fail(err, len, "scan", "no parameters");
+    if (!(isfinite(p->rate_max) && p->rate_max > 0))
+        return msn_fail(err, len, "scan.rate_max", "must be > 0 (rad/s)");
+    if (!(isfinite(p->accel_max) && p->accel_max > 0))
+        return msn_fail(err, len, "scan.accel_max", "must be > 0 (rad/s^2)");
+    if (!(isfinite(p->blend_min) && p->blend_min > 0))
+        return msn_fail(err, len, "scan.blend_min", "must be > 0 s");
+    for (int a = 0; a < 2; a++) {
+        const msn_scan_axis *s = &p->scan[a];
+        snprintf(f, sizeof f, "scan.travel[%d]", a);
+        if (!(p->travel[a] > 0 && p->travel[a] < MSN_PI / 2))
+            return msn_fail(err, len, f, "must be in (0, 90) deg");
+        snprintf(f, sizeof f, "scan.%s.amplitude", axis[a]);
+        if (!(isfinite(s->amplitude) && s->amplitude >= 0)) return msn_fail(err, len, f, "must be >= 0");
+        if (!(isfinite(s->center) && fabs(s->center) + s->amplitude <= p->travel[a]))
+            return msn_fail(err, len, f, "|center| + amplitude must stay within the %.1f deg travel",
+                            p->travel[a] * 180 / MSN_PI);
+        snprintf(f, sizeof f, "scan.%s.frequency", axis[a]);
+        if (!(isfinite(s->frequency) && s->frequency >= 0)) return msn_fail(err, len, f, "must be >= 0 Hz");
+        const double peak = s->amplitude * 2 * MSN_PI * s->frequency;
+        if (peak > p->rate_max)
+            return msn_fail(err, len, f, "peak scan rate %.1f deg/s above rate_max %.1f deg/s",
+                            peak * 180 / MSN_PI, p->rate_max * 180 / MSN_PI);
+        snprintf(f, sizeof f, "scan.%s.phase", axis[a]);
+        if (!isfinite(s->phase)) return msn_fail(err, len, f, "must be finite");
+    }
+    return 0;
+}
+
+static void scan_goal(const msn_scan_axis *s, double t, double *x, double *x_dot)
+{
+    const double w = 2 * MSN_PI * s->frequency;
+    *x = s->center + s->amplitude * sin(w * t + s->phase);
+    *x_dot = s->amplitude * w * cos(w * t + s->phase);
+}
+
+void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
+                        const double angle[2], const double rate[2], const msn_los *los,
+                        msn_pointing_memory *mem)
+{
+    mem->tracking = msn_phase_is_tracking(phase) && los;
+    mem->t0 = t;
+    mem->tau = p->blend_min / 2;
+    for (int a = 0; a < 2; a++) {
+        mem->a0[a] = angle[a];
+        mem->r0[a] = rate[a];
+        /* the distance the blend must cover: to the goal's farthest point, plus the carried
+         * rate's drift r0 tau and (tracking) the line of sight's own drift over blend_min */
+        double dist;
+        if (mem->tracking) {
+            const double g = a ? los->elevation : los->azimuth;
+            const double gr = a ? los->elevation_rate : los->azimuth_rate;
+            dist = fabs(g - angle[a]) + fabs(gr) * p->blend_min;
+        } else {
+            dist = fabs(p->scan[a].center - angle[a]) + p->scan[a].amplitude;
+        }
+        dist += fabs(rate[a]) * mem->tau;
+        const double T_rate = STEP_RATE_PEAK * dist / (0.5 * p->rate_max);
+        const double T_acc = sqrt(STEP_ACCEL_PEAK * dist / (0.5 * p->accel_max));
+        mem->T[a] = fmax(p->blend_min, fmax(T_rate, T_acc));
+    }
+}
+
+void msn_pointing_eval(const msn_pointing_params *p, const msn_pointing_memory *mem, double t,
+                       const msn_los *los, double angle[2], double rate[2])
+{
+    const double s = fmax(t - mem->t0, 0.0);
+    for (int a = 0; a < 2; a++) {
+        double goal, goal_dot;
+        if (mem->tracking && los) {
+            goal = a ? los->elevation : los->azimuth;
+            goal_dot = a ? los->elevation_rate : los->azimuth_rate;
+        } else {
+            scan_goal(&p->scan[a], t, &goal, &goal_dot);
+        }
+        const double u = s / mem->T[a];
+        if (u >= 1.0) {
+            angle[a] = goal;
+            rate[a] = goal_dot;
+            continue;
+        }
+        const double e = exp(-s / mem->tau);
+        const double h = mem->a0[a] + mem->r0[a] * mem->tau * (1.0 - e), h_dot = mem->r0[a] * e;
+        const double b = u * u * u * (10 - 15 * u + 6 * u * u);
+        const double b_dot = 30 * u * u * (1 - u) * (1 - u) / mem->T[a];
+        angle[a] = (1 - b) * h + b * goal;
+        rate[a] = (1 - b) * h_dot + b * goal_dot + b_dot * (goal - h);
+    }
+}
