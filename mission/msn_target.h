@@ -13,7 +13,9 @@
  *            <= 0.8 g (tyre grip), i.e. n <= 1.28;
  *   AIRCRAFT speed <= 750 m/s (Mach 2.5 at altitude), n <= 9 (a fighter's structural limit);
  *   MISSILE  speed <= 1500 m/s (Mach 4.5), n <= 40 (an agile air-to-air missile).
- * Waypoint paths are sampled (200 points per leg) against the same limits. */
+ * Waypoint paths are sampled (200 points per leg) against the same limits and, for aircraft and
+ * missiles, against slowing below half the entry speed (how a spline "turns" too tight a
+ * corner). */
 #ifndef SCANSIM_MISSION_MSN_TARGET_H
 #define SCANSIM_MISSION_MSN_TARGET_H
 

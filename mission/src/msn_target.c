@@ -9,6 +9,22 @@
 
 #define WEAVE_TERMS 24
 
+/* "target.segments[i].key: message" into err (may be NULL); returns -1. */
+static int seg_fail(char *err, size_t len, const char *seg, const char *key, const char *fmt, ...)
+{
+    if (err && len) {
+        va_list ap;
+        va_start(ap, fmt);
+        char field[96], msg[200];
+        int n = snprintf(field, sizeof field, "%s.", seg);
+        snprintf(field + n, sizeof field - (size_t)n, "%s", key);
+        vsnprintf(msg, sizeof msg, fmt, ap);
+        va_end(ap);
+        snprintf(err, len, "%s: %s", field, msg);
+    }
+    return -1;
+}
+
 double msn_load_factor(const double a[3])
 {
     double f[3] = {a[0], a[1], a[2] - MSN_G0};
@@ -192,19 +208,21 @@ static int compile_waypoints(msn_target_piece *pc, const msn_segment *sg, const 
 {
     const int n = sg->n_waypoints;
     if (n < 2 || n > MSN_TARGET_MAX_WAYPOINTS)
-        return msn_fail(err, len, f, "n_waypoints: %d points; a waypoint path needs 2 to %d", n,
+        return seg_fail(err, len, f, "n_waypoints", "%d points; a waypoint path needs 2 to %d", n,
                         MSN_TARGET_MAX_WAYPOINTS);
     const double v_in = msn_norm(pc->v0), V = sg->speed > 0 ? sg->speed : v_in;
     if (!(isfinite(sg->speed) && sg->speed >= 0))
-        return msn_fail(err, len, f, "speed: must be >= 0 m/s (0: the entry speed)");
-    if (!(V > 0)) return msn_fail(err, len, f, "speed: the entry speed is 0; give a speed (m/s)");
+        return seg_fail(err, len, f, "speed", "must be >= 0 m/s (0: the entry speed)");
+    if (!(V > 0)) return seg_fail(err, len, f, "speed", "the entry speed is 0; give a speed (m/s)");
     pc->n_knots = n + 1;
     memcpy(pc->knot_p[0], pc->p0, sizeof pc->knot_p[0]);
     pc->knot_t[0] = pc->t0;
     for (int i = 0; i < n; i++) {
+        char key[32];
+        snprintf(key, sizeof key, "waypoints[%d]", i);
         for (int k = 0; k < 3; k++) {
             if (!isfinite(sg->waypoints[i][k]))
-                return msn_fail(err, len, f, "waypoints[%d]: must be finite (m)", i);
+                return seg_fail(err, len, f, key, "must be finite (m)");
             pc->knot_p[i + 1][k] = sg->waypoints[i][k];
         }
         double ch[3] = {pc->knot_p[i + 1][0] - pc->knot_p[i][0],
@@ -212,7 +230,7 @@ static int compile_waypoints(msn_target_piece *pc, const msn_segment *sg, const 
                         pc->knot_p[i + 1][2] - pc->knot_p[i][2]};
         double L = msn_norm(ch);
         if (!(L > 1.0))
-            return msn_fail(err, len, f, "waypoints[%d]: within 1 m of the previous point", i);
+            return seg_fail(err, len, f, key, "within 1 m of the previous point");
         pc->knot_t[i + 1] = pc->knot_t[i] + L / V;
     }
     pc->t1 = pc->knot_t[n];
@@ -245,17 +263,23 @@ static int check_piece_limits(const msn_target *tg, const msn_target_piece *pc, 
         eval_piece(pc, t, &o);
         double V = msn_norm(o.vel), n = msn_load_factor(o.acc);
         if (V > vmax * (1.0 + 1e-9))
-            return msn_fail(err, len, f, "speed: reaches %.1f m/s at t = %.2f s, above the %.0f m/s "
+            return seg_fail(err, len, f, "speed", "reaches %.1f m/s at t = %.2f s, above the %.0f m/s "
                             "limit of this target class", V, t, vmax);
         if (n > nmax * (1.0 + 1e-9)) {
             const char *key = pc->kind == MSN_SEG_TURN ? "turn_rate"
                               : pc->kind == MSN_SEG_WEAVE ? "weave_amplitude"
                               : pc->kind == MSN_SEG_WAYPOINTS ? "waypoints" : "load_factor";
-            return msn_fail(err, len, f, "%s: needs a load factor of %.2f g at t = %.2f s, above "
-                            "the %.2f g limit of this target class", key, n, t, nmax);
+            return seg_fail(err, len, f, key, "needs a load factor of %.2f g at t = %.2f s, above "
+                            "the %.2f g limit of this target class", n, t, nmax);
         }
+        /* a spline through badly placed points slows down instead of turning too hard */
+        const double vmin = tg->cls == MSN_TARGET_GROUND ? 0.0 : 0.5 * msn_norm(pc->knot_m[0]);
+        if (pc->kind == MSN_SEG_WAYPOINTS && V < vmin)
+            return seg_fail(err, len, f, "waypoints", "the path slows to %.1f m/s at t = %.2f s, "
+                            "below half its entry speed (an aircraft or missile cannot): space "
+                            "the points more evenly", V, t);
         if (tg->cls == MSN_TARGET_GROUND && fabs(o.vel[2]) > 1e-9)
-            return msn_fail(err, len, f, "waypoints: a ground target cannot climb or dive");
+            return seg_fail(err, len, f, "waypoints", "a ground target cannot climb or dive");
     }
     return 0;
 }
@@ -271,22 +295,22 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
     case MSN_SEG_TURN:
     case MSN_SEG_WEAVE:
         if (!(isfinite(sg->duration) && sg->duration > 0))
-            return msn_fail(err, len, f, "duration: must be > 0 s");
+            return seg_fail(err, len, f, "duration", "must be > 0 s");
         pc->t1 = pc->t0 + sg->duration;
         break;
     case MSN_SEG_WAYPOINTS: return compile_waypoints(pc, sg, f, err, len);
     case MSN_SEG_EVASIVE: break;
-    default: return msn_fail(err, len, f, "kind: unknown segment kind %d", (int)sg->kind);
+    default: return seg_fail(err, len, f, "kind", "unknown segment kind %d", (int)sg->kind);
     }
     if (sg->kind == MSN_SEG_TURN) {
-        if (!isfinite(sg->turn_rate)) return msn_fail(err, len, f, "turn_rate: must be finite (rad/s)");
+        if (!isfinite(sg->turn_rate)) return seg_fail(err, len, f, "turn_rate", "must be finite (rad/s)");
         pc->omega = sg->turn_rate;
     } else if (sg->kind == MSN_SEG_WEAVE) {
         if (!(sg->weave_amplitude > 0 && sg->weave_amplitude <= MSN_PI / 2))
-            return msn_fail(err, len, f, "weave_amplitude: must be in (0, 90] deg");
+            return seg_fail(err, len, f, "weave_amplitude", "must be in (0, 90] deg");
         if (!(isfinite(sg->weave_period) && sg->weave_period > 0))
-            return msn_fail(err, len, f, "weave_period: must be > 0 s");
-        if (!(vh > 0)) return msn_fail(err, len, f, "kind: a weave needs a horizontal speed > 0");
+            return seg_fail(err, len, f, "weave_period", "must be > 0 s");
+        if (!(vh > 0)) return seg_fail(err, len, f, "kind", "a weave needs a horizontal speed > 0");
         pc->chi0 = atan2(pc->v0[1], pc->v0[0]);
         pc->vh = vh;
         pc->A = sg->weave_amplitude;
@@ -294,10 +318,10 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
         for (int k = 0; k < WEAVE_TERMS; k++) pc->bessel[k] = jn(k, pc->A);
     } else if (sg->kind == MSN_SEG_EVASIVE) {
         const double n = sg->load_factor, dchi = sg->heading_change;
-        if (!(isfinite(n) && n > 1.0)) return msn_fail(err, len, f, "load_factor: must be > 1 g");
+        if (!(isfinite(n) && n > 1.0)) return seg_fail(err, len, f, "load_factor", "must be > 1 g");
         if (!(isfinite(dchi) && dchi != 0 && fabs(dchi) <= 2 * MSN_PI))
-            return msn_fail(err, len, f, "heading_change: must be nonzero, at most 360 deg");
-        if (!(vh > 0)) return msn_fail(err, len, f, "kind: a break turn needs a horizontal speed > 0");
+            return seg_fail(err, len, f, "heading_change", "must be nonzero, at most 360 deg");
+        if (!(vh > 0)) return seg_fail(err, len, f, "kind", "a break turn needs a horizontal speed > 0");
         /* a level turn at load factor n has lateral acceleration g sqrt(n^2 - 1) */
         pc->omega = copysign(MSN_G0 * sqrt(n * n - 1.0) / vh, dchi);
         pc->t1 = pc->t0 + dchi / pc->omega;
@@ -331,10 +355,10 @@ int msn_target_init(msn_target *tg, const msn_target_params *p, char *err, size_
         char f[48];
         snprintf(f, sizeof f, "target.segments[%d]", i);
         if (isnan(sg->start_time))
-            return msn_fail(err, len, f, "start_time: must be a number (< 0: after the previous)");
+            return seg_fail(err, len, f, "start_time", "must be a number (< 0: after the previous)");
         if (sg->start_time >= 0) {
             if (sg->start_time < t - 1e-9)
-                return msn_fail(err, len, f, "start_time: %.3f s is before the end of the previous "
+                return seg_fail(err, len, f, "start_time", "%.3f s is before the end of the previous "
                                 "segment (%.3f s)", sg->start_time, t);
             if (sg->start_time > t) { /* the straight gap up to the timed segment */
                 msn_target_piece *gap = &tg->pieces[tg->n_pieces++];
