@@ -6,7 +6,7 @@
  * At every phase switch (and at t = 0) the demand blends from where it was into the new goal:
  *     d = (1 - b) h + b goal,  d' = (1 - b) h' + b goal' + b' (goal - h),
  * with h(s) = a0 + r0 tau (1 - exp(-s / tau)) carrying the angle a0 and rate r0 of the demand at
- * the switch, and b the quintic smooth step 10 u^3 - 15 u^4 + 6 u^5, u = s / T, s = t - t0. So
+ * the switch (tau = |r0| / accel_max: the carried rate decays at accel_max), and b the quintic smooth step 10 u^3 - 15 u^4 + 6 u^5, u = s / T, s = t - t0. So
  * the angle and rate demands are continuous through the switch (bumpless for the servos); T is
  * set at the switch from the distance to cover so that the blend's own rate adds at most
  * rate_max / 2 and its acceleration at most accel_max / 2 (docs/mission.md section 5).
@@ -29,7 +29,7 @@ typedef struct msn_scan_axis {
 
 typedef struct msn_pointing_params {
     msn_scan_axis scan[2]; /* [0] azimuth, [1] elevation: SEARCH and ORBIT scan; default
-                              azimuth +-55 deg at 0.25 Hz, elevation 0 +- 10 deg at 0.5 Hz */
+                              azimuth +-55 deg at 0.25 Hz, elevation 0 +- 6 deg at 0.07 Hz */
     double travel[2];      /* travel limits (rad); default 60 deg each */
     double rate_max;       /* the servo's maximum velocity (rad/s); default 120 deg/s */
     double accel_max;      /* acceleration budget of a blend (rad/s^2); default 20 */
@@ -42,7 +42,8 @@ typedef struct msn_pointing_memory {
     double t0;      /* switch time (s) */
     double a0[2];   /* demand angle at the switch (rad) */
     double r0[2];   /* demand joint rate at the switch (rad/s) */
-    double tau;     /* decay time of the carried rate (s) */
+    double tau[2];  /* decay time of the carried rate per axis (s): |r0| / accel_max, so the
+                       carried part decelerates at most at accel_max */
     double T[2];    /* blend time per axis (s) */
 } msn_pointing_memory;
 

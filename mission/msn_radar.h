@@ -23,7 +23,8 @@ typedef struct msn_radar_params {
                                     and below the aircraft (rad), >= el_travel, < 90 deg;
                                     default 60 deg (= the elevation travel) */
     double dwell;                /* time in the beam before a detection counts (s) >= 0; 0 */
-    double loss_time;            /* time outside the beam before a loss counts (s) >= 0; 0 */
+    double loss_time;            /* time outside the beam before a loss counts (s) >= 0; 0.5 s
+                                    (the scanner overshoots the target when it stops a sweep) */
     double shoot_range;          /* PURSUIT fires when the range falls to this (m), > 0 and
                                     < range_max; default 1500 m */
 } msn_radar_params;

@@ -14,7 +14,9 @@ void msn_pointing_params_default(msn_pointing_params *p)
     const double deg = MSN_PI / 180.0;
     memset(p, 0, sizeof *p);
     p->scan[0] = (msn_scan_axis){0.0, 55.0 * deg, 0.25, 0.0};
-    p->scan[1] = (msn_scan_axis){0.0, 10.0 * deg, 0.5, 0.0};
+    /* elevation nods slowly (2.6 deg/s peak) so successive azimuth sweeps, 2 s apart, lie
+     * about one beam width apart: a raster-like cover of +-55 x +-6 deg every 14 s */
+    p->scan[1] = (msn_scan_axis){0.0, 6.0 * deg, 0.07, 0.0};
     p->travel[0] = p->travel[1] = 60.0 * deg;
     p->rate_max = 120.0 * deg;
     p->accel_max = 20.0;
@@ -67,10 +69,10 @@ void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
 {
     mem->tracking = msn_phase_is_tracking(phase) && los;
     mem->t0 = t;
-    mem->tau = p->blend_min / 2;
     for (int a = 0; a < 2; a++) {
         mem->a0[a] = angle[a];
         mem->r0[a] = rate[a];
+        mem->tau[a] = fmax(fabs(rate[a]) / p->accel_max, 1e-3);
         /* the distance the blend must cover: to the goal's farthest point, plus the carried
          * rate's drift r0 tau and (tracking) the line of sight's own drift over blend_min */
         double dist;
@@ -81,7 +83,7 @@ void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
         } else {
             dist = fabs(p->scan[a].center - angle[a]) + p->scan[a].amplitude;
         }
-        dist += fabs(rate[a]) * mem->tau;
+        dist += fabs(rate[a]) * mem->tau[a];
         const double T_rate = STEP_RATE_PEAK * dist / (0.5 * p->rate_max);
         const double T_acc = sqrt(STEP_ACCEL_PEAK * dist / (0.5 * p->accel_max));
         mem->T[a] = fmax(p->blend_min, fmax(T_rate, T_acc));
@@ -106,8 +108,8 @@ void msn_pointing_eval(const msn_pointing_params *p, const msn_pointing_memory *
             rate[a] = goal_dot;
             continue;
         }
-        const double e = exp(-s / mem->tau);
-        const double h = mem->a0[a] + mem->r0[a] * mem->tau * (1.0 - e), h_dot = mem->r0[a] * e;
+        const double e = exp(-s / mem->tau[a]);
+        const double h = mem->a0[a] + mem->r0[a] * mem->tau[a] * (1.0 - e), h_dot = mem->r0[a] * e;
         const double b = u * u * u * (10 - 15 * u + 6 * u * u);
         const double b_dot = 30 * u * u * (1 - u) * (1 - u) / mem->T[a];
         angle[a] = (1 - b) * h + b * goal;

@@ -11,7 +11,9 @@ void msn_radar_params_default(msn_radar_params *p)
     p->range_max = 60e3;
     p->az_travel = p->el_travel = p->dead_elevation = 60.0 * deg;
     p->dwell = 0.0;
-    p->loss_time = 0.0;
+    /* a scanner sweeping at 94 deg/s that stops on a detection overshoots by v^2 / (2 a), about
+     * 4 deg at 20 rad/s^2: twice the beam half-angle, so a track must coast a moment */
+    p->loss_time = 0.5;
     p->shoot_range = 1500.0;
 }
 

@@ -1,0 +1,126 @@
+/* Scanner pointing demand: the blend at a switch keeps angle and rate continuous (the new
+ * memory at the switch gives exactly the old demand); the rate is the derivative of the angle
+ * (central differences) through the blend; the scan ramp-in from rest stays within
+ * 0.5 rate_max + the scan's own peak rate and within accel_max; a tracking goal is reached
+ * (after the blend the demand is the line of sight); bad scans are rejected by field. */
+#include "mission/msn_pointing.h"
+#include "mission_test_util.h"
+
+static void los_at(double t, msn_los *l)
+{
+    memset(l, 0, sizeof *l);
+    /* a line of sight drifting smoothly: azimuth 20 deg + 3 deg/s, elevation -5 deg + sin */
+    l->azimuth = 20 * DEG + 3 * DEG * t;
+    l->azimuth_rate = 3 * DEG;
+    l->elevation = -5 * DEG + 2 * DEG * sin(0.7 * t);
+    l->elevation_rate = 2 * DEG * 0.7 * cos(0.7 * t);
+}
+
+static void eval_at(const msn_pointing_params *p, const msn_pointing_memory *m, double t,
+                    double a[2], double r[2])
+{
+    msn_los l;
+    los_at(t, &l);
+    msn_pointing_eval(p, m, t, &l, a, r);
+}
+
+/* Central difference h = 1e-5 s: truncation h^2/6 |d'''| (< 1e3 rad/s^3 in a 0.4 s blend) is
+ * < 2e-8; rounding 1e-16 / h = 1e-11. */
+static double rate_error(const msn_pointing_params *p, const msn_pointing_memory *m, double t)
+{
+    const double h = 1e-5;
+    double ap[2], am[2], a[2], r[2], rr[2];
+    eval_at(p, m, t + h, ap, rr);
+    eval_at(p, m, t - h, am, rr);
+    eval_at(p, m, t, a, r);
+    return fmax(fabs((ap[0] - am[0]) / (2 * h) - r[0]), fabs((ap[1] - am[1]) / (2 * h) - r[1]));
+}
+
+static void test_scan_ramp_in_and_switches(void **state)
+{
+    (void)state;
+    msn_pointing_params p;
+    msn_pointing_params_default(&p);
+    char err[160] = "";
+    assert_int_equal(msn_pointing_params_check(&p, err, sizeof err), 0);
+    msn_pointing_memory m;
+    const double rest[2] = {0, 0}, zero[2] = {0, 0};
+    msn_pointing_enter(&p, MSN_PHASE_SEARCH, 0, rest, zero, NULL, &m);
+    print_message("  ramp-in blend %.3f s azimuth, %.3f s elevation\n", m.T[0], m.T[1]);
+    double scan_peak[2], worst_fd = 0, worst_acc[2] = {0, 0}, worst_rate[2] = {0, 0};
+    for (int a = 0; a < 2; a++) scan_peak[a] = p.scan[a].amplitude * 2 * 3.14159265358979 * p.scan[a].frequency;
+    double a0[2], r0[2];
+    eval_at(&p, &m, 0, a0, r0);
+    assert_true(a0[0] == 0 && a0[1] == 0 && r0[0] == 0 && r0[1] == 0); /* starts at rest */
+    const double dt = 1e-3;
+    double r_prev[2] = {0, 0};
+    for (double t = 0; t < 20; t += dt) {
+        double a[2], r[2];
+        eval_at(&p, &m, t, a, r);
+        for (int k = 0; k < 2; k++) {
+            worst_rate[k] = fmax(worst_rate[k], fabs(r[k]) - scan_peak[k]);
+            if (t > 0) worst_acc[k] = fmax(worst_acc[k], fabs(r[k] - r_prev[k]) / dt);
+            r_prev[k] = r[k];
+        }
+        worst_fd = fmax(worst_fd, rate_error(&p, &m, t));
+    }
+    /* the blend adds at most rate_max / 2 to the scan's own peak rate; the acceleration of
+     * the blend is at most accel_max / 2, that of the scan A w^2 (2.4 and 1.7 rad/s^2) */
+    print_message("  excess rate %.2f %.2f deg/s, peak acceleration %.2f %.2f rad/s^2, fd %.1e\n",
+                  worst_rate[0] / DEG, worst_rate[1] / DEG, worst_acc[0], worst_acc[1], worst_fd);
+    for (int k = 0; k < 2; k++) {
+        assert_true(worst_rate[k] <= 0.5 * p.rate_max);
+        double w = 2 * 3.14159265358979 * p.scan[k].frequency;
+        assert_true(worst_acc[k] <= 0.5 * p.accel_max + p.scan[k].amplitude * w * w + 0.1);
+    }
+    assert_true(worst_fd < 1e-6);
+    /* switch SEARCH -> TRACK at t = 7.3 s, TRACK -> ORBIT at 9.1 s: at each switch the new
+     * memory reproduces the old demand exactly (the blend starts at b = 0, h = a0, h' = r0) */
+    const double t_sw[2] = {7.3, 9.1};
+    const msn_phase to[2] = {MSN_PHASE_TRACK, MSN_PHASE_ORBIT};
+    for (int i = 0; i < 2; i++) {
+        double a[2], r[2], a2[2], r2[2];
+        eval_at(&p, &m, t_sw[i], a, r);
+        msn_los l;
+        los_at(t_sw[i], &l);
+        msn_pointing_enter(&p, to[i], t_sw[i], a, r, &l, &m);
+        eval_at(&p, &m, t_sw[i], a2, r2);
+        for (int k = 0; k < 2; k++) assert_true(fabs(a2[k] - a[k]) < 1e-15 && fabs(r2[k] - r[k]) < 1e-15);
+        for (double t = t_sw[i] + 2e-5; t < t_sw[i] + 1.8; t += 0.01) assert_true(rate_error(&p, &m, t) < 1e-6);
+        if (i == 0) { /* after the blend the demand is the line of sight itself */
+            double tt = t_sw[0] + fmax(m.T[0], m.T[1]) + 0.01;
+            eval_at(&p, &m, tt, a, r);
+            los_at(tt, &l);
+            assert_true(a[0] == l.azimuth && a[1] == l.elevation);
+            assert_true(r[0] == l.azimuth_rate && r[1] == l.elevation_rate);
+        }
+    }
+}
+
+static void expect_bad(msn_pointing_params p, const char *field)
+{
+    char err[160] = "";
+    assert_true(msn_pointing_params_check(&p, err, sizeof err) < 0);
+    assert_field(err, field);
+}
+
+static void test_bad_parameters(void **state)
+{
+    (void)state;
+    msn_pointing_params p, q;
+    msn_pointing_params_default(&p);
+    q = p, q.scan[0].amplitude = 70 * DEG, expect_bad(q, "scan.azimuth.amplitude");
+    q = p, q.scan[1].center = 55 * DEG, expect_bad(q, "scan.elevation.amplitude");
+    q = p, q.scan[0].frequency = 0.5, expect_bad(q, "scan.azimuth.frequency"); /* 173 deg/s */
+    q = p, q.blend_min = 0, expect_bad(q, "scan.blend_min");
+    q = p, q.rate_max = -1, expect_bad(q, "scan.rate_max");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_scan_ramp_in_and_switches),
+        cmocka_unit_test(test_bad_parameters),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
