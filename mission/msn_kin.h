@@ -22,4 +22,10 @@ typedef struct msn_point {
     double acc[3]; /* acceleration in N (m/s^2) */
 } msn_point;
 
+/* The aircraft's flow angles from its velocity and attitude (no wind): sideslip beta =
+ * asin(v_B,y / |v|) (> 0 with the air from the right), angle of attack atan2(v_B,z, v_B,x).
+ * The guidance demands both zero; the simulation may record them to show that the velocity
+ * follows the nose. Either output may be NULL; both are 0 at rest. k must not be NULL. */
+void msn_kin_flow_angles(const msn_kin *k, double *sideslip, double *angle_of_attack);
+
 #endif

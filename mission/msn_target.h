@@ -108,6 +108,16 @@ double msn_target_join_time(const msn_target *tg, int i);
 /* Load factor n = |a - g| / g0 of an acceleration in N (g along +Z_N). a must not be NULL. */
 double msn_load_factor(const double a[3]);
 
+/* Parses a target class name ("ground", "aircraft", "missile", case-insensitive). Returns 0,
+ * or -1 with "<field>: unknown target class 'x' (one of ...)" in err (may be NULL). */
+int msn_target_class_parse(const char *name, const char *field, msn_target_class *out, char *err,
+                           size_t errlen);
+
+/* Parses a segment kind name ("straight", "turn", "weave", "waypoints", "evasive"). Returns 0,
+ * or -1 with "<field>: unknown segment kind 'x' (one of ...)" in err (may be NULL). */
+int msn_segment_kind_parse(const char *name, const char *field, msn_segment_kind *out, char *err,
+                           size_t errlen);
+
 /* The class's speed limit (m/s) and load factor limit (g). */
 double msn_target_speed_limit(msn_target_class cls);
 double msn_target_load_limit(msn_target_class cls);

@@ -3,6 +3,7 @@
 #define _DEFAULT_SOURCE /* jn() (POSIX) */
 #include <math.h>
 #include <string.h>
+#include <strings.h> /* strcasecmp (POSIX) */
 
 #include "mission/msn_target.h"
 #include "msn_vec.h"
@@ -39,6 +40,40 @@ double msn_target_speed_limit(msn_target_class cls)
 double msn_target_load_limit(msn_target_class cls)
 {
     return cls == MSN_TARGET_GROUND ? sqrt(1.0 + 0.8 * 0.8) : (cls == MSN_TARGET_MISSILE ? 40.0 : 9.0);
+}
+
+/* Index of name in names (case-insensitive), -1 if absent. */
+static int find_name(const char *name, const char *const *names, int n)
+{
+    for (int i = 0; name && i < n; i++)
+        if (strcasecmp(name, names[i]) == 0) return i;
+    return -1;
+}
+
+int msn_target_class_parse(const char *name, const char *field, msn_target_class *out, char *err,
+                           size_t len)
+{
+    static const char *const names[] = {"ground", "aircraft", "missile"};
+    int i = find_name(name, names, 3);
+    if (i < 0)
+        return msn_fail(err, len, field ? field : "target.class",
+                        "unknown target class '%s' (one of ground, aircraft, missile)",
+                        name ? name : "");
+    if (out) *out = (msn_target_class)i;
+    return 0;
+}
+
+int msn_segment_kind_parse(const char *name, const char *field, msn_segment_kind *out, char *err,
+                           size_t len)
+{
+    static const char *const names[] = {"straight", "turn", "weave", "waypoints", "evasive"};
+    int i = find_name(name, names, 5);
+    if (i < 0)
+        return msn_fail(err, len, field ? field : "target.segments[].kind",
+                        "unknown segment kind '%s' (one of straight, turn, weave, waypoints, "
+                        "evasive)", name ? name : "");
+    if (out) *out = (msn_segment_kind)i;
+    return 0;
 }
 
 void msn_target_params_default(msn_target_params *p)

@@ -25,12 +25,10 @@ static void expect(msn_los l, double az_deg, double el_deg, double range)
 {
     print_message("  az %.9f el %.9f range %.6f\n", l.azimuth / DEG, l.elevation / DEG, l.range);
     /* on the vertical the azimuth is undefined (rounding decides it): not checked there */
-    if (fabs(el_deg) == 90) {
-    } else if (fabs(az_deg) == 180) {
+    if (fabs(el_deg) != 90 && fabs(az_deg) == 180)
         assert_true(fabs(fabs(l.azimuth) - MSN_PI_T) < 1e-12);
-    } else {
+    else if (fabs(el_deg) != 90)
         assert_true(fabs(l.azimuth - az_deg * DEG) < 1e-12);
-    }
     assert_true(fabs(l.elevation - el_deg * DEG) < 1e-12);
     assert_true(fabs(l.range - range) < 1e-9 * range);
 }
@@ -163,6 +161,31 @@ static void test_rates_finite_difference(void **state)
     assert_true(checked > 200);
 }
 
+/* Flow angles by hand: a level aircraft heading north moving (250, 25, 0) has the air coming
+ * from the right at asin(25 / |v|); pitched up 5 deg in level flight it has 5 deg of angle of
+ * attack; a velocity along the nose has neither (1e-15: rounding). */
+static void test_flow_angles(void **state)
+{
+    (void)state;
+    msn_kin k = kin_level();
+    double beta, aoa;
+    k.vel[0] = 250, k.vel[1] = 25;
+    msn_kin_flow_angles(&k, &beta, &aoa);
+    assert_true(fabs(beta - asin(25 / hypot(250, 25))) < 1e-15 && fabs(aoa) < 1e-15);
+    k = kin_level();
+    k.vel[0] = 250, k.theta = 5 * DEG;
+    msn_kin_flow_angles(&k, &beta, &aoa);
+    assert_true(fabs(beta) < 1e-15 && fabs(aoa - 5 * DEG) < 1e-15);
+    k = kin_level();
+    k.psi = 40 * DEG, k.theta = 10 * DEG, k.phi = 70 * DEG;
+    double R[9], ex[3] = {300, 0, 0};
+    r_nb(k.psi, k.theta, k.phi, R);
+    mat_vec(R, ex, k.vel);
+    msn_kin_flow_angles(&k, &beta, &aoa);
+    assert_true(fabs(beta) < 1e-15 && fabs(aoa) < 1e-15);
+    msn_kin_flow_angles(&k, NULL, NULL); /* both outputs may be NULL */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -170,6 +193,7 @@ int main(void)
         cmocka_unit_test(test_attitude_by_hand),
         cmocka_unit_test(test_transform_chain),
         cmocka_unit_test(test_rates_finite_difference),
+        cmocka_unit_test(test_flow_angles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -212,6 +212,18 @@ static void test_bad_parameters(void **state)
     double w[2][3] = {{3000, 0, -3000}, {-2000, 200, -3000}};
     memcpy(p.segments[0].waypoints, w, sizeof w);
     expect_bad(&p, "target.segments[0].waypoints");
+    /* the name parsers for the scene loader */
+    char err[200] = "";
+    msn_segment_kind kind;
+    msn_target_class cls;
+    assert_int_equal(msn_segment_kind_parse("Evasive", "k", &kind, err, sizeof err), 0);
+    assert_int_equal(kind, MSN_SEG_EVASIVE);
+    assert_int_equal(msn_target_class_parse("missile", "c", &cls, err, sizeof err), 0);
+    assert_int_equal(cls, MSN_TARGET_MISSILE);
+    assert_true(msn_segment_kind_parse("loop", "target.segments[3].kind", &kind, err, sizeof err) < 0);
+    assert_field(err, "target.segments[3].kind");
+    assert_true(msn_target_class_parse("ship", "target.class", &cls, err, sizeof err) < 0);
+    assert_field(err, "target.class");
 }
 
 int main(void)
