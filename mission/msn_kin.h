@@ -7,13 +7,13 @@
 #define SCANSIM_MISSION_MSN_KIN_H
 
 typedef struct msn_kin {
-    double pos[3];             /* aircraft CG position in N (m) */
-    double vel[3];             /* aircraft CG velocity in N (m/s) */
-    double psi, theta, phi;    /* Cardan angles heading, elevation, bank (rad) */
-    double pqr[3];             /* body rates omega_B = (p, q, r) in B (rad/s) */
-    double alpha, epsilon;     /* gimbal azimuth about Z_S, antenna elevation about Y_G (rad) */
+    double pos[3];                 /* aircraft CG position in N (m) */
+    double vel[3];                 /* aircraft CG velocity in N (m/s) */
+    double psi, theta, phi;        /* Cardan angles heading, elevation, bank (rad) */
+    double pqr[3];                 /* body rates omega_B = (p, q, r) in B (rad/s) */
+    double alpha, epsilon;         /* gimbal azimuth about Z_S, antenna elevation about Y_G (rad) */
     double alpha_dot, epsilon_dot; /* their joint rates (rad/s) */
-    double r_S[3];             /* scanner origin in B (m); docs/model.md: (5.8, 0, 0.4) */
+    double r_S[3];                 /* scanner origin in B (m); docs/model.md: (5.8, 0, 0.4) */
 } msn_kin;
 
 typedef struct msn_point {

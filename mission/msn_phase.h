@@ -33,9 +33,9 @@ typedef enum msn_timer {
 } msn_timer;
 
 typedef enum msn_timer_action {
-    MSN_TIMER_KEEP = 0,   /* leave the timer as it is (armed or not) */
-    MSN_TIMER_START = 1,  /* (re)arm it to fire at t_event + delay */
-    MSN_TIMER_CANCEL = 2  /* disarm it (no-op when not armed) */
+    MSN_TIMER_KEEP = 0,  /* leave the timer as it is (armed or not) */
+    MSN_TIMER_START = 1, /* (re)arm it to fire at t_event + delay */
+    MSN_TIMER_CANCEL = 2 /* disarm it (no-op when not armed) */
 } msn_timer_action;
 
 typedef struct msn_phase_params {
@@ -53,12 +53,12 @@ typedef struct msn_phase_event {
 } msn_phase_event;
 
 typedef struct msn_phase_result {
-    msn_phase phase;  /* the phase after the event (may be the old one) */
-    int changed;      /* 1 when phase differs from the old one */
-    int shot;         /* 1 when this event is the shot */
+    msn_phase phase; /* the phase after the event (may be the old one) */
+    int changed;     /* 1 when phase differs from the old one */
+    int shot;        /* 1 when this event is the shot */
     msn_timer_action timer[MSN_TIMER_COUNT];
     double timer_delay[MSN_TIMER_COUNT]; /* for MSN_TIMER_START: fire after this (s) */
-    char reason[128]; /* why, for events.csv; "" when nothing happened */
+    char reason[128];                    /* why, for events.csv; "" when nothing happened */
 } msn_phase_result;
 
 /* Defaults above. p must not be NULL. */

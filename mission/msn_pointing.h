@@ -6,12 +6,13 @@
  * At every phase switch (and at t = 0) the demand blends from where it was into the new goal:
  *     d = (1 - b) h + b goal,  d' = (1 - b) h' + b goal' + b' (goal - h),
  * with h(s) = a0 + r0 tau (1 - exp(-s / tau)) carrying the angle a0 and rate r0 of the demand at
- * the switch (tau = |r0| / accel_max: the carried rate decays at accel_max), and b the quintic smooth step 10 u^3 - 15 u^4 + 6 u^5, u = s / T, s = t - t0. So
- * the angle and rate demands are continuous through the switch (bumpless for the servos); T is
- * set at the switch from the distance to cover so that the blend's own rate adds at most
- * rate_max / 2 and its acceleration at most accel_max / 2 (docs/mission.md section 5).
- * The rates are joint rates (alpha', epsilon'); the servo's inertial rate demand adds the
- * aircraft rate about the axis (g_az, g_el), as the simulation does today. */
+ * the switch (tau = |r0| / accel_max: the carried rate decays at accel_max), and b the quintic
+ * smooth step 10 u^3 - 15 u^4 + 6 u^5, u = s / T, s = t - t0. So the angle and rate demands are
+ * continuous through the switch (bumpless for the servos); T is set at the switch from the distance
+ * to cover so that the blend's own rate adds at most rate_max / 2 and its acceleration at most
+ * accel_max / 2 (docs/mission.md section 5). The rates are joint rates (alpha', epsilon'); the
+ * servo's inertial rate demand adds the aircraft rate about the axis (g_az, g_el), as the
+ * simulation does today. */
 #ifndef SCANSIM_MISSION_MSN_POINTING_H
 #define SCANSIM_MISSION_MSN_POINTING_H
 
@@ -38,13 +39,13 @@ typedef struct msn_pointing_params {
 
 /* Discrete memory, set only at a phase switch by msn_pointing_enter(). */
 typedef struct msn_pointing_memory {
-    int tracking;   /* 1: the goal is the line of sight */
-    double t0;      /* switch time (s) */
-    double a0[2];   /* demand angle at the switch (rad) */
-    double r0[2];   /* demand joint rate at the switch (rad/s) */
-    double tau[2];  /* decay time of the carried rate per axis (s): |r0| / accel_max, so the
-                       carried part decelerates at most at accel_max */
-    double T[2];    /* blend time per axis (s) */
+    int tracking;  /* 1: the goal is the line of sight */
+    double t0;     /* switch time (s) */
+    double a0[2];  /* demand angle at the switch (rad) */
+    double r0[2];  /* demand joint rate at the switch (rad/s) */
+    double tau[2]; /* decay time of the carried rate per axis (s): |r0| / accel_max, so the
+                      carried part decelerates at most at accel_max */
+    double T[2];   /* blend time per axis (s) */
 } msn_pointing_memory;
 
 /* Defaults above. p must not be NULL. */

@@ -31,17 +31,17 @@ typedef struct msn_radar_params {
 
 /* The line of sight at one instant. */
 typedef struct msn_los {
-    double d[3];            /* scanner origin -> target, in S (m) */
-    double d_dot[3];        /* its rate of change seen from S (m/s) */
-    double range;           /* |d| (m) */
-    double range_rate;      /* d|d|/dt (m/s), < 0 closing */
-    double azimuth;         /* line-of-sight azimuth (rad, (-pi, pi]); 0 straight up or down */
-    double elevation;       /* line-of-sight elevation (rad, [-pi/2, pi/2]), > 0 above */
-    double azimuth_rate;    /* joint rate alpha' keeping the boresight on the target (rad/s);
-                               0 on the vertical, where the azimuth is undefined */
-    double elevation_rate;  /* joint rate epsilon' keeping it there (rad/s) */
-    double boresight[3];    /* the antenna's boresight at the measured alpha, epsilon, in S */
-    double off_boresight;   /* angle between boresight and line of sight (rad), [0, pi] */
+    double d[3];           /* scanner origin -> target, in S (m) */
+    double d_dot[3];       /* its rate of change seen from S (m/s) */
+    double range;          /* |d| (m) */
+    double range_rate;     /* d|d|/dt (m/s), < 0 closing */
+    double azimuth;        /* line-of-sight azimuth (rad, (-pi, pi]); 0 straight up or down */
+    double elevation;      /* line-of-sight elevation (rad, [-pi/2, pi/2]), > 0 above */
+    double azimuth_rate;   /* joint rate alpha' keeping the boresight on the target (rad/s);
+                              0 on the vertical, where the azimuth is undefined */
+    double elevation_rate; /* joint rate epsilon' keeping it there (rad/s) */
+    double boresight[3];   /* the antenna's boresight at the measured alpha, epsilon, in S */
+    double off_boresight;  /* angle between boresight and line of sight (rad), [0, pi] */
 } msn_los;
 
 /* The root functions, in the order the simulation should process simultaneous crossings

@@ -53,7 +53,7 @@ typedef struct msn_segment {
     double weave_period;    /* WEAVE (s) > 0 */
     int n_waypoints;        /* WAYPOINTS: 2 .. MSN_TARGET_MAX_WAYPOINTS points after the entry */
     double waypoints[MSN_TARGET_MAX_WAYPOINTS][3]; /* WAYPOINTS: positions in N (m) */
-    double speed;           /* WAYPOINTS (m/s): mean speed along the path; 0 = the entry speed */
+    double speed; /* WAYPOINTS (m/s): mean speed along the path; 0 = the entry speed */
 } msn_segment;
 
 typedef struct msn_target_params {
@@ -67,13 +67,13 @@ typedef struct msn_target_params {
 /* One compiled piece of the track (a segment, or the straight gap before a timed one). */
 typedef struct msn_target_piece {
     msn_segment_kind kind;
-    int segment;             /* index in params.segments, -1 for a gap */
-    double t0, t1;           /* start and end time (s) */
-    double p0[3], v0[3];     /* entry position and velocity */
-    double omega;            /* TURN, EVASIVE: turn rate (rad/s) */
-    double chi0, vh, A, w;   /* WEAVE: entry heading, horizontal speed, amplitude, 2 pi / period */
-    double bessel[24];       /* WEAVE: J_k(A), k = 0..23 */
-    int n_knots;             /* WAYPOINTS: entry + waypoints */
+    int segment;           /* index in params.segments, -1 for a gap */
+    double t0, t1;         /* start and end time (s) */
+    double p0[3], v0[3];   /* entry position and velocity */
+    double omega;          /* TURN, EVASIVE: turn rate (rad/s) */
+    double chi0, vh, A, w; /* WEAVE: entry heading, horizontal speed, amplitude, 2 pi / period */
+    double bessel[24];     /* WEAVE: J_k(A), k = 0..23 */
+    int n_knots;           /* WAYPOINTS: entry + waypoints */
     double knot_t[MSN_TARGET_MAX_WAYPOINTS + 1];
     double knot_p[MSN_TARGET_MAX_WAYPOINTS + 1][3];
     double knot_m[MSN_TARGET_MAX_WAYPOINTS + 1][3]; /* velocity at each knot */

@@ -72,17 +72,21 @@ int msn_guidance_params_check(const msn_guidance_params *p, char *err, size_t le
     POSITIVE(altitude_gain, "1/s");
     POSITIVE(orbit_radius, "m");
     POSITIVE(n_max, "g");
-    if (!(isfinite(p->altitude_min))) return msn_fail(err, len, "guidance.altitude_min", "must be finite (m)");
+    if (!(isfinite(p->altitude_min)))
+        return msn_fail(err, len, "guidance.altitude_min", "must be finite (m)");
     const double floor = speed_floor(p);
     if (!(p->speed_cruise >= floor))
-        return msn_fail(err, len, "guidance.speed_cruise", "must be at least speed_min + accel_max "
-                        "speed_tau = %.1f m/s", floor);
+        return msn_fail(err, len, "guidance.speed_cruise",
+                        "must be at least speed_min + accel_max "
+                        "speed_tau = %.1f m/s",
+                        floor);
     if (!(p->speed_pursuit >= floor))
         return msn_fail(err, len, "guidance.speed_pursuit", "must be at least %.1f m/s", floor);
     if (!(p->speed_break >= floor))
         return msn_fail(err, len, "guidance.speed_break", "must be at least %.1f m/s", floor);
     if (!(p->bank_max > p->roll_rate_max * p->roll_tau && p->bank_max < 85 * deg))
-        return msn_fail(err, len, "guidance.bank_max", "must be in (roll_rate_max roll_tau, 85 deg)");
+        return msn_fail(err, len, "guidance.bank_max",
+                        "must be in (roll_rate_max roll_tau, 85 deg)");
     if (!(p->gamma_max > p->gamma_rate_max * p->gamma_tau && p->gamma_max <= 80 * deg))
         return msn_fail(err, len, "guidance.gamma_max",
                         "must be in (gamma_rate_max gamma_tau, 80 deg] (the Cardan limit)");
@@ -91,8 +95,10 @@ int msn_guidance_params_check(const msn_guidance_params *p, char *err, size_t le
     if (!(p->n_max <= 9.0)) return msn_fail(err, len, "guidance.n_max", "must be <= 9 g");
     const double n = msn_guidance_load_bound(p);
     if (n > p->n_max)
-        return msn_fail(err, len, "guidance.bank_max", "the limits allow %.2f g, above n_max = "
-                        "%.2f g (lower bank_max, gamma_rate_max or accel_max)", n, p->n_max);
+        return msn_fail(err, len, "guidance.bank_max",
+                        "the limits allow %.2f g, above n_max = "
+                        "%.2f g (lower bank_max, gamma_rate_max or accel_max)",
+                        n, p->n_max);
     return 0;
 }
 
@@ -100,7 +106,8 @@ void msn_guidance_init(const msn_guidance_params *p, const msn_kin *k, double gs
 {
     memset(gs, 0, sizeof(double) * MSN_GS_COUNT);
     const double vh = hypot(k->vel[0], k->vel[1]), V = msn_norm(k->vel);
-    for (int i = 0; i < 3; i++) gs[MSN_GS_N + i] = k->pos[i];
+    for (int i = 0; i < 3; i++)
+        gs[MSN_GS_N + i] = k->pos[i];
     gs[MSN_GS_V] = fmax(V, p->speed_min);
     gs[MSN_GS_CHI] = vh > 0 ? atan2(k->vel[1], k->vel[0]) : k->psi;
     gs[MSN_GS_GAMMA] = V > 0 ? msn_clamp(atan2(-k->vel[2], vh), -p->gamma_max, p->gamma_max) : 0.0;
@@ -175,7 +182,8 @@ void msn_guidance_eval(const msn_guidance_params *p, const msn_guidance_memory *
         phi_c = bank_to_heading(p, aim, chi, Vt, bank_c_max);
     }
     V_c = fmax(V_c, speed_floor(p));
-    const double gam_c = gam_c_max * tanh(p->altitude_gain * (h_c + gs[MSN_GS_D]) / (Vt * gam_c_max));
+    const double gam_c =
+        gam_c_max * tanh(p->altitude_gain * (h_c + gs[MSN_GS_D]) / (Vt * gam_c_max));
 
     const double chi_dot = g * tan(phi) / Vt;
     const double V_ddot = follower(V_c, V, V_dot, p->accel_max, p->speed_tau);
@@ -183,11 +191,12 @@ void msn_guidance_eval(const msn_guidance_params *p, const msn_guidance_memory *
     const double phi_ddot = follower(phi_c, phi, phi_dot, p->roll_rate_max, p->roll_tau);
 
     const double cg = cos(gam), sg = sin(gam), cc = cos(chi), sc = sin(chi);
-    const double T[3] = {cg * cc, cg * sc, -sg};     /* unit velocity */
-    const double nh[3] = {-sc, cc, 0.0};             /* horizontal normal, to the right */
-    const double nv[3] = {-sg * cc, -sg * sc, -cg};  /* dT/dgamma, upwards */
+    const double T[3] = {cg * cc, cg * sc, -sg};    /* unit velocity */
+    const double nh[3] = {-sc, cc, 0.0};            /* horizontal normal, to the right */
+    const double nv[3] = {-sg * cc, -sg * sc, -cg}; /* dT/dgamma, upwards */
     if (gs_dot) {
-        for (int i = 0; i < 3; i++) gs_dot[MSN_GS_N + i] = V * T[i];
+        for (int i = 0; i < 3; i++)
+            gs_dot[MSN_GS_N + i] = V * T[i];
         gs_dot[MSN_GS_V] = V_dot;
         gs_dot[MSN_GS_V_DOT] = V_ddot;
         gs_dot[MSN_GS_CHI] = chi_dot;

@@ -6,8 +6,8 @@
 #include "mission/msn_phase.h"
 #include "msn_vec.h"
 
-static const char *const phase_names[MSN_PHASE_COUNT] = {"SEARCH",  "TRACK",      "PURSUIT",
-                                                         "SHOOT",   "BREAK_AWAY", "ORBIT"};
+static const char *const phase_names[MSN_PHASE_COUNT] = {"SEARCH", "TRACK",      "PURSUIT",
+                                                         "SHOOT",  "BREAK_AWAY", "ORBIT"};
 
 void msn_phase_params_default(msn_phase_params *p)
 {
@@ -38,7 +38,8 @@ int msn_phase_parse(const char *name, const char *field, msn_phase *out, char *e
     size_t n = strlen(name);
     if (n < sizeof up) {
         for (size_t i = 0; i <= n; i++)
-            up[i] = (name[i] == ' ' || name[i] == '-') ? '_' : (char)toupper((unsigned char)name[i]);
+            up[i] =
+                (name[i] == ' ' || name[i] == '-') ? '_' : (char)toupper((unsigned char)name[i]);
         for (int p = 0; p < MSN_PHASE_COUNT; p++)
             if (strcmp(up, phase_names[p]) == 0) {
                 if (out) *out = (msn_phase)p;
@@ -47,7 +48,8 @@ int msn_phase_parse(const char *name, const char *field, msn_phase *out, char *e
     }
     return msn_fail(err, len, field,
                     "unknown phase name '%s' (one of SEARCH, TRACK, PURSUIT, SHOOT, BREAK_AWAY, "
-                    "ORBIT)", name);
+                    "ORBIT)",
+                    name);
 }
 
 int msn_phase_is_tracking(msn_phase p)
@@ -76,7 +78,8 @@ static void start(msn_phase_result *o, msn_timer t, double delay)
 
 static void cancel_all(msn_phase_result *o)
 {
-    for (int t = 0; t < MSN_TIMER_COUNT; t++) o->timer[t] = MSN_TIMER_CANCEL;
+    for (int t = 0; t < MSN_TIMER_COUNT; t++)
+        o->timer[t] = MSN_TIMER_CANCEL;
 }
 
 /* Detection in SEARCH or ORBIT: TRACK now, or start the dwell. */
@@ -134,8 +137,10 @@ static void tracking(msn_phase phase, const msn_phase_event *ev, unsigned flags,
                 go(o, phase, MSN_PHASE_SHOOT);
                 o->shot = 1;
                 start(o, MSN_TIMER_SHOT, pp->shot_time);
-                snprintf(o->reason, sizeof o->reason, "shot at %.0f m (tracked inside the "
-                         "shooting range)", ev->range);
+                snprintf(o->reason, sizeof o->reason,
+                         "shot at %.0f m (tracked inside the "
+                         "shooting range)",
+                         ev->range);
             } else {
                 go(o, phase, MSN_PHASE_PURSUIT);
                 snprintf(o->reason, sizeof o->reason, "track established for %.3g s: pursue",
@@ -150,8 +155,10 @@ static void tracking(msn_phase phase, const msn_phase_event *ev, unsigned flags,
     const int up = ev->direction > 0;
     switch (ev->id) {
     case MSN_ROOT_DEAD_ANGLE:
-        if (up) lose(o, phase, ev->elevation < 0 ? "dead angle below the aircraft"
-                                                 : "dead angle above the aircraft");
+        if (up)
+            lose(o, phase,
+                 ev->elevation < 0 ? "dead angle below the aircraft"
+                                   : "dead angle above the aircraft");
         break;
     case MSN_ROOT_FIELD:
         if (!up) lose(o, phase, "outside the field of regard");
@@ -162,8 +169,7 @@ static void tracking(msn_phase phase, const msn_phase_event *ev, unsigned flags,
     case MSN_ROOT_BEAM:
         if (up) {
             o->timer[MSN_TIMER_LOSS] = MSN_TIMER_CANCEL;
-            if (r->loss_time > 0)
-                snprintf(o->reason, sizeof o->reason, "back in the beam");
+            if (r->loss_time > 0) snprintf(o->reason, sizeof o->reason, "back in the beam");
         } else if (r->loss_time > 0) {
             start(o, MSN_TIMER_LOSS, r->loss_time);
             snprintf(o->reason, sizeof o->reason, "out of the beam: loss in %.3g s unless back",
@@ -180,13 +186,13 @@ static void tracking(msn_phase phase, const msn_phase_event *ev, unsigned flags,
             snprintf(o->reason, sizeof o->reason, "shot at %.0f m", ev->range);
         }
         break;
-    default: break;
+    default:
+        break;
     }
 }
 
 int msn_phase_transition(msn_phase phase, const msn_phase_event *ev, unsigned flags,
-                         const msn_radar_params *r, const msn_phase_params *pp,
-                         msn_phase_result *o)
+                         const msn_radar_params *r, const msn_phase_params *pp, msn_phase_result *o)
 {
     if (!ev || !r || !pp || !o) return -1;
     if (phase < 0 || phase >= MSN_PHASE_COUNT) return -1;
@@ -196,8 +202,10 @@ int msn_phase_transition(msn_phase phase, const msn_phase_event *ev, unsigned fl
         const unsigned bit = 1u << ev->id;
         flags = ev->direction > 0 ? flags | bit : flags & ~bit;
     }
-    if (msn_phase_is_tracking(phase)) tracking(phase, ev, flags, r, pp, o);
-    else searching(phase, ev, flags, r, pp, o);
+    if (msn_phase_is_tracking(phase))
+        tracking(phase, ev, flags, r, pp, o);
+    else
+        searching(phase, ev, flags, r, pp, o);
     return 0;
 }
 

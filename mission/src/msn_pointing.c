@@ -40,12 +40,15 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t le
         if (!(p->travel[a] > 0 && p->travel[a] < MSN_PI / 2))
             return msn_fail(err, len, f, "must be in (0, 90) deg");
         snprintf(f, sizeof f, "scan.%s.amplitude", axis[a]);
-        if (!(isfinite(s->amplitude) && s->amplitude >= 0)) return msn_fail(err, len, f, "must be >= 0");
+        if (!(isfinite(s->amplitude) && s->amplitude >= 0))
+            return msn_fail(err, len, f, "must be >= 0");
         if (!(isfinite(s->center) && fabs(s->center) + s->amplitude <= p->travel[a]))
-            return msn_fail(err, len, f, "|center| + amplitude must stay within the %.1f deg travel",
+            return msn_fail(err, len, f,
+                            "|center| + amplitude must stay within the %.1f deg travel",
                             p->travel[a] * 180 / MSN_PI);
         snprintf(f, sizeof f, "scan.%s.frequency", axis[a]);
-        if (!(isfinite(s->frequency) && s->frequency >= 0)) return msn_fail(err, len, f, "must be >= 0 Hz");
+        if (!(isfinite(s->frequency) && s->frequency >= 0))
+            return msn_fail(err, len, f, "must be >= 0 Hz");
         const double peak = s->amplitude * 2 * MSN_PI * s->frequency;
         if (peak > p->rate_max)
             return msn_fail(err, len, f, "peak scan rate %.1f deg/s above rate_max %.1f deg/s",

@@ -56,7 +56,8 @@ void msn_los_eval(const msn_kin *k, const msn_point *tg, msn_los *o)
      * omega x r_S and the frame turns with omega */
     double arm[3] = {o->d[0] + k->r_S[0], o->d[1] + k->r_S[1], o->d[2] + k->r_S[2]};
     msn_cross(k->pqr, arm, w_x);
-    for (int i = 0; i < 3; i++) o->d_dot[i] = dv[i] - w_x[i];
+    for (int i = 0; i < 3; i++)
+        o->d_dot[i] = dv[i] - w_x[i];
 
     const double *d = o->d, *dd = o->d_dot;
     const double h2 = d[0] * d[0] + d[1] * d[1], h = sqrt(h2);

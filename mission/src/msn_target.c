@@ -39,7 +39,8 @@ double msn_target_speed_limit(msn_target_class cls)
 
 double msn_target_load_limit(msn_target_class cls)
 {
-    return cls == MSN_TARGET_GROUND ? sqrt(1.0 + 0.8 * 0.8) : (cls == MSN_TARGET_MISSILE ? 40.0 : 9.0);
+    return cls == MSN_TARGET_GROUND ? sqrt(1.0 + 0.8 * 0.8)
+                                    : (cls == MSN_TARGET_MISSILE ? 40.0 : 9.0);
 }
 
 /* Index of name in names (case-insensitive), -1 if absent. */
@@ -71,7 +72,8 @@ int msn_segment_kind_parse(const char *name, const char *field, msn_segment_kind
     if (i < 0)
         return msn_fail(err, len, field ? field : "target.segments[].kind",
                         "unknown segment kind '%s' (one of straight, turn, weave, waypoints, "
-                        "evasive)", name ? name : "");
+                        "evasive)",
+                        name ? name : "");
     if (out) *out = (msn_segment_kind)i;
     return 0;
 }
@@ -80,7 +82,8 @@ void msn_target_params_default(msn_target_params *p)
 {
     memset(p, 0, sizeof *p);
     p->cls = MSN_TARGET_GROUND;
-    for (int i = 0; i < MSN_TARGET_MAX_SEGMENTS; i++) p->segments[i].start_time = -1.0;
+    for (int i = 0; i < MSN_TARGET_MAX_SEGMENTS; i++)
+        p->segments[i].start_time = -1.0;
 }
 
 /* sin(w s) / w and (1 - cos(w s)) / w, exact as w -> 0 (Taylor below |w s| = 1e-4). */
@@ -120,8 +123,10 @@ static void eval_weave(const msn_target_piece *pc, double s, msn_point *o)
     const double w = pc->w, x = w * s;
     double C = pc->bessel[0] * s, S = 0.0;
     for (int k = 1; k < WEAVE_TERMS; k++) {
-        if (k % 2 == 0) C += 2.0 * pc->bessel[k] * sin(k * x) / (k * w);
-        else S += 2.0 * pc->bessel[k] * (1.0 - cos(k * x)) / (k * w);
+        if (k % 2 == 0)
+            C += 2.0 * pc->bessel[k] * sin(k * x) / (k * w);
+        else
+            S += 2.0 * pc->bessel[k] * (1.0 - cos(k * x)) / (k * w);
     }
     const double c0 = cos(pc->chi0), s0 = sin(pc->chi0), V = pc->vh;
     const double chi = pc->chi0 + pc->A * sin(x), chi_dot = pc->A * w * cos(x);
@@ -140,7 +145,8 @@ static void eval_weave(const msn_target_piece *pc, double s, msn_point *o)
 static void eval_spline(const msn_target_piece *pc, double t, msn_point *o)
 {
     int i = 0;
-    while (i < pc->n_knots - 2 && t > pc->knot_t[i + 1]) i++;
+    while (i < pc->n_knots - 2 && t > pc->knot_t[i + 1])
+        i++;
     const double h = pc->knot_t[i + 1] - pc->knot_t[i], u = (t - pc->knot_t[i]) / h;
     const double u2 = u * u, u3 = u2 * u;
     const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
@@ -161,10 +167,17 @@ static void eval_piece(const msn_target_piece *pc, double t, msn_point *o)
     const double s = t - pc->t0;
     switch (pc->kind) {
     case MSN_SEG_TURN:
-    case MSN_SEG_EVASIVE: eval_turn(pc, s, o); return;
-    case MSN_SEG_WEAVE: eval_weave(pc, s, o); return;
-    case MSN_SEG_WAYPOINTS: eval_spline(pc, t, o); return;
-    case MSN_SEG_STRAIGHT: break;
+    case MSN_SEG_EVASIVE:
+        eval_turn(pc, s, o);
+        return;
+    case MSN_SEG_WEAVE:
+        eval_weave(pc, s, o);
+        return;
+    case MSN_SEG_WAYPOINTS:
+        eval_spline(pc, t, o);
+        return;
+    case MSN_SEG_STRAIGHT:
+        break;
     }
     for (int k = 0; k < 3; k++) {
         o->pos[k] = pc->p0[k] + pc->v0[k] * s;
@@ -189,7 +202,8 @@ void msn_target_eval(const msn_target *tg, double t, msn_point *o)
         return;
     }
     int i = 0;
-    while (i < tg->n_pieces - 1 && t >= tg->pieces[i + 1].t0) i++;
+    while (i < tg->n_pieces - 1 && t >= tg->pieces[i + 1].t0)
+        i++;
     const msn_target_piece *pc = &tg->pieces[i];
     if (t <= pc->t1) {
         eval_piece(pc, t, o);
@@ -230,7 +244,8 @@ static void spline_velocities(msn_target_piece *pc)
         }
         const double den = i == 1 ? b : b - a * c[i - 1];
         c[i] = cc / den;
-        for (int k = 0; k < 3; k++) d[i][k] = (rhs[k] - (i == 1 ? 0.0 : a * d[i - 1][k])) / den;
+        for (int k = 0; k < 3; k++)
+            d[i][k] = (rhs[k] - (i == 1 ? 0.0 : a * d[i - 1][k])) / den;
     }
     for (int i = n - 2; i >= 1; i--)
         for (int k = 0; k < 3; k++)
@@ -238,8 +253,8 @@ static void spline_velocities(msn_target_piece *pc)
 }
 
 /* Compiles a waypoint segment from the entry state in pc; returns 0 or -1 with err filled. */
-static int compile_waypoints(msn_target_piece *pc, const msn_segment *sg, const char *f,
-                             char *err, size_t len)
+static int compile_waypoints(msn_target_piece *pc, const msn_segment *sg, const char *f, char *err,
+                             size_t len)
 {
     const int n = sg->n_waypoints;
     if (n < 2 || n > MSN_TARGET_MAX_WAYPOINTS)
@@ -264,17 +279,18 @@ static int compile_waypoints(msn_target_piece *pc, const msn_segment *sg, const 
                         pc->knot_p[i + 1][1] - pc->knot_p[i][1],
                         pc->knot_p[i + 1][2] - pc->knot_p[i][2]};
         double L = msn_norm(ch);
-        if (!(L > 1.0))
-            return seg_fail(err, len, f, key, "within 1 m of the previous point");
+        if (!(L > 1.0)) return seg_fail(err, len, f, key, "within 1 m of the previous point");
         pc->knot_t[i + 1] = pc->knot_t[i] + L / V;
     }
     pc->t1 = pc->knot_t[n];
     /* clamped ends: the entry velocity, and the speed V along the last chord */
     memcpy(pc->knot_m[0], pc->v0, sizeof pc->knot_m[0]);
     double last[3], L;
-    for (int k = 0; k < 3; k++) last[k] = pc->knot_p[n][k] - pc->knot_p[n - 1][k];
+    for (int k = 0; k < 3; k++)
+        last[k] = pc->knot_p[n][k] - pc->knot_p[n - 1][k];
     L = msn_norm(last);
-    for (int k = 0; k < 3; k++) pc->knot_m[n][k] = V * last[k] / L;
+    for (int k = 0; k < 3; k++)
+        pc->knot_m[n][k] = V * last[k] / L;
     spline_velocities(pc);
     return 0;
 }
@@ -298,21 +314,28 @@ static int check_piece_limits(const msn_target *tg, const msn_target_piece *pc, 
         eval_piece(pc, t, &o);
         double V = msn_norm(o.vel), n = msn_load_factor(o.acc);
         if (V > vmax * (1.0 + 1e-9))
-            return seg_fail(err, len, f, "speed", "reaches %.1f m/s at t = %.2f s, above the %.0f m/s "
-                            "limit of this target class", V, t, vmax);
+            return seg_fail(err, len, f, "speed",
+                            "reaches %.1f m/s at t = %.2f s, above the %.0f m/s "
+                            "limit of this target class",
+                            V, t, vmax);
         if (n > nmax * (1.0 + 1e-9)) {
-            const char *key = pc->kind == MSN_SEG_TURN ? "turn_rate"
-                              : pc->kind == MSN_SEG_WEAVE ? "weave_amplitude"
-                              : pc->kind == MSN_SEG_WAYPOINTS ? "waypoints" : "load_factor";
-            return seg_fail(err, len, f, key, "needs a load factor of %.2f g at t = %.2f s, above "
-                            "the %.2f g limit of this target class", n, t, nmax);
+            const char *key = pc->kind == MSN_SEG_TURN        ? "turn_rate"
+                              : pc->kind == MSN_SEG_WEAVE     ? "weave_amplitude"
+                              : pc->kind == MSN_SEG_WAYPOINTS ? "waypoints"
+                                                              : "load_factor";
+            return seg_fail(err, len, f, key,
+                            "needs a load factor of %.2f g at t = %.2f s, above "
+                            "the %.2f g limit of this target class",
+                            n, t, nmax);
         }
         /* a spline through badly placed points slows down instead of turning too hard */
         const double vmin = tg->cls == MSN_TARGET_GROUND ? 0.0 : 0.5 * msn_norm(pc->knot_m[0]);
         if (pc->kind == MSN_SEG_WAYPOINTS && V < vmin)
-            return seg_fail(err, len, f, "waypoints", "the path slows to %.1f m/s at t = %.2f s, "
+            return seg_fail(err, len, f, "waypoints",
+                            "the path slows to %.1f m/s at t = %.2f s, "
                             "below half its entry speed (an aircraft or missile cannot): space "
-                            "the points more evenly", V, t);
+                            "the points more evenly",
+                            V, t);
         if (tg->cls == MSN_TARGET_GROUND && fabs(o.vel[2]) > 1e-9)
             return seg_fail(err, len, f, "waypoints", "a ground target cannot climb or dive");
     }
@@ -333,12 +356,16 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
             return seg_fail(err, len, f, "duration", "must be > 0 s");
         pc->t1 = pc->t0 + sg->duration;
         break;
-    case MSN_SEG_WAYPOINTS: return compile_waypoints(pc, sg, f, err, len);
-    case MSN_SEG_EVASIVE: break;
-    default: return seg_fail(err, len, f, "kind", "unknown segment kind %d", (int)sg->kind);
+    case MSN_SEG_WAYPOINTS:
+        return compile_waypoints(pc, sg, f, err, len);
+    case MSN_SEG_EVASIVE:
+        break;
+    default:
+        return seg_fail(err, len, f, "kind", "unknown segment kind %d", (int)sg->kind);
     }
     if (sg->kind == MSN_SEG_TURN) {
-        if (!isfinite(sg->turn_rate)) return seg_fail(err, len, f, "turn_rate", "must be finite (rad/s)");
+        if (!isfinite(sg->turn_rate))
+            return seg_fail(err, len, f, "turn_rate", "must be finite (rad/s)");
         pc->omega = sg->turn_rate;
     } else if (sg->kind == MSN_SEG_WEAVE) {
         if (!(sg->weave_amplitude > 0 && sg->weave_amplitude <= MSN_PI / 2))
@@ -350,13 +377,15 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
         pc->vh = vh;
         pc->A = sg->weave_amplitude;
         pc->w = 2.0 * MSN_PI / sg->weave_period;
-        for (int k = 0; k < WEAVE_TERMS; k++) pc->bessel[k] = jn(k, pc->A);
+        for (int k = 0; k < WEAVE_TERMS; k++)
+            pc->bessel[k] = jn(k, pc->A);
     } else if (sg->kind == MSN_SEG_EVASIVE) {
         const double n = sg->load_factor, dchi = sg->heading_change;
         if (!(isfinite(n) && n > 1.0)) return seg_fail(err, len, f, "load_factor", "must be > 1 g");
         if (!(isfinite(dchi) && dchi != 0 && fabs(dchi) <= 2 * MSN_PI))
             return seg_fail(err, len, f, "heading_change", "must be nonzero, at most 360 deg");
-        if (!(vh > 0)) return seg_fail(err, len, f, "kind", "a break turn needs a horizontal speed > 0");
+        if (!(vh > 0))
+            return seg_fail(err, len, f, "kind", "a break turn needs a horizontal speed > 0");
         /* a level turn at load factor n has lateral acceleration g sqrt(n^2 - 1) */
         pc->omega = copysign(MSN_G0 * sqrt(n * n - 1.0) / vh, dchi);
         pc->t1 = pc->t0 + dchi / pc->omega;
@@ -368,14 +397,17 @@ int msn_target_init(msn_target *tg, const msn_target_params *p, char *err, size_
 {
     memset(tg, 0, sizeof *tg);
     if (!p) return msn_fail(err, len, "target", "no parameters");
-    if (p->cls != MSN_TARGET_GROUND && p->cls != MSN_TARGET_AIRCRAFT && p->cls != MSN_TARGET_MISSILE)
+    if (p->cls != MSN_TARGET_GROUND && p->cls != MSN_TARGET_AIRCRAFT &&
+        p->cls != MSN_TARGET_MISSILE)
         return msn_fail(err, len, "target.class", "unknown target class %d", (int)p->cls);
     tg->cls = p->cls;
     if (check_finite3(p->pos0, "target.position", err, len)) return -1;
     if (check_finite3(p->vel0, "target.velocity", err, len)) return -1;
     if (msn_norm(p->vel0) > msn_target_speed_limit(p->cls))
-        return msn_fail(err, len, "target.velocity", "%.1f m/s is above the %.0f m/s limit of "
-                        "this target class", msn_norm(p->vel0), msn_target_speed_limit(p->cls));
+        return msn_fail(err, len, "target.velocity",
+                        "%.1f m/s is above the %.0f m/s limit of "
+                        "this target class",
+                        msn_norm(p->vel0), msn_target_speed_limit(p->cls));
     if (p->cls == MSN_TARGET_GROUND && p->vel0[2] != 0)
         return msn_fail(err, len, "target.velocity", "a ground target has no vertical velocity");
     if (p->n_segments < 0 || p->n_segments > MSN_TARGET_MAX_SEGMENTS)
@@ -384,17 +416,21 @@ int msn_target_init(msn_target *tg, const msn_target_params *p, char *err, size_
     memcpy(tg->p_start, p->pos0, sizeof tg->p_start);
     memcpy(tg->v_start, p->vel0, sizeof tg->v_start);
     double t = 0.0;
-    msn_point at = {{p->pos0[0], p->pos0[1], p->pos0[2]}, {p->vel0[0], p->vel0[1], p->vel0[2]}, {0}};
+    msn_point at = {
+        {p->pos0[0], p->pos0[1], p->pos0[2]}, {p->vel0[0], p->vel0[1], p->vel0[2]}, {0}};
     for (int i = 0; i < p->n_segments; i++) {
         const msn_segment *sg = &p->segments[i];
         char f[48];
         snprintf(f, sizeof f, "target.segments[%d]", i);
         if (isnan(sg->start_time))
-            return seg_fail(err, len, f, "start_time", "must be a number (< 0: after the previous)");
+            return seg_fail(err, len, f, "start_time",
+                            "must be a number (< 0: after the previous)");
         if (sg->start_time >= 0) {
             if (sg->start_time < t - 1e-9)
-                return seg_fail(err, len, f, "start_time", "%.3f s is before the end of the previous "
-                                "segment (%.3f s)", sg->start_time, t);
+                return seg_fail(err, len, f, "start_time",
+                                "%.3f s is before the end of the previous "
+                                "segment (%.3f s)",
+                                sg->start_time, t);
             if (sg->start_time > t) { /* the straight gap up to the timed segment */
                 msn_target_piece *gap = &tg->pieces[tg->n_pieces++];
                 gap->kind = MSN_SEG_STRAIGHT;

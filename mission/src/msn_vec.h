@@ -15,7 +15,10 @@ static inline double msn_dot(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static inline double msn_norm(const double a[3]) { return sqrt(msn_dot(a, a)); }
+static inline double msn_norm(const double a[3])
+{
+    return sqrt(msn_dot(a, a));
+}
 
 static inline void msn_cross(const double a[3], const double b[3], double c[3])
 {

@@ -3,9 +3,9 @@
  * instants) stays inside its bounds at every step: |bank| <= bank_max, |bank rate| <=
  * roll_rate_max, |gamma| <= gamma_max, |gamma rate| <= gamma_rate_max, load factor of the
  * acceleration demand <= n_max; the demand is self-consistent (v_d, a_d, eta_d', eta_d'' are
- * central differences of x_d, v_d, eta_d, eta_d' along the integrated trajectory), has zero sideslip (the
- * nose R_NB(eta_d) e_x is along v_d), is continuous through phase switches; ORBIT flies a
- * level circle of the set radius; TRACK turns the velocity onto the target's bearing. */
+ * central differences of x_d, v_d, eta_d, eta_d' along the integrated trajectory), has zero
+ * sideslip (the nose R_NB(eta_d) e_x is along v_d), is continuous through phase switches; ORBIT
+ * flies a level circle of the set radius; TRACK turns the velocity onto the target's bearing. */
 #include <stdio.h>
 
 #include "mission/msn_guidance.h"
@@ -20,7 +20,8 @@ static void rk4_step(const msn_guidance_params *p, const msn_guidance_memory *m,
     double k[4][MSN_GS_COUNT], y[MSN_GS_COUNT];
     const double c[4] = {0, 0.5, 0.5, 1};
     for (int s = 0; s < 4; s++) {
-        for (int i = 0; i < MSN_GS_COUNT; i++) y[i] = gs[i] + (s ? c[s] * dt * k[s - 1][i] : 0.0);
+        for (int i = 0; i < MSN_GS_COUNT; i++)
+            y[i] = gs[i] + (s ? c[s] * dt * k[s - 1][i] : 0.0);
         msn_point pt;
         msn_target_eval(tg, t + c[s] * dt, &pt);
         msn_guidance_eval(p, m, t + c[s] * dt, y, &pt, k[s], NULL);
@@ -104,12 +105,14 @@ static void test_envelope_bounds(void **state)
             assert_true(fabs(gs[MSN_GS_GAMMA_DOT]) <= p.gamma_rate_max * (1 + 1e-12));
             assert_true(gs[MSN_GS_V] >= p.speed_min);
             /* zero sideslip and angle of attack: the demanded nose is along v_d (1e-12) */
-            double R[9], Vd = sqrt(cur.v_d[0] * cur.v_d[0] + cur.v_d[1] * cur.v_d[1] + cur.v_d[2] * cur.v_d[2]);
+            double R[9], Vd = sqrt(cur.v_d[0] * cur.v_d[0] + cur.v_d[1] * cur.v_d[1] +
+                                   cur.v_d[2] * cur.v_d[2]);
             r_nb(cur.eta_d[2], cur.eta_d[1], cur.eta_d[0], R);
-            for (int i = 0; i < 3; i++) assert_true(fabs(R[3 * i] - cur.v_d[i] / Vd) < 1e-12);
+            for (int i = 0; i < 3; i++)
+                assert_true(fabs(R[3 * i] - cur.v_d[i] / Vd) < 1e-12);
             /* central differences with h = 1e-4 s (one RK4 step each way, local error ~h^5):
-             * truncation h^2/6 (third derivative) with jerks below 300 m/s^3 and attitude jerks below
-             * 100 rad/s^3 is < 5e-7; rounding 1e-16 |x| / h < 1e-7. */
+             * truncation h^2/6 (third derivative) with jerks below 300 m/s^3 and attitude jerks
+             * below 100 rad/s^3 is < 5e-7; rounding 1e-16 |x| / h < 1e-7. */
             if (step % 10 == 5) {
                 const double h = 1e-4;
                 double gp[MSN_GS_COUNT], gm[MSN_GS_COUNT];
@@ -123,7 +126,8 @@ static void test_envelope_bounds(void **state)
                     double e1 = fabs((fp.x_d[i] - fm.x_d[i]) / (2 * h) - cur.v_d[i]);
                     double e2 = fabs((fp.v_d[i] - fm.v_d[i]) / (2 * h) - cur.a_d[i]);
                     double e3 = fabs((fp.eta_d[i] - fm.eta_d[i]) / (2 * h) - cur.eta_d_dot[i]);
-                    double e4 = fabs((fp.eta_d_dot[i] - fm.eta_d_dot[i]) / (2 * h) - cur.eta_d_ddot[i]);
+                    double e4 =
+                        fabs((fp.eta_d_dot[i] - fm.eta_d_dot[i]) / (2 * h) - cur.eta_d_ddot[i]);
                     fd_err = fmax(fd_err, fmax(fmax(e1, e2), fmax(e3, e4)));
                 }
             }
@@ -131,15 +135,15 @@ static void test_envelope_bounds(void **state)
         }
     }
     print_message("  peak load factor %.3f g (bound %.3f), bank %.2f deg, roll rate %.2f deg/s, "
-                  "worst difference %.2e\n", n_peak, msn_guidance_load_bound(&p), phi_peak / DEG,
-                  p_peak / DEG, fd_err);
+                  "worst difference %.2e\n",
+                  n_peak, msn_guidance_load_bound(&p), phi_peak / DEG, p_peak / DEG, fd_err);
     assert_true(fd_err < 1e-5);
     assert_true(phi_peak > 0.8 * p.bank_max); /* the envelope did reach the limits */
     assert_true(p_peak > 0.95 * p.roll_rate_max);
 }
 
-static void run_phase(const msn_guidance_params *p, msn_phase ph, const msn_target *tg,
-                      double T, double *gs, double *chi_dot_out)
+static void run_phase(const msn_guidance_params *p, msn_phase ph, const msn_target *tg, double T,
+                      double *gs, double *chi_dot_out)
 {
     msn_kin k = kin_level();
     k.pos[2] = -5000, k.vel[0] = p->speed_cruise;
@@ -148,7 +152,8 @@ static void run_phase(const msn_guidance_params *p, msn_phase ph, const msn_targ
     msn_point pt;
     msn_target_eval(tg, 0, &pt);
     msn_guidance_enter(p, ph, 0, gs, &pt, &m);
-    for (double t = 0; t < T; t += DT) rk4(p, &m, t, gs, tg);
+    for (double t = 0; t < T; t += DT)
+        rk4(p, &m, t, gs, tg);
     double d[MSN_GS_COUNT];
     msn_target_eval(tg, T, &pt);
     msn_guidance_eval(p, &m, T, gs, &pt, d, NULL);
@@ -169,7 +174,8 @@ static void test_orbit_and_track(void **state)
     /* ORBIT: radius V / chi' = orbit_radius (the bank is set from the speed), altitude held:
      * after 120 s the transients (time constants <= 10 s) are gone; 0.1 % and 1 m */
     run_phase(&p, MSN_PHASE_ORBIT, &tg, 120, gs, &chi_dot);
-    print_message("  orbit radius %.2f m, altitude %.3f m\n", gs[MSN_GS_V] / chi_dot, -gs[MSN_GS_D]);
+    print_message("  orbit radius %.2f m, altitude %.3f m\n", gs[MSN_GS_V] / chi_dot,
+                  -gs[MSN_GS_D]);
     assert_true(fabs(gs[MSN_GS_V] / chi_dot - p.orbit_radius) < 1e-3 * p.orbit_radius);
     assert_true(chi_dot > 0); /* to the right */
     assert_true(fabs(-gs[MSN_GS_D] - 5000) < 1.0);

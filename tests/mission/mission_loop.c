@@ -47,7 +47,8 @@ static void sense(const world *w, double t, const double *gs, msn_kin *k, msn_lo
     msn_flight_demand fd;
     msn_guidance_eval(&w->gp, &w->gm, t, gs, &tp, NULL, &fd);
     *k = kin_level();
-    for (int i = 0; i < 3; i++) k->pos[i] = fd.x_d[i], k->vel[i] = fd.v_d[i];
+    for (int i = 0; i < 3; i++)
+        k->pos[i] = fd.x_d[i], k->vel[i] = fd.v_d[i];
     k->phi = fd.eta_d[0], k->theta = fd.eta_d[1], k->psi = fd.eta_d[2];
     const double pd = fd.eta_d_dot[0], td = fd.eta_d_dot[1], sd = fd.eta_d_dot[2];
     const double sp = sin(k->phi), cp = cos(k->phi), st = sin(k->theta), ct = cos(k->theta);
@@ -65,12 +66,14 @@ static void rk4(const world *w, double t, double *gs, double h)
     double k[4][MSN_GS_COUNT], y[MSN_GS_COUNT];
     const double c[4] = {0, 0.5, 0.5, 1};
     for (int s = 0; s < 4; s++) {
-        for (int i = 0; i < MSN_GS_COUNT; i++) y[i] = gs[i] + (s ? c[s] * h * k[s - 1][i] : 0.0);
+        for (int i = 0; i < MSN_GS_COUNT; i++)
+            y[i] = gs[i] + (s ? c[s] * h * k[s - 1][i] : 0.0);
         msn_point tp;
         msn_target_eval(&w->tg, t + c[s] * h, &tp);
         msn_guidance_eval(&w->gp, &w->gm, t + c[s] * h, y, &tp, k[s], NULL);
     }
-    for (int i = 0; i < MSN_GS_COUNT; i++) gs[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+    for (int i = 0; i < MSN_GS_COUNT; i++)
+        gs[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
 }
 
 static void roots(const world *w, double t, const double *gs, double g[MSN_ROOT_COUNT])
@@ -97,8 +100,9 @@ static void apply(world *w, const msn_phase_result *o)
         double g[MSN_ROOT_COUNT];
         msn_radar_roots(&w->rp, &l, g);
         logged *e = &w->log[w->n_log++];
-        *e = (logged){w->t, w->phase, o->phase, o->shot, l.range, l.off_boresight, g[MSN_ROOT_BEAM],
-                       l.elevation, ""};
+        *e = (logged){w->t,    w->phase,        o->phase,         o->shot,
+                      l.range, l.off_boresight, g[MSN_ROOT_BEAM], l.elevation,
+                      ""};
         snprintf(e->reason, sizeof e->reason, "%s", o->reason);
         print_message("  %8.3f s  %-10s -> %-10s %s\n", w->t, msn_phase_name(w->phase),
                       msn_phase_name(o->phase), o->reason);
@@ -119,7 +123,8 @@ static void event(world *w, int is_timer, int id, int direction)
     sense(w, w->t, w->gs, &k, &l, a, r);
     msn_phase_event ev = {is_timer, id, direction, l.range, l.elevation};
     msn_phase_result o;
-    assert_int_equal(msn_phase_transition(w->phase, &ev, msn_radar_flags(&w->rp, &l), &w->rp, &w->pp, &o), 0);
+    assert_int_equal(
+        msn_phase_transition(w->phase, &ev, msn_radar_flags(&w->rp, &l), &w->rp, &w->pp, &o), 0);
     apply(w, &o);
 }
 
@@ -129,7 +134,8 @@ static void run(world *w, double t_end, double dt)
     k.pos[2] = -5000, k.vel[0] = 250;
     msn_guidance_init(&w->gp, &k, w->gs);
     w->t = 0, w->phase = MSN_PHASE_SEARCH;
-    for (int i = 0; i < MSN_TIMER_COUNT; i++) w->timer_at[i] = NAN;
+    for (int i = 0; i < MSN_TIMER_COUNT; i++)
+        w->timer_at[i] = NAN;
     msn_guidance_enter(&w->gp, MSN_PHASE_SEARCH, 0, w->gs, NULL, &w->gm);
     const double rest[2] = {0, 0};
     msn_pointing_enter(&w->pt, MSN_PHASE_SEARCH, 0, rest, rest, NULL, &w->pm);
@@ -141,7 +147,8 @@ static void run(world *w, double t_end, double dt)
     apply(w, &o);
     int sign[MSN_ROOT_COUNT];
     roots(w, 0, w->gs, g);
-    for (int i = 0; i < MSN_ROOT_COUNT; i++) sign[i] = g[i] > 0 ? 1 : -1;
+    for (int i = 0; i < MSN_ROOT_COUNT; i++)
+        sign[i] = g[i] > 0 ? 1 : -1;
     while (w->t < t_end) {
         double h = dt;
         int timer = -1;
@@ -161,8 +168,10 @@ static void run(world *w, double t_end, double dt)
                 memcpy(ym, w->gs, sizeof ym);
                 rk4(w, w->t, ym, m);
                 roots(w, w->t + m, ym, gm);
-                if ((gm[i] > 0 ? 1 : -1) == sign[i]) lo = m;
-                else hi = m;
+                if ((gm[i] > 0 ? 1 : -1) == sign[i])
+                    lo = m;
+                else
+                    hi = m;
             }
             if (hi < s_first - 1e-12) s_first = hi, crossed = 0;
             if (hi <= s_first + 1e-12) crossed |= 1 << i;
@@ -179,7 +188,8 @@ static void run(world *w, double t_end, double dt)
         }
         memcpy(w->gs, y, sizeof y);
         w->t += h;
-        for (int i = 0; i < MSN_ROOT_COUNT; i++) sign[i] = gn[i] > 0 ? 1 : -1;
+        for (int i = 0; i < MSN_ROOT_COUNT; i++)
+            sign[i] = gn[i] > 0 ? 1 : -1;
         if (timer >= 0) {
             w->timer_at[timer] = NAN;
             event(w, 1, timer, 0);
@@ -216,13 +226,15 @@ static void test_pursuit(void **state)
     tp.vel0[0] = -220, tp.vel0[1] = -60;
     assert_int_equal(msn_target_init(&W.tg, &tp, NULL, 0), 0);
     run(&W, 100, 0.005);
-    const msn_phase want[5] = {MSN_PHASE_TRACK, MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT, MSN_PHASE_BREAK_AWAY};
+    const msn_phase want[5] = {MSN_PHASE_TRACK, MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT,
+                               MSN_PHASE_BREAK_AWAY};
     msn_phase seen[16];
     int n = 0;
     for (int i = 0; i < W.n_log && n < 16; i++)
         if (W.log[i].to != W.log[i].from) seen[n++] = W.log[i].to;
     assert_true(n >= 4);
-    for (int i = 0; i < 4; i++) assert_int_equal(seen[i], want[i]);
+    for (int i = 0; i < 4; i++)
+        assert_int_equal(seen[i], want[i]);
     const logged *det = find(&W, MSN_PHASE_TRACK), *shot = find(&W, MSN_PHASE_SHOOT);
     /* detection on the beam edge: bisection to 1e-12 s at a sweep of < 2 rad/s leaves the
      * off-boresight angle within 1e-11 rad of the half-angle */
@@ -250,7 +262,8 @@ static void test_ground_dead_angle(void **state)
     assert_non_null(strstr(loss->reason, "dead angle below"));
     /* at the loss the line-of-sight elevation is the dead angle's edge, -60 deg: the root is
      * bisected to 1e-12 s and the elevation changes by < 1 rad/s */
-    print_message("  dead-angle loss at %.4f s, elevation %.12f deg\n", loss->t, loss->elevation / DEG);
+    print_message("  dead-angle loss at %.4f s, elevation %.12f deg\n", loss->t,
+                  loss->elevation / DEG);
     assert_true(fabs(loss->elevation + W.rp.dead_elevation) < 1e-9);
 }
 

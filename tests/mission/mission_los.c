@@ -14,7 +14,8 @@ static msn_los los_of(const msn_kin *k, const double rel_from_scanner_N[3])
     r_nb(k->psi, k->theta, k->phi, R);
     mat_vec(R, k->r_S, rS);
     msn_point tg = {{0}, {0}, {0}};
-    for (int i = 0; i < 3; i++) tg.pos[i] = k->pos[i] + rS[i] + rel_from_scanner_N[i];
+    for (int i = 0; i < 3; i++)
+        tg.pos[i] = k->pos[i] + rS[i] + rel_from_scanner_N[i];
     msn_los l;
     msn_los_eval(k, &tg, &l);
     return l;
@@ -37,12 +38,12 @@ static void test_level_cardinal(void **state)
 {
     (void)state;
     msn_kin k = kin_level();
-    expect(los_of(&k, (double[3]){10000, 0, 0}), 0, 0, 10000);      /* straight ahead */
-    expect(los_of(&k, (double[3]){0, 3000, 0}), 90, 0, 3000);       /* abeam right */
-    expect(los_of(&k, (double[3]){0, -3000, 0}), -90, 0, 3000);     /* abeam left */
-    expect(los_of(&k, (double[3]){-1000, 0, 0}), 180, 0, 1000);     /* behind */
-    expect(los_of(&k, (double[3]){0, 0, -2000}), 0, 90, 2000);      /* straight above */
-    expect(los_of(&k, (double[3]){0, 0, 2000}), 0, -90, 2000);      /* straight below */
+    expect(los_of(&k, (double[3]){10000, 0, 0}), 0, 0, 10000);  /* straight ahead */
+    expect(los_of(&k, (double[3]){0, 3000, 0}), 90, 0, 3000);   /* abeam right */
+    expect(los_of(&k, (double[3]){0, -3000, 0}), -90, 0, 3000); /* abeam left */
+    expect(los_of(&k, (double[3]){-1000, 0, 0}), 180, 0, 1000); /* behind */
+    expect(los_of(&k, (double[3]){0, 0, -2000}), 0, 90, 2000);  /* straight above */
+    expect(los_of(&k, (double[3]){0, 0, 2000}), 0, -90, 2000);  /* straight below */
     expect(los_of(&k, (double[3]){1000, 1000, 0}), 45, 0, 1000 * sqrt(2.0));
     /* 30 deg up at 45 deg right: horizontal 1000, height 1000 tan 30 */
     expect(los_of(&k, (double[3]){1000 / sqrt(2.0), 1000 / sqrt(2.0), -1000 * tan(30 * DEG)}), 45,
@@ -88,7 +89,8 @@ static void test_transform_chain(void **state)
         k.psi = rnd(&s, -MSN_PI_T, MSN_PI_T);
         k.theta = rnd(&s, -80 * DEG, 80 * DEG);
         k.phi = rnd(&s, -MSN_PI_T, MSN_PI_T);
-        for (int i = 0; i < 3; i++) k.pos[i] = rnd(&s, -5e3, 5e3);
+        for (int i = 0; i < 3; i++)
+            k.pos[i] = rnd(&s, -5e3, 5e3);
         msn_point tg = {{rnd(&s, -2e4, 2e4), rnd(&s, -2e4, 2e4), rnd(&s, -1e4, 1e4)}, {0}, {0}};
         msn_los l;
         msn_los_eval(&k, &tg, &l);
@@ -99,9 +101,11 @@ static void test_transform_chain(void **state)
         mat_mul(T, Y, RA);
         double bN[3] = {RA[0], RA[3], RA[6]}, rS[3], dN[3];
         mat_vec(R, k.r_S, rS);
-        for (int i = 0; i < 3; i++) dN[i] = tg.pos[i] - k.pos[i] - rS[i];
+        for (int i = 0; i < 3; i++)
+            dN[i] = tg.pos[i] - k.pos[i] - rS[i];
         double r = sqrt(dN[0] * dN[0] + dN[1] * dN[1] + dN[2] * dN[2]);
-        for (int i = 0; i < 3; i++) assert_true(fabs(bN[i] - dN[i] / r) < 1e-12);
+        for (int i = 0; i < 3; i++)
+            assert_true(fabs(bN[i] - dN[i] / r) < 1e-12);
         k.alpha = l.azimuth, k.epsilon = l.elevation;
         msn_los_eval(&k, &tg, &l);
         assert_true(l.off_boresight < 1e-7); /* atan2(|b x d|, b.d): |b x d| / r ~ 1e-16 */
@@ -136,21 +140,26 @@ static void test_rates_finite_difference(void **state)
                         {0}};
         msn_los l0;
         msn_los_eval(&k, &tg, &l0);
-        if (fabs(l0.elevation) > 80 * DEG || l0.range < 200 || fabs(fabs(l0.azimuth) - MSN_PI_T) < 0.1)
+        if (fabs(l0.elevation) > 80 * DEG || l0.range < 200 ||
+            fabs(fabs(l0.azimuth) - MSN_PI_T) < 0.1)
             continue; /* near the vertical or the azimuth wrap a difference quotient misleads */
         const double p = k.pqr[0], q = k.pqr[1], r = k.pqr[2], sp = sin(k.phi), cp = cos(k.phi),
                      tt = tan(k.theta), ct = cos(k.theta);
-        const double eta_dot[3] = {p + (q * sp + r * cp) * tt, q * cp - r * sp, (q * sp + r * cp) / ct};
+        const double eta_dot[3] = {p + (q * sp + r * cp) * tt, q * cp - r * sp,
+                                   (q * sp + r * cp) / ct};
         const double h = 1e-4;
         msn_los lp, lm;
         for (int sign = -1; sign <= 1; sign += 2) {
             msn_kin kk = k;
             msn_point tt2 = tg;
-            kk.phi += sign * h * eta_dot[0], kk.theta += sign * h * eta_dot[1], kk.psi += sign * h * eta_dot[2];
-            for (int i = 0; i < 3; i++) kk.pos[i] += sign * h * k.vel[i], tt2.pos[i] += sign * h * tg.vel[i];
+            kk.phi += sign * h * eta_dot[0], kk.theta += sign * h * eta_dot[1],
+                kk.psi += sign * h * eta_dot[2];
+            for (int i = 0; i < 3; i++)
+                kk.pos[i] += sign * h * k.vel[i], tt2.pos[i] += sign * h * tg.vel[i];
             msn_los_eval(&kk, &tt2, sign > 0 ? &lp : &lm);
         }
-        double az_fd = (lp.azimuth - lm.azimuth) / (2 * h), el_fd = (lp.elevation - lm.elevation) / (2 * h);
+        double az_fd = (lp.azimuth - lm.azimuth) / (2 * h),
+               el_fd = (lp.elevation - lm.elevation) / (2 * h);
         double r_fd = (lp.range - lm.range) / (2 * h);
         assert_true(fabs(az_fd - l0.azimuth_rate) < 1e-7 * (1 + fabs(az_fd)));
         assert_true(fabs(el_fd - l0.elevation_rate) < 1e-7 * (1 + fabs(el_fd)));
@@ -189,10 +198,8 @@ static void test_flow_angles(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_level_cardinal),
-        cmocka_unit_test(test_attitude_by_hand),
-        cmocka_unit_test(test_transform_chain),
-        cmocka_unit_test(test_rates_finite_difference),
+        cmocka_unit_test(test_level_cardinal),  cmocka_unit_test(test_attitude_by_hand),
+        cmocka_unit_test(test_transform_chain), cmocka_unit_test(test_rates_finite_difference),
         cmocka_unit_test(test_flow_angles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -22,6 +22,7 @@ typedef struct row {
     const char *reason;         /* a substring of the reason; "" for none */
 } row;
 
+/* clang-format off */
 static const row table[] = {
     /* SEARCH: the beam sweeps onto a target in range and field: detected, TRACK starts */
     {MSN_PHASE_SEARCH, ROOT(MSN_ROOT_BEAM, +1), SEEN, 0, 0, MSN_PHASE_TRACK, 0, {C, C, S, C}, "detected"},
@@ -63,6 +64,7 @@ static const row table[] = {
     /* ORBIT ignores a stale shot timer */
     {MSN_PHASE_ORBIT, TIMER(MSN_TIMER_SHOT), 0, 0, 0, MSN_PHASE_ORBIT, 0, {K, K, K, K}, ""},
 };
+/* clang-format on */
 
 static void test_table(void **state)
 {
@@ -77,20 +79,25 @@ static void test_table(void **state)
         msn_phase_event ev = {r->is_timer, r->id, r->direction, 2500.0, -0.3};
         msn_phase_result o;
         assert_int_equal(msn_phase_transition(r->from, &ev, r->flags, &rp, &pp, &o), 0);
-        print_message("  %-10s -> %-10s %s\n", msn_phase_name(r->from), msn_phase_name(o.phase), o.reason);
+        print_message("  %-10s -> %-10s %s\n", msn_phase_name(r->from), msn_phase_name(o.phase),
+                      o.reason);
         assert_int_equal(o.phase, r->to);
         assert_int_equal(o.changed, r->to != r->from);
         assert_int_equal(o.shot, r->shot);
         for (int t = 0; t < MSN_TIMER_COUNT; t++) {
             assert_int_equal(o.timer[t], r->timer[t]);
             if (o.timer[t] == MSN_TIMER_START) {
-                double want = t == MSN_TIMER_DWELL ? r->dwell : t == MSN_TIMER_LOSS ? r->loss_time
-                              : t == MSN_TIMER_TRACK ? pp.track_time : pp.shot_time;
+                double want = t == MSN_TIMER_DWELL   ? r->dwell
+                              : t == MSN_TIMER_LOSS  ? r->loss_time
+                              : t == MSN_TIMER_TRACK ? pp.track_time
+                                                     : pp.shot_time;
                 assert_true(o.timer_delay[t] == want);
             }
         }
-        if (r->reason[0]) assert_non_null(strstr(o.reason, r->reason));
-        else assert_string_equal(o.reason, "");
+        if (r->reason[0])
+            assert_non_null(strstr(o.reason, r->reason));
+        else
+            assert_string_equal(o.reason, "");
     }
 }
 
@@ -126,7 +133,8 @@ static void test_names(void **state)
     msn_phase p;
     char err[160] = "";
     for (int i = 0; i < MSN_PHASE_COUNT; i++) {
-        assert_int_equal(msn_phase_parse(msn_phase_name((msn_phase)i), "x", &p, err, sizeof err), 0);
+        assert_int_equal(msn_phase_parse(msn_phase_name((msn_phase)i), "x", &p, err, sizeof err),
+                         0);
         assert_int_equal(p, i);
     }
     assert_int_equal(msn_phase_parse("break away", "x", &p, err, sizeof err), 0);

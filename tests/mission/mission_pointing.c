@@ -48,7 +48,8 @@ static void test_scan_ramp_in_and_switches(void **state)
     msn_pointing_enter(&p, MSN_PHASE_SEARCH, 0, rest, zero, NULL, &m);
     print_message("  ramp-in blend %.3f s azimuth, %.3f s elevation\n", m.T[0], m.T[1]);
     double scan_peak[2], worst_fd = 0, worst_acc[2] = {0, 0}, worst_rate[2] = {0, 0};
-    for (int a = 0; a < 2; a++) scan_peak[a] = p.scan[a].amplitude * 2 * 3.14159265358979 * p.scan[a].frequency;
+    for (int a = 0; a < 2; a++)
+        scan_peak[a] = p.scan[a].amplitude * 2 * 3.14159265358979 * p.scan[a].frequency;
     double a0[2], r0[2];
     eval_at(&p, &m, 0, a0, r0);
     assert_true(a0[0] == 0 && a0[1] == 0 && r0[0] == 0 && r0[1] == 0); /* starts at rest */
@@ -85,8 +86,10 @@ static void test_scan_ramp_in_and_switches(void **state)
         los_at(t_sw[i], &l);
         msn_pointing_enter(&p, to[i], t_sw[i], a, r, &l, &m);
         eval_at(&p, &m, t_sw[i], a2, r2);
-        for (int k = 0; k < 2; k++) assert_true(fabs(a2[k] - a[k]) < 1e-15 && fabs(r2[k] - r[k]) < 1e-15);
-        for (double t = t_sw[i] + 2e-5; t < t_sw[i] + 1.8; t += 0.01) assert_true(rate_error(&p, &m, t) < 1e-6);
+        for (int k = 0; k < 2; k++)
+            assert_true(fabs(a2[k] - a[k]) < 1e-15 && fabs(r2[k] - r[k]) < 1e-15);
+        for (double t = t_sw[i] + 2e-5; t < t_sw[i] + 1.8; t += 0.01)
+            assert_true(rate_error(&p, &m, t) < 1e-6);
         if (i == 0) { /* after the blend the demand is the line of sight itself */
             double tt = t_sw[0] + fmax(m.T[0], m.T[1]) + 0.01;
             eval_at(&p, &m, tt, a, r);

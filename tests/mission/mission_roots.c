@@ -28,8 +28,10 @@ static double bisect(const msn_radar_params *p, geometry_fn geo, int root, doubl
     assert_true(ga * gb < 0);
     while (b - a > 1e-12) {
         double m = 0.5 * (a + b), gm = root_at(p, geo, root, m);
-        if ((gm > 0) == (ga > 0)) a = m, ga = gm;
-        else b = m;
+        if ((gm > 0) == (ga > 0))
+            a = m, ga = gm;
+        else
+            b = m;
     }
     return 0.5 * (a + b);
 }
@@ -55,10 +57,12 @@ static void test_beam_and_azimuth_travel(void **state)
     /* beam: the angle off the boresight is atan(|y| / X): edges at y = -+X tan(2 deg) */
     double t_in = (-X_AHEAD * tan(p.beam_half_angle) - Y_START) / V_CROSS;
     double t_out = (X_AHEAD * tan(p.beam_half_angle) - Y_START) / V_CROSS;
-    double b_in = bisect(&p, crossing, MSN_ROOT_BEAM, 0, 30), b_out = bisect(&p, crossing, MSN_ROOT_BEAM, 30, 60);
-    print_message("  beam: in %.12f (analytic %.12f), out %.12f (%.12f)\n", b_in, t_in, b_out, t_out);
+    double b_in = bisect(&p, crossing, MSN_ROOT_BEAM, 0, 30),
+           b_out = bisect(&p, crossing, MSN_ROOT_BEAM, 30, 60);
+    print_message("  beam: in %.12f (analytic %.12f), out %.12f (%.12f)\n", b_in, t_in, b_out,
+                  t_out);
     assert_true(fabs(b_in - t_in) < 1e-9 && fabs(b_out - t_out) < 1e-9);
-    assert_true(root_at(&p, crossing, MSN_ROOT_BEAM, 30) > 0);  /* > 0 inside the beam */
+    assert_true(root_at(&p, crossing, MSN_ROOT_BEAM, 30) > 0); /* > 0 inside the beam */
     assert_true(root_at(&p, crossing, MSN_ROOT_BEAM, 0) < 0);
     /* field of regard in azimuth: its edge y = -X tan(60 deg) = -13856 m is passed at
      * t = -39.28 s (the crossing started before t = 0) */
@@ -86,7 +90,8 @@ static void test_elevation_travel(void **state)
     double t_el = 5000 * tan(p.el_travel) / 300;
     double f = bisect(&p, climbing, MSN_ROOT_FIELD, 1, 60);
     double d = bisect(&p, climbing, MSN_ROOT_DEAD_ANGLE, 1, 60);
-    print_message("  elevation: field out %.12f, dead angle in %.12f (analytic %.12f)\n", f, d, t_el);
+    print_message("  elevation: field out %.12f, dead angle in %.12f (analytic %.12f)\n", f, d,
+                  t_el);
     assert_true(fabs(f - t_el) < 1e-9 && fabs(d - t_el) < 1e-9);
     /* a dead angle wider than the travel is entered later, at its own elevation */
     p.dead_elevation = 70 * DEG;
@@ -177,10 +182,8 @@ static void test_bad_parameters(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_beam_and_azimuth_travel),
-        cmocka_unit_test(test_elevation_travel),
-        cmocka_unit_test(test_dead_angle_below),
-        cmocka_unit_test(test_ranges),
+        cmocka_unit_test(test_beam_and_azimuth_travel), cmocka_unit_test(test_elevation_travel),
+        cmocka_unit_test(test_dead_angle_below),        cmocka_unit_test(test_ranges),
         cmocka_unit_test(test_bad_parameters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

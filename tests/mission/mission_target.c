@@ -25,13 +25,15 @@ static void mixed_track(msn_target_params *p)
     msn_segment *s = p->segments;
     s[0].kind = MSN_SEG_STRAIGHT, s[0].duration = 10;
     s[1].kind = MSN_SEG_TURN, s[1].duration = 20, s[1].turn_rate = 3 * DEG;
-    s[2].kind = MSN_SEG_WEAVE, s[2].duration = 35, s[2].weave_amplitude = 25 * DEG, s[2].weave_period = 20;
+    s[2].kind = MSN_SEG_WEAVE, s[2].duration = 35, s[2].weave_amplitude = 25 * DEG,
+    s[2].weave_period = 20;
     s[3].kind = MSN_SEG_WAYPOINTS, s[3].n_waypoints = 3;
     /* waypoints relative to where segment 3 starts are unknown here: place them far ahead */
     double w[3][3] = {{45000, 20000, -4200}, {52000, 22000, -4500}, {58000, 18000, -4300}};
     memcpy(s[3].waypoints, w, sizeof w);
     s[3].speed = 260;
-    s[4].kind = MSN_SEG_EVASIVE, s[4].start_time = 200, s[4].load_factor = 7, s[4].heading_change = -120 * DEG;
+    s[4].kind = MSN_SEG_EVASIVE, s[4].start_time = 200, s[4].load_factor = 7,
+    s[4].heading_change = -120 * DEG;
     s[5].kind = MSN_SEG_TURN, s[5].duration = 15, s[5].turn_rate = -2 * DEG;
     p->n_segments = 6;
 }
@@ -57,7 +59,8 @@ static void test_joins_continuous(void **state)
          * < 1e-9 m (|a| < 100 m/s^2) plus rounding (1e-16 x 6e4 m): 1e-6 m holds only if the
          * position is continuous; the velocity moves by |a| 2d < 2e-4 m/s */
         double ext[3];
-        for (int k = 0; k < 3; k++) ext[k] = L.pos[k] + 2 * d * L.vel[k];
+        for (int k = 0; k < 3; k++)
+            ext[k] = L.pos[k] + 2 * d * L.vel[k];
         print_message("  join %d at %.4f s: dpos %.2e m, dvel %.2e m/s\n", j, t, dist(ext, R.pos),
                       dist(L.vel, R.vel));
         assert_true(dist(ext, R.pos) < 1e-6);
@@ -140,15 +143,18 @@ static void test_kinds_independent(void **state)
     for (int i = 0; i <= N; i++) {
         msn_target_eval(&tg, 50.0 * i / N, &o);
         double w = (i == 0 || i == N) ? 1 : (i % 2 ? 4 : 2);
-        for (int k = 0; k < 3; k++) q[k] += w * o.vel[k] * (50.0 / N) / 3;
+        for (int k = 0; k < 3; k++)
+            q[k] += w * o.vel[k] * (50.0 / N) / 3;
         double chi = 40 * DEG * sin(2 * 3.14159265358979 * (50.0 * i / N) / 16);
         assert_true(fabs(atan2(o.vel[1], o.vel[0]) - chi) < 1e-12);
     }
     msn_target_eval(&tg, 50, &o);
-    for (int k = 0; k < 3; k++) assert_true(fabs(p.pos0[k] + q[k] - o.pos[k]) < 1e-6);
+    for (int k = 0; k < 3; k++)
+        assert_true(fabs(p.pos0[k] + q[k] - o.pos[k]) < 1e-6);
     /* waypoints: through every point, acceleration continuous at the interior knots */
     one_segment(&p, MSN_SEG_WAYPOINTS);
-    double w[4][3] = {{5000, 1000, -3000}, {9000, 4000, -3200}, {12000, 3000, -3100}, {15000, 6000, -3000}};
+    double w[4][3] = {
+        {5000, 1000, -3000}, {9000, 4000, -3200}, {12000, 3000, -3100}, {15000, 6000, -3000}};
     memcpy(p.segments[0].waypoints, w, sizeof w);
     p.segments[0].n_waypoints = 4;
     assert_int_equal(msn_target_init(&tg, &p, NULL, 0), 0);
@@ -193,13 +199,15 @@ static void test_bad_parameters(void **state)
     p.cls = MSN_TARGET_MISSILE;
     assert_int_equal(msn_target_init(&tg, &p, NULL, 0), 0); /* a missile can */
     one_segment(&p, MSN_SEG_TURN);
-    p.segments[0].turn_rate = 30 * DEG, p.segments[0].duration = 5; /* 240 m/s at 30 deg/s: 12.6 g */
+    p.segments[0].turn_rate = 30 * DEG,
+    p.segments[0].duration = 5; /* 240 m/s at 30 deg/s: 12.6 g */
     expect_bad(&p, "target.segments[0].turn_rate");
     one_segment(&p, MSN_SEG_STRAIGHT);
     p.segments[0].duration = -3;
     expect_bad(&p, "target.segments[0].duration");
     one_segment(&p, MSN_SEG_WEAVE);
-    p.segments[0].duration = 10, p.segments[0].weave_period = 10, p.segments[0].weave_amplitude = 100 * DEG;
+    p.segments[0].duration = 10, p.segments[0].weave_period = 10,
+    p.segments[0].weave_amplitude = 100 * DEG;
     expect_bad(&p, "target.segments[0].weave_amplitude");
     mixed_track(&p);
     p.segments[4].start_time = 50; /* before the end of the waypoints */
@@ -220,7 +228,8 @@ static void test_bad_parameters(void **state)
     assert_int_equal(kind, MSN_SEG_EVASIVE);
     assert_int_equal(msn_target_class_parse("missile", "c", &cls, err, sizeof err), 0);
     assert_int_equal(cls, MSN_TARGET_MISSILE);
-    assert_true(msn_segment_kind_parse("loop", "target.segments[3].kind", &kind, err, sizeof err) < 0);
+    assert_true(msn_segment_kind_parse("loop", "target.segments[3].kind", &kind, err, sizeof err) <
+                0);
     assert_field(err, "target.segments[3].kind");
     assert_true(msn_target_class_parse("ship", "target.class", &cls, err, sizeof err) < 0);
     assert_field(err, "target.class");

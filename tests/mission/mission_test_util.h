@@ -52,7 +52,8 @@ static inline void r_nb(double psi, double theta, double phi, double R[9])
 
 static inline void mat_vec(const double R[9], const double v[3], double o[3])
 {
-    for (int i = 0; i < 3; i++) o[i] = R[3 * i] * v[0] + R[3 * i + 1] * v[1] + R[3 * i + 2] * v[2];
+    for (int i = 0; i < 3; i++)
+        o[i] = R[3 * i] * v[0] + R[3 * i + 1] * v[1] + R[3 * i + 2] * v[2];
 }
 
 /* A level aircraft at the origin heading north, at rest, scanner at docs/model.md's r_S. */
