@@ -10,30 +10,15 @@
 
 #include "mission/msn_guidance.h"
 #include "mission/msn_target.h"
+#include "guidance_rk4.h"
 #include "mission_test_util.h"
 
 #define DT 0.01
 
-static void rk4_step(const msn_guidance_params *p, const msn_guidance_memory *m, double t,
-                     double *gs, const msn_target *tg, double dt)
-{
-    double k[4][MSN_GS_COUNT], y[MSN_GS_COUNT];
-    const double c[4] = {0, 0.5, 0.5, 1};
-    for (int s = 0; s < 4; s++) {
-        for (int i = 0; i < MSN_GS_COUNT; i++)
-            y[i] = gs[i] + (s ? c[s] * dt * k[s - 1][i] : 0.0);
-        msn_point pt;
-        msn_target_eval(tg, t + c[s] * dt, &pt);
-        msn_guidance_eval(p, m, t + c[s] * dt, y, &pt, k[s], NULL);
-    }
-    for (int i = 0; i < MSN_GS_COUNT; i++)
-        gs[i] += dt / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
-}
-
 static void rk4(const msn_guidance_params *p, const msn_guidance_memory *m, double t, double *gs,
                 const msn_target *tg)
 {
-    rk4_step(p, m, t, gs, tg, DT);
+    guidance_rk4(p, m, t, gs, tg, DT);
 }
 
 static void demand_at(const msn_guidance_params *p, const msn_guidance_memory *m, double t,
@@ -117,8 +102,8 @@ static void test_envelope_bounds(void **state)
                 const double h = 1e-4;
                 double gp[MSN_GS_COUNT], gm[MSN_GS_COUNT];
                 memcpy(gp, gs, sizeof gp), memcpy(gm, gs, sizeof gm);
-                rk4_step(&p, &m, t, gp, &tg, h);
-                rk4_step(&p, &m, t, gm, &tg, -h);
+                guidance_rk4(&p, &m, t, gp, &tg, h);
+                guidance_rk4(&p, &m, t, gm, &tg, -h);
                 msn_flight_demand fp, fm;
                 demand_at(&p, &m, t + h, gp, &tg, &fp);
                 demand_at(&p, &m, t - h, gm, &tg, &fm);

@@ -13,6 +13,7 @@
 #include "mission/msn_phase.h"
 #include "mission/msn_pointing.h"
 #include "mission/msn_target.h"
+#include "guidance_rk4.h"
 #include "mission_test_util.h"
 
 typedef struct logged {
@@ -63,17 +64,7 @@ static void sense(const world *w, double t, const double *gs, msn_kin *k, msn_lo
 
 static void rk4(const world *w, double t, double *gs, double h)
 {
-    double k[4][MSN_GS_COUNT], y[MSN_GS_COUNT];
-    const double c[4] = {0, 0.5, 0.5, 1};
-    for (int s = 0; s < 4; s++) {
-        for (int i = 0; i < MSN_GS_COUNT; i++)
-            y[i] = gs[i] + (s ? c[s] * h * k[s - 1][i] : 0.0);
-        msn_point tp;
-        msn_target_eval(&w->tg, t + c[s] * h, &tp);
-        msn_guidance_eval(&w->gp, &w->gm, t + c[s] * h, y, &tp, k[s], NULL);
-    }
-    for (int i = 0; i < MSN_GS_COUNT; i++)
-        gs[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+    guidance_rk4(&w->gp, &w->gm, t, gs, &w->tg, h);
 }
 
 static void roots(const world *w, double t, const double *gs, double g[MSN_ROOT_COUNT])
@@ -226,7 +217,7 @@ static void test_pursuit(void **state)
     tp.vel0[0] = -220, tp.vel0[1] = -60;
     assert_int_equal(msn_target_init(&W.tg, &tp, NULL, 0), 0);
     run(&W, 100, 0.005);
-    const msn_phase want[5] = {MSN_PHASE_TRACK, MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT,
+    const msn_phase want[4] = {MSN_PHASE_TRACK, MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT,
                                MSN_PHASE_BREAK_AWAY};
     msn_phase seen[16];
     int n = 0;
@@ -236,6 +227,7 @@ static void test_pursuit(void **state)
     for (int i = 0; i < 4; i++)
         assert_int_equal(seen[i], want[i]);
     const logged *det = find(&W, MSN_PHASE_TRACK), *shot = find(&W, MSN_PHASE_SHOOT);
+    if (!det || !shot) fail_msg("no detection or no shot recorded");
     /* detection on the beam edge: bisection to 1e-12 s at a sweep of < 2 rad/s leaves the
      * off-boresight angle within 1e-11 rad of the half-angle */
     print_message("  detection at %.6f s, off boresight %.12f deg, g_beam %.1e\n", det->t,
