@@ -89,6 +89,11 @@ static void test_envelope_bounds(void **state)
             assert_true(fabs(gs[MSN_GS_GAMMA]) <= p.gamma_max);
             assert_true(fabs(gs[MSN_GS_GAMMA_DOT]) <= p.gamma_rate_max * (1 + 1e-12));
             assert_true(gs[MSN_GS_V] >= p.speed_min);
+            /* body roll rate p = phi' - psi' sin(theta): within roll_rate_max plus the largest
+             * heading rate g0 tan(bank_max) / speed_min times sin(gamma_max) */
+            const double p_body = cur.eta_d_dot[0] - cur.eta_d_dot[2] * sin(cur.eta_d[1]);
+            assert_true(fabs(p_body) <= p.roll_rate_max + 9.80665 * tan(p.bank_max) / p.speed_min *
+                                                              sin(p.gamma_max));
             /* zero sideslip and angle of attack: the demanded nose is along v_d (1e-12) */
             double R[9], Vd = sqrt(cur.v_d[0] * cur.v_d[0] + cur.v_d[1] * cur.v_d[1] +
                                    cur.v_d[2] * cur.v_d[2]);
@@ -188,6 +193,29 @@ static void expect_bad(msn_guidance_params p, const char *field)
     assert_field(err, field);
 }
 
+/* The target passing behind the aircraft: the bank command, hence the bank acceleration,
+ * is continuous through the bearing's wrap at +-180 deg (both sides within 1e-6 rad/s^2 of
+ * each other and of the value exactly behind, where the shaping f(e) = (pi/2) sin e is 0). */
+static void test_target_behind_continuous(void **state)
+{
+    (void)state;
+    msn_guidance_params p;
+    msn_guidance_params_default(&p);
+    msn_kin k = kin_level();
+    k.pos[2] = -5000, k.vel[0] = 250;
+    double gs[MSN_GS_COUNT], d[3][MSN_GS_COUNT];
+    msn_guidance_init(&p, &k, gs);
+    msn_guidance_memory m;
+    const double y[3] = {-1e-6, 0.0, 1e-6}; /* 10 km behind, just left, on, just right */
+    for (int i = 0; i < 3; i++) {
+        msn_point tp = {{-10000, y[i], -5000}, {0}, {0}};
+        msn_guidance_enter(&p, MSN_PHASE_TRACK, 0, gs, &tp, &m);
+        msn_guidance_eval(&p, &m, 0, gs, &tp, d[i], NULL);
+    }
+    assert_true(fabs(d[0][MSN_GS_PHI_DOT] - d[2][MSN_GS_PHI_DOT]) < 1e-6);
+    assert_true(fabs(d[1][MSN_GS_PHI_DOT] - d[2][MSN_GS_PHI_DOT]) < 1e-6);
+}
+
 static void test_bad_parameters(void **state)
 {
     (void)state;
@@ -208,6 +236,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_envelope_bounds),
         cmocka_unit_test(test_orbit_and_track),
+        cmocka_unit_test(test_target_behind_continuous),
         cmocka_unit_test(test_bad_parameters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
