@@ -1,7 +1,11 @@
 /* Scanner pointing demand per mission phase (msn_pointing): the azimuth and elevation joint
  * angle demands and their joint rates.
  *
- * SEARCH and ORBIT: a sinusoidal scan per axis, center + amplitude sin(2 pi f t + phase).
+ * SEARCH and ORBIT: a sinusoidal scan per axis, center + amplitude sin(2 pi f t + phase). With
+ * `stabilised` (the default) the scan angles are azimuth and elevation in the local-level frame
+ * of the aircraft's heading, Rz(psi) (roll and pitch taken out, as a fighter radar's search
+ * does), turned into joint angles and exact joint rates through the aircraft's attitude and
+ * rotation: a banked ORBIT still sweeps the horizon. In level flight the two coincide.
  * TRACK, PURSUIT, SHOOT, BREAK_AWAY: the line-of-sight angles and rates (msn_los_eval()).
  * At every phase switch (and at t = 0) the demand blends from where it was into the new goal:
  *     d = (1 - b) h + b goal,  d' = (1 - b) h' + b goal' + b' (goal - h),
@@ -35,6 +39,7 @@ typedef struct msn_pointing_params {
     double rate_max;       /* the servo's maximum velocity (rad/s); default 120 deg/s */
     double accel_max;      /* acceleration budget of a blend (rad/s^2); default 20 */
     double blend_min;      /* shortest blend (s) > 0; default 0.4 */
+    int stabilised;        /* 1: the scan is roll and pitch stabilised (default); 0: in S */
 } msn_pointing_params;
 
 /* Discrete memory, set only at a phase switch by msn_pointing_enter(). */
@@ -56,16 +61,24 @@ void msn_pointing_params_default(msn_pointing_params *p);
 int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t errlen);
 
 /* The memory for entering phase at t, from the demand (angle[2], rate[2]) in force just before
- * the switch (at t = 0: the measured angles and zero rates) and, for the tracking phases, the
- * line of sight at t (los may be NULL otherwise). */
+ * the switch (at t = 0: the measured angles and zero rates), the aircraft state k (read by a
+ * stabilised scan; may be NULL otherwise) and, for the tracking phases, the line of sight at t
+ * (los may be NULL otherwise). */
 void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
-                        const double angle[2], const double rate[2], const msn_los *los,
-                        msn_pointing_memory *mem);
+                        const double angle[2], const double rate[2], const msn_kin *k,
+                        const msn_los *los, msn_pointing_memory *mem);
 
-/* The demand at t: joint angles into angle[2] and joint rates into rate[2]. los is the line of
- * sight at t (read only in the tracking phases; may be NULL otherwise). Continuous in t and the
- * state inside a phase and through a switch. */
+/* The demand at t: joint angles into angle[2] and joint rates into rate[2]. k is the aircraft
+ * state at t (read by a stabilised scan; NULL gives the scan in S), los the line of sight at t
+ * (read only in the tracking phases; may be NULL otherwise). Continuous in t and the state
+ * inside a phase and through a switch. */
 void msn_pointing_eval(const msn_pointing_params *p, const msn_pointing_memory *mem, double t,
-                       const msn_los *los, double angle[2], double rate[2]);
+                       const msn_kin *k, const msn_los *los, double angle[2], double rate[2]);
+
+/* The joint angles and joint rates that point the boresight along the local-level direction
+ * (azimuth az from the heading, elevation el above the horizon) and its rates, for the aircraft
+ * state k. k, angle and rate must not be NULL. */
+void msn_pointing_level_to_joint(const msn_kin *k, double az, double el, double az_dot,
+                                 double el_dot, double angle[2], double rate[2]);
 
 #endif

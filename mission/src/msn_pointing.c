@@ -21,6 +21,7 @@ void msn_pointing_params_default(msn_pointing_params *p)
     p->rate_max = 120.0 * deg;
     p->accel_max = 20.0;
     p->blend_min = 0.4;
+    p->stabilised = 1;
 }
 
 int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t len)
@@ -66,12 +67,58 @@ static void scan_goal(const msn_scan_axis *s, double t, double *x, double *x_dot
     *x_dot = s->amplitude * w * cos(w * t + s->phase);
 }
 
+void msn_pointing_level_to_joint(const msn_kin *k, double az, double el, double az_dot,
+                                 double el_dot, double angle[2], double rate[2])
+{
+    /* the direction in the heading frame H = Rz(psi) and its rate there */
+    const double ca = cos(az), sa = sin(az), ce = cos(el), se = sin(el);
+    const double uH[3] = {ce * ca, ce * sa, -se};
+    const double uH_dot[3] = {-ce * sa * az_dot - se * ca * el_dot,
+                              ce * ca * az_dot - se * sa * el_dot, -ce * el_dot};
+    /* to N: u = Rz(psi) uH, u' = Rz(psi) uH' + psi' e_z x u */
+    const double cp = cos(k->psi), sp = sin(k->psi);
+    const double psi_dot = (k->pqr[1] * sin(k->phi) + k->pqr[2] * cos(k->phi)) / cos(k->theta);
+    double u[3] = {cp * uH[0] - sp * uH[1], sp * uH[0] + cp * uH[1], uH[2]};
+    double u_dot[3] = {cp * uH_dot[0] - sp * uH_dot[1] - psi_dot * u[1],
+                       sp * uH_dot[0] + cp * uH_dot[1] + psi_dot * u[0], uH_dot[2]};
+    /* a point L along u from the scanner, moving with it: its line of sight is exactly u, and
+     * msn_los_eval() gives the angles and rates (d' = L R^T u' - omega x d) */
+    const double L = 1e4;
+    double R[9], rS_N[3], w_rS[3], w_rS_N[3];
+    msn_cardan(k->psi, k->theta, k->phi, R);
+    msn_mul(R, k->r_S, rS_N);
+    msn_cross(k->pqr, k->r_S, w_rS);
+    msn_mul(R, w_rS, w_rS_N);
+    msn_point pt;
+    for (int i = 0; i < 3; i++) {
+        pt.pos[i] = k->pos[i] + rS_N[i] + L * u[i];
+        pt.vel[i] = k->vel[i] + w_rS_N[i] + L * u_dot[i];
+        pt.acc[i] = 0.0;
+    }
+    msn_los los;
+    msn_los_eval(k, &pt, &los);
+    angle[0] = los.azimuth, angle[1] = los.elevation;
+    rate[0] = los.azimuth_rate, rate[1] = los.elevation_rate;
+}
+
+/* The scan goal of both axes at t, stabilised through k when asked and k is given. */
+static void scan_goals(const msn_pointing_params *p, double t, const msn_kin *k, double g[2],
+                       double g_dot[2])
+{
+    for (int a = 0; a < 2; a++)
+        scan_goal(&p->scan[a], t, &g[a], &g_dot[a]);
+    if (p->stabilised && k)
+        msn_pointing_level_to_joint(k, g[0], g[1], g_dot[0], g_dot[1], g, g_dot);
+}
+
 void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
-                        const double angle[2], const double rate[2], const msn_los *los,
-                        msn_pointing_memory *mem)
+                        const double angle[2], const double rate[2], const msn_kin *k,
+                        const msn_los *los, msn_pointing_memory *mem)
 {
     mem->tracking = msn_phase_is_tracking(phase) && los;
     mem->t0 = t;
+    double sg[2], sg_dot[2];
+    scan_goals(p, t, k, sg, sg_dot);
     for (int a = 0; a < 2; a++) {
         mem->a0[a] = angle[a];
         mem->r0[a] = rate[a];
@@ -83,7 +130,9 @@ void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
             const double g = a ? los->elevation : los->azimuth;
             const double gr = a ? los->elevation_rate : los->azimuth_rate;
             dist = fabs(g - angle[a]) + fabs(gr) * p->blend_min;
-        } else {
+        } else if (p->stabilised && k) { /* to the goal now, plus its whole swing */
+            dist = fabs(sg[a] - angle[a]) + 2 * p->scan[a].amplitude;
+        } else { /* to the scan's farthest point */
             dist = fabs(p->scan[a].center - angle[a]) + p->scan[a].amplitude;
         }
         dist += fabs(rate[a]) * mem->tau[a];
@@ -94,16 +143,17 @@ void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
 }
 
 void msn_pointing_eval(const msn_pointing_params *p, const msn_pointing_memory *mem, double t,
-                       const msn_los *los, double angle[2], double rate[2])
+                       const msn_kin *k, const msn_los *los, double angle[2], double rate[2])
 {
     const double s = fmax(t - mem->t0, 0.0);
+    double sg[2] = {0, 0}, sg_dot[2] = {0, 0};
+    const int tracking = mem->tracking && los;
+    if (!tracking) scan_goals(p, t, k, sg, sg_dot);
     for (int a = 0; a < 2; a++) {
-        double goal, goal_dot;
-        if (mem->tracking && los) {
+        double goal = sg[a], goal_dot = sg_dot[a];
+        if (tracking) {
             goal = a ? los->elevation : los->azimuth;
             goal_dot = a ? los->elevation_rate : los->azimuth_rate;
-        } else {
-            scan_goal(&p->scan[a], t, &goal, &goal_dot);
         }
         const double u = s / mem->T[a];
         if (u >= 1.0) {

@@ -1,12 +1,13 @@
-/* The whole mission in a kinematic loop, called exactly as docs/mission.md section 6 asks the
+/* The whole mission in a kinematic loop, called exactly as docs/mission.md section 7 asks the
  * simulation to: the guidance states integrated by RK4, a perfect autopilot (the aircraft is
  * the virtual aircraft) and perfect servos (the antenna is at the pointing demand), root
  * functions watched for sign changes and bisected, timers fired at their times. Checks: the
- * pursuit's phase sequence SEARCH, TRACK, PURSUIT, SHOOT, BREAK_AWAY; the detection at the
- * instant the beam edge reaches the target (the beam root function is zero there and the
- * off-boresight angle is the half-angle); the shot at the shooting range; a ground target
- * overflown in level flight is lost to the dead angle below at the geometric instant; with
- * nothing in range the aircraft searches level all along. */
+ * pursuit's phase sequence SEARCH, TRACK, PURSUIT, SHOOT, BREAK_AWAY, ORBIT and TRACK again (a
+ * re-acquisition while orbiting); the detection at the instant the beam edge reaches the
+ * target (the beam root function is zero there and the off-boresight angle is the
+ * half-angle); the shot at the shooting range; a ground target overflown in level flight is
+ * lost to the dead angle below at the geometric instant; with nothing in range the aircraft
+ * searches level all along. */
 #include <stdio.h>
 
 #include "mission/msn_guidance.h"
@@ -57,7 +58,7 @@ static void sense(const world *w, double t, const double *gs, msn_kin *k, msn_lo
     k->pqr[1] = td * cp + sd * sp * ct;
     k->pqr[2] = -td * sp + sd * cp * ct;
     msn_los_eval(k, &tp, los); /* the line of sight does not depend on the antenna angles */
-    msn_pointing_eval(&w->pt, &w->pm, t, los, ang, rate);
+    msn_pointing_eval(&w->pt, &w->pm, t, k, los, ang, rate);
     k->alpha = ang[0], k->epsilon = ang[1], k->alpha_dot = rate[0], k->epsilon_dot = rate[1];
     msn_los_eval(k, &tp, los); /* again, for the boresight */
 }
@@ -103,7 +104,7 @@ static void apply(world *w, const msn_phase_result *o)
     msn_point tp;
     msn_target_eval(&w->tg, w->t, &tp);
     msn_guidance_enter(&w->gp, w->phase, w->t, w->gs, &tp, &w->gm);
-    msn_pointing_enter(&w->pt, w->phase, w->t, ang, rate, &l, &w->pm); /* from the old demand */
+    msn_pointing_enter(&w->pt, w->phase, w->t, ang, rate, &k, &l, &w->pm); /* from the old demand */
 }
 
 static void event(world *w, int is_timer, int id, int direction)
@@ -129,7 +130,7 @@ static void run(world *w, double t_end, double dt)
         w->timer_at[i] = NAN;
     msn_guidance_enter(&w->gp, MSN_PHASE_SEARCH, 0, w->gs, NULL, &w->gm);
     const double rest[2] = {0, 0};
-    msn_pointing_enter(&w->pt, MSN_PHASE_SEARCH, 0, rest, rest, NULL, &w->pm);
+    msn_pointing_enter(&w->pt, MSN_PHASE_SEARCH, 0, rest, rest, &k, NULL, &w->pm);
     msn_los l;
     double a[2], r[2], g[MSN_ROOT_COUNT], gn[MSN_ROOT_COUNT];
     sense(w, 0, w->gs, &k, &l, a, r);
@@ -216,15 +217,17 @@ static void test_pursuit(void **state)
     tp.pos0[0] = 45000, tp.pos0[1] = 8000, tp.pos0[2] = -4500;
     tp.vel0[0] = -220, tp.vel0[1] = -60;
     assert_int_equal(msn_target_init(&W.tg, &tp, NULL, 0), 0);
-    run(&W, 100, 0.005);
-    const msn_phase want[4] = {MSN_PHASE_TRACK, MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT,
-                               MSN_PHASE_BREAK_AWAY};
+    run(&W, 240, 0.005);
+    /* then the head-on pass leaves the field, the aircraft orbits (banked 47 deg, the scan
+     * stabilised) and finds the target again */
+    const msn_phase want[6] = {MSN_PHASE_TRACK,      MSN_PHASE_PURSUIT, MSN_PHASE_SHOOT,
+                               MSN_PHASE_BREAK_AWAY, MSN_PHASE_ORBIT,   MSN_PHASE_TRACK};
     msn_phase seen[16];
     int n = 0;
     for (int i = 0; i < W.n_log && n < 16; i++)
         if (W.log[i].to != W.log[i].from) seen[n++] = W.log[i].to;
-    assert_true(n >= 4);
-    for (int i = 0; i < 4; i++)
+    assert_true(n >= 6);
+    for (int i = 0; i < 6; i++)
         assert_int_equal(seen[i], want[i]);
     const logged *det = find(&W, MSN_PHASE_TRACK), *shot = find(&W, MSN_PHASE_SHOOT);
     if (!det || !shot) fail_msg("no detection or no shot recorded");

@@ -21,7 +21,7 @@ static void eval_at(const msn_pointing_params *p, const msn_pointing_memory *m, 
 {
     msn_los l;
     los_at(t, &l);
-    msn_pointing_eval(p, m, t, &l, a, r);
+    msn_pointing_eval(p, m, t, NULL, &l, a, r); /* no aircraft: the scan in S */
 }
 
 /* Central difference h = 1e-5 s: truncation h^2/6 |d'''| (< 1e3 rad/s^3 in a 0.4 s blend) is
@@ -45,7 +45,7 @@ static void test_scan_ramp_in_and_switches(void **state)
     assert_int_equal(msn_pointing_params_check(&p, err, sizeof err), 0);
     msn_pointing_memory m;
     const double rest[2] = {0, 0}, zero[2] = {0, 0};
-    msn_pointing_enter(&p, MSN_PHASE_SEARCH, 0, rest, zero, NULL, &m);
+    msn_pointing_enter(&p, MSN_PHASE_SEARCH, 0, rest, zero, NULL, NULL, &m);
     print_message("  ramp-in blend %.3f s azimuth, %.3f s elevation\n", m.T[0], m.T[1]);
     double scan_peak[2], worst_fd = 0, worst_acc[2] = {0, 0}, worst_rate[2] = {0, 0};
     for (int a = 0; a < 2; a++)
@@ -84,7 +84,7 @@ static void test_scan_ramp_in_and_switches(void **state)
         eval_at(&p, &m, t_sw[i], a, r);
         msn_los l;
         los_at(t_sw[i], &l);
-        msn_pointing_enter(&p, to[i], t_sw[i], a, r, &l, &m);
+        msn_pointing_enter(&p, to[i], t_sw[i], a, r, NULL, &l, &m);
         eval_at(&p, &m, t_sw[i], a2, r2);
         for (int k = 0; k < 2; k++)
             assert_true(fabs(a2[k] - a[k]) < 1e-15 && fabs(r2[k] - r[k]) < 1e-15);
@@ -97,6 +97,56 @@ static void test_scan_ramp_in_and_switches(void **state)
             assert_true(a[0] == l.azimuth && a[1] == l.elevation);
             assert_true(r[0] == l.azimuth_rate && r[1] == l.elevation_rate);
         }
+    }
+}
+
+/* The stabilised scan: in level flight (any heading, any yaw rate) it equals the scan in S;
+ * banked and pitched, the boresight at its joint angles (R_NB Rz(alpha) Ry(epsilon) e_x from
+ * elementary rotations) has the scan's elevation above the horizon and its azimuth from the
+ * heading (1e-12: rounding); its joint rates are central differences (h = 1e-5 s, truncation
+ * ~h^2 times the third derivative, < 1e-8) along a rotating aircraft (Cardan angles along
+ * eta' = W omega). */
+static void test_stabilised(void **state)
+{
+    (void)state;
+    uint64_t s = 5;
+    for (int n = 0; n < 300; n++) {
+        msn_kin k = kin_level();
+        k.psi = rnd(&s, -3, 3), k.pqr[2] = rnd(&s, -0.3, 0.3);
+        const double az = rnd(&s, -55, 55) * DEG, el = rnd(&s, -10, 10) * DEG;
+        const double azd = rnd(&s, -1.5, 1.5), eld = rnd(&s, -0.2, 0.2);
+        double a[2], r[2];
+        msn_pointing_level_to_joint(&k, az, el, azd, eld, a, r);
+        assert_true(fabs(a[0] - az) < 1e-12 && fabs(a[1] - el) < 1e-12);
+        assert_true(fabs(r[0] - azd) < 1e-9 && fabs(r[1] - eld) < 1e-9);
+        k.theta = rnd(&s, -20, 20) * DEG, k.phi = rnd(&s, -70, 70) * DEG;
+        for (int i = 0; i < 3; i++)
+            k.pqr[i] = rnd(&s, -0.4, 0.4), k.vel[i] = rnd(&s, -300, 300);
+        msn_pointing_level_to_joint(&k, az, el, azd, eld, a, r);
+        double R[9], Z[9], Y[9], T[9], RA[9];
+        r_nb(k.psi, k.theta, k.phi, R);
+        rot(2, a[0], Z), rot(1, a[1], Y);
+        mat_mul(R, Z, T);
+        mat_mul(T, Y, RA);
+        const double b[3] = {RA[0], RA[3], RA[6]};
+        assert_true(fabs(-asin(b[2]) - el) < 1e-12);
+        assert_true(fabs(remainder(atan2(b[1], b[0]) - k.psi - az, 2 * 3.14159265358979323846)) <
+                    1e-12);
+        const double sp = sin(k.phi), cp = cos(k.phi), tt = tan(k.theta), ct = cos(k.theta);
+        const double p = k.pqr[0], q = k.pqr[1], rr = k.pqr[2];
+        const double eta_dot[3] = {p + (q * sp + rr * cp) * tt, q * cp - rr * sp,
+                                   (q * sp + rr * cp) / ct};
+        const double h = 1e-5;
+        double ap[2], am[2], dummy[2];
+        for (int sg = -1; sg <= 1; sg += 2) {
+            msn_kin kk = k;
+            kk.phi += sg * h * eta_dot[0], kk.theta += sg * h * eta_dot[1],
+                kk.psi += sg * h * eta_dot[2];
+            msn_pointing_level_to_joint(&kk, az + sg * h * azd, el + sg * h * eld, azd, eld,
+                                        sg > 0 ? ap : am, dummy);
+        }
+        for (int i = 0; i < 2; i++)
+            assert_true(fabs((ap[i] - am[i]) / (2 * h) - r[i]) < 1e-6);
     }
 }
 
@@ -123,6 +173,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scan_ramp_in_and_switches),
+        cmocka_unit_test(test_stabilised),
         cmocka_unit_test(test_bad_parameters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
