@@ -63,7 +63,8 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t er
 /* The memory for entering phase at t, from the demand (angle[2], rate[2]) in force just before
  * the switch (at t = 0: the measured angles and zero rates), the aircraft state k (read by a
  * stabilised scan; may be NULL otherwise) and, for the tracking phases, the line of sight at t
- * (los may be NULL otherwise). */
+ * (los may be NULL otherwise). mem holds the memory of the phase being left (zero it before
+ * the first call); between two tracking phases it is kept as it is (the goal does not change). */
 void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
                         const double angle[2], const double rate[2], const msn_kin *k,
                         const msn_los *los, msn_pointing_memory *mem);

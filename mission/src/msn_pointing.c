@@ -115,6 +115,9 @@ void msn_pointing_enter(const msn_pointing_params *p, msn_phase phase, double t,
                         const double angle[2], const double rate[2], const msn_kin *k,
                         const msn_los *los, msn_pointing_memory *mem)
 {
+    /* from one tracking phase to another the goal stays the line of sight: nothing to blend,
+     * and a new blend would extrapolate the old rate away from a fast line of sight */
+    if (mem->tracking && msn_phase_is_tracking(phase) && los) return;
     mem->tracking = msn_phase_is_tracking(phase) && los;
     mem->t0 = t;
     double sg[2], sg_dot[2];

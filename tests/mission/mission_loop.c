@@ -239,6 +239,40 @@ static void test_pursuit(void **state)
     assert_true(shot->shot && fabs(shot->range - W.rp.shoot_range) < 1e-6);
 }
 
+/* A target crossing ahead breaks hard (9 g through 160 deg) at t = 100 s while pursued, and
+ * the pursuer overruns it: the track is lost (here to the dead angle above, at close range),
+ * the aircraft orbits and finds it again. */
+static void test_evasive(void **state)
+{
+    (void)state;
+    setup(&W);
+    msn_target_params tp;
+    msn_target_params_default(&tp);
+    tp.cls = MSN_TARGET_AIRCRAFT;
+    tp.pos0[0] = 25000, tp.pos0[1] = -6000, tp.pos0[2] = -5500;
+    tp.vel0[1] = 240; /* crossing from left to right */
+    tp.n_segments = 1;
+    tp.segments[0].kind = MSN_SEG_EVASIVE, tp.segments[0].start_time = 100;
+    W.rp.shoot_range = 300;
+    tp.segments[0].load_factor = 9, tp.segments[0].heading_change = 160 * DEG;
+    char err[200] = "";
+    assert_int_equal(msn_target_init(&W.tg, &tp, err, sizeof err), 0);
+    run(&W, 300, 0.005);
+    /* the first loss comes in PURSUIT after the break began, then a second TRACK */
+    const logged *loss = find(&W, MSN_PHASE_ORBIT);
+    if (!loss) fail_msg("no loss recorded");
+    assert_int_equal(loss->from, MSN_PHASE_PURSUIT);
+    assert_true(loss->t > 100.0);
+    int tracks = 0;
+    for (int i = 0; i < W.n_log; i++)
+        if (W.log[i].to == MSN_PHASE_TRACK && W.log[i].from != MSN_PHASE_TRACK) {
+            tracks++;
+            if (tracks == 2)
+                assert_true(W.log[i].t > loss->t && strstr(W.log[i].reason, "re-acquired"));
+        }
+    assert_true(tracks >= 2);
+}
+
 static void test_ground_dead_angle(void **state)
 {
     (void)state;
@@ -281,6 +315,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pursuit),
+        cmocka_unit_test(test_evasive),
         cmocka_unit_test(test_ground_dead_angle),
         cmocka_unit_test(test_nothing_in_range),
     };

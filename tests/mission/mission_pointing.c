@@ -43,7 +43,7 @@ static void test_scan_ramp_in_and_switches(void **state)
     msn_pointing_params_default(&p);
     char err[160] = "";
     assert_int_equal(msn_pointing_params_check(&p, err, sizeof err), 0);
-    msn_pointing_memory m;
+    msn_pointing_memory m = {0};
     const double rest[2] = {0, 0}, zero[2] = {0, 0};
     msn_pointing_enter(&p, MSN_PHASE_SEARCH, 0, rest, zero, NULL, NULL, &m);
     print_message("  ramp-in blend %.3f s azimuth, %.3f s elevation\n", m.T[0], m.T[1]);
@@ -90,6 +90,11 @@ static void test_scan_ramp_in_and_switches(void **state)
             assert_true(fabs(a2[k] - a[k]) < 1e-15 && fabs(r2[k] - r[k]) < 1e-15);
         for (double t = t_sw[i] + 2e-5; t < t_sw[i] + 1.8; t += 0.01)
             assert_true(rate_error(&p, &m, t) < 1e-6);
+        if (i == 0) { /* TRACK -> PURSUIT keeps the memory: the goal is the same */
+            msn_pointing_memory before = m;
+            msn_pointing_enter(&p, MSN_PHASE_PURSUIT, t_sw[0] + 0.1, a, r, NULL, &l, &m);
+            assert_memory_equal(&before, &m, sizeof m);
+        }
         if (i == 0) { /* after the blend the demand is the line of sight itself */
             double tt = t_sw[0] + fmax(m.T[0], m.T[1]) + 0.01;
             eval_at(&p, &m, tt, a, r);
