@@ -11,6 +11,11 @@
 #define SCANSIM_SCENE_SCENE_H
 
 #include "mission/msn_demand.h"
+#include "mission/msn_guidance.h"
+#include "mission/msn_phase.h"
+#include "mission/msn_pointing.h"
+#include "mission/msn_radar.h"
+#include "mission/msn_target.h"
 #include "plant_simbody/plant.h"
 #include "scansim/scansim.h"
 #include "servo/srv_params.h"
@@ -18,7 +23,9 @@
 /* demand.mode: what the scanner is asked to do. */
 typedef enum scene_demand_mode {
     SCENE_DEMAND_AXES = 0,        /* each axis follows its own msn_axis_demand */
-    SCENE_DEMAND_HOLD_INERTIAL = 1 /* point the boresight at a fixed direction in N */
+    SCENE_DEMAND_HOLD_INERTIAL = 1, /* point the boresight at a fixed direction in N */
+    SCENE_DEMAND_MISSION = 2       /* the mission (target, radar, phases) drives the scanner
+                                      and the aircraft's guidance (docs/mission.md) */
 } scene_demand_mode;
 
 typedef struct scene_demand {
@@ -96,7 +103,7 @@ typedef struct scene_output {
 } scene_output;
 
 /* Number of derived values (scene/src/derived.c). */
-#define SCENE_NDERIVED 10
+#define SCENE_NDERIVED 11
 
 /* engine: which engine runs the scene. */
 typedef enum scene_engine { SCENE_ENGINE_SIMBODY = 0 } scene_engine;
@@ -113,6 +120,11 @@ struct scn_scene {
     scene_servo servo;
     scene_demand demand;
     scene_environment environment;
+    msn_target_params target;     /* the target's track */
+    msn_radar_params radar;       /* beam, range, dead angle, dwell, loss time, shoot range */
+    msn_phase_params mission;     /* track_time, shot_time */
+    msn_guidance_params guidance; /* the aircraft's guidance in the mission's phases */
+    msn_pointing_params pointing; /* the search scan and the blends of the scanner demand */
     scene_solver solver;
     scene_output output;
     /* which derived values (bit k: entry k of scene/src/derived.c) the scene set itself; the
@@ -126,6 +138,11 @@ void scene_defaults(scn_scene *s);
 /* The plant's parameters and initial state as the scene sets them. */
 plant_params scene_plant_params(const scn_scene *s);
 plant_initial scene_plant_initial(const scn_scene *s);
+
+/* The radar's and the pointing's parameters as the mission uses them: the scene's keys plus
+ * the field of regard and rate limits taken from the servo axes (travel, rate_max). */
+msn_radar_params scene_radar_params(const scn_scene *s);
+msn_pointing_params scene_pointing_params(const scn_scene *s);
 
 /* Check the whole scene as the modules that own the parameters do (plant, servo axes) plus
  * the scene's own rules. lines (may be NULL) gives the line of a key (see scene_schema.h);

@@ -39,6 +39,11 @@ void scene_defaults(scn_scene *s)
     s->demand.mode = SCENE_DEMAND_AXES;
     s->demand.feedforward = 1;
     s->demand.direction[0] = 1.0;
+    msn_target_params_default(&s->target);
+    msn_radar_params_default(&s->radar);
+    msn_phase_params_default(&s->mission);
+    msn_guidance_params_default(&s->guidance);
+    msn_pointing_params_default(&s->pointing);
     s->solver.rtol = 1e-6;
     s->solver.atol = 1e-8;
     s->output.dir[0] = '\0'; /* "" = out/<scene name>, resolved when the scene is loaded */
@@ -86,6 +91,23 @@ plant_initial scene_plant_initial(const scn_scene *s)
     ic.alpha_dot = s->scanner.alpha_dot;
     ic.epsilon_dot = s->scanner.epsilon_dot;
     return ic;
+}
+
+msn_radar_params scene_radar_params(const scn_scene *s)
+{
+    msn_radar_params r = s->radar;
+    r.az_travel = s->servo.azimuth.travel;
+    r.el_travel = s->servo.elevation.travel;
+    return r;
+}
+
+msn_pointing_params scene_pointing_params(const scn_scene *s)
+{
+    msn_pointing_params p = s->pointing;
+    p.travel[0] = s->servo.azimuth.travel;
+    p.travel[1] = s->servo.elevation.travel;
+    p.rate_max = fmin(s->servo.azimuth.rate_max, s->servo.elevation.rate_max);
+    return p;
 }
 
 int scene_enum_index(const scene_key *k, const char *name)

@@ -4,7 +4,8 @@
  *   K_fv = N_2 R_vm G_cs R_cs / K_t    (cancels the rotor's viscous friction at a steady rate)
  *   K_gp = -K_v, K_gv = -(K_vv + K_fv) (turn the inertial rate demand into a joint rate demand)
  *   demand.<axis>.ramp = 1 / frequency (a scan's amplitude ramps in over one period, so the
- *                                       servo is not asked for full rate from rest) */
+ *                                       servo is not asked for full rate from rest)
+ *   guidance.n_max = aircraft.control.n_max (the guidance demands no more than the controls give) */
 #include <stdio.h>
 #include <string.h>
 
@@ -36,6 +37,9 @@ static double el_ramp(const scn_scene *s) { return scan_ramp(&s->demand.elevatio
 static double *az_ramp_m(scn_scene *s) { return &s->demand.azimuth.ramp; }
 static double *el_ramp_m(scn_scene *s) { return &s->demand.elevation.ramp; }
 
+static double guidance_n_max(const scn_scene *s) { return s->aircraft.control.n_max; }
+static double *guidance_n_max_m(scn_scene *s) { return &s->guidance.n_max; }
+
 /* In dependency order: K_gv uses K_vv and K_fv. */
 static const derived_value values[SCENE_NDERIVED] = {
     {"servo.azimuth.K_vv", "K_v", azimuth_K_vv, azimuth_K_vv_m},
@@ -48,6 +52,7 @@ static const derived_value values[SCENE_NDERIVED] = {
     {"servo.elevation.K_gv", "-(K_vv + K_fv)", elevation_K_gv, elevation_K_gv_m},
     {"demand.azimuth.ramp", "1 / frequency", az_ramp, az_ramp_m},
     {"demand.elevation.ramp", "1 / frequency", el_ramp, el_ramp_m},
+    {"guidance.n_max", "aircraft.control.n_max", guidance_n_max, guidance_n_max_m},
 };
 
 int scene_derived_bit(const char *key)

@@ -163,8 +163,12 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
         }
         break;
     case SCENE_K_STEPS:
+    case SCENE_K_LIST:
+    case SCENE_K_POINTS:
         if (comp < 0) {
-            snprintf(buf, len, "%d steps", *(int *)v);
+            /* v is the count at k->offset inside its section */
+            if (scene_flow_text(k, (const char *)v - k->offset, buf, len))
+                return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "too long for the buffer");
             return SCN_OK;
         }
         break;
@@ -198,7 +202,7 @@ static int visit_nth(const char *path, const scene_key *k, void *value, void *ud
     nth *n = ud;
     if (n->at++ != n->want) return 0;
     static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps",
-                                        "list"};
+                                        "list", "list", "points"};
     scn_key_info *o = n->out;
     memset(o, 0, sizeof *o);
     snprintf(o->key, sizeof o->key, "%s", path);

@@ -64,9 +64,9 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
     if ((size_t)n > k->size)
         return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu steps", k->size);
     static const scene_key step_keys[] = {
-        {"t", SCENE_K_NUMBER, offsetof(msn_step, t), SCENE_F_NONNEG, "s", "", NULL, 0, 0, NULL},
-        {"angle", SCENE_K_NUMBER, offsetof(msn_step, angle), SCENE_F_ANGLE, "rad", "", NULL, 0, 0, NULL},
-        {NULL, 0, 0, 0, NULL, NULL, NULL, 0, 0, NULL}};
+        {.name = "t", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, t), .flags = SCENE_F_NONNEG, .unit = "s"},
+        {.name = "angle", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, angle), .flags = SCENE_F_ANGLE, .unit = "rad"},
+        {.name = NULL}};
     msn_step *steps = (msn_step *)(base + k->aux);
     for (int i = 0; i < n; i++) {
         char ipath[200];
@@ -80,6 +80,48 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
         if (i > 0 && !(st.t > steps[i - 1].t))
             return ydoc_fail(&L->d, item, SCN_ERR_INPUT, ipath, "step times must increase");
         steps[i] = st;
+    }
+    *(int *)(base + k->offset) = n;
+    return SCN_OK;
+}
+
+/* A list of sections: every element back at its default, then the file's elements. */
+static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
+{
+    int n = ydoc_seq_len(seq);
+    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list");
+    if ((size_t)n > k->size)
+        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu entries", k->size);
+    /* the defaults sit at the same place in a default scene */
+    scn_scene *def = malloc(sizeof *def);
+    if (!def) return ydoc_fail(&L->d, seq, SCN_ERR_NOMEM, path, "out of memory");
+    scene_defaults(def);
+    size_t at = (size_t)(base - (char *)L->s);
+    memcpy(base + k->aux, (char *)def + at + k->aux, k->size * k->elem);
+    free(def);
+    for (int i = 0; i < n; i++) {
+        char ipath[200];
+        snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+        int rc = scene_load_map(L, ydoc_seq_item(&L->d, seq, i), ipath, k->keys, base + k->aux + (size_t)i * k->elem);
+        if (rc) return rc;
+    }
+    *(int *)(base + k->offset) = n;
+    return SCN_OK;
+}
+
+/* A list of points [x, y, z]. */
+static int load_points(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
+{
+    int n = ydoc_seq_len(seq);
+    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list of [x, y, z]");
+    if ((size_t)n > k->size)
+        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu points", k->size);
+    double (*pts)[3] = (double (*)[3])(base + k->aux);
+    for (int i = 0; i < n; i++) {
+        char ipath[200];
+        snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+        int rc = ydoc_vector(&L->d, ydoc_seq_item(&L->d, seq, i), ipath, pts[i], 3);
+        if (rc) return rc;
     }
     *(int *)(base + k->offset) = n;
     return SCN_OK;
@@ -128,6 +170,8 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         break;
     }
     case SCENE_K_STEPS: rc = load_steps(L, vn, path, k, base); break;
+    case SCENE_K_LIST: rc = load_list(L, vn, path, k, base); break;
+    case SCENE_K_POINTS: rc = load_points(L, vn, path, k, base); break;
     case SCENE_K_DERIVED: {
         int n = ydoc_seq_len(vn);
         if (n < 0) return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "expected a list of keys");

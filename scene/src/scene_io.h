@@ -30,6 +30,10 @@ void scene_apply_derived(scn_scene *s);
 const char *scene_derived_from(const scn_scene *s, const char *key);
 const char *scene_derived_key(int i); /* key of derived value i, NULL past the last */
 
+/* The value of key k in the section at base as YAML flow text into buf (what a file or
+ * scn_scene_set_text takes). Returns 0, or -1 when it does not fit. */
+int scene_flow_text(const scene_key *k, const void *base, char *buf, size_t len);
+
 /* v in its shortest form that reads back to the same double ("0.8", not
  * "0.80000000000000004"). Returns buf. */
 char *scene_format_number(char *buf, size_t len, double v);

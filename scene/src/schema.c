@@ -7,21 +7,24 @@
 
 #include "scene/scene.h"
 
-#define NUM(T, f, flags, unit, doc) {#f, SCENE_K_NUMBER, offsetof(T, f), flags, unit, doc, NULL, 0, 0, NULL}
-#define NUMK(T, key, f, flags, unit, doc) {key, SCENE_K_NUMBER, offsetof(T, f), flags, unit, doc, NULL, 0, 0, NULL}
-#define VEC(T, f, flags, unit, doc) {#f, SCENE_K_VEC3, offsetof(T, f), flags, unit, doc, NULL, 0, 0, NULL}
-#define BOOL(T, f, doc) {#f, SCENE_K_BOOL, offsetof(T, f), 0, "", doc, NULL, 0, 0, NULL}
-#define ENUM(T, f, names, doc) {#f, SCENE_K_ENUM, offsetof(T, f), 0, "", doc, names, 0, 0, NULL}
-#define STR(T, f, flags, doc) {#f, SCENE_K_STRING, offsetof(T, f), flags, "", doc, NULL, sizeof(((T *)0)->f), 0, NULL}
-#define SEC(T, f, table, doc) {#f, SCENE_K_SECTION, offsetof(T, f), 0, "", doc, NULL, 0, 0, table}
-#define END {NULL, 0, 0, 0, NULL, NULL, NULL, 0, 0, NULL}
+/* Designated initializers: every field a kind does not use stays 0. */
+#define NUM(T, f, fl, u, d) {.name = #f, .kind = SCENE_K_NUMBER, .offset = offsetof(T, f), .flags = fl, .unit = u, .doc = d}
+#define NUMK(T, key, f, fl, u, d) {.name = key, .kind = SCENE_K_NUMBER, .offset = offsetof(T, f), .flags = fl, .unit = u, .doc = d}
+#define VEC(T, f, fl, u, d) {.name = #f, .kind = SCENE_K_VEC3, .offset = offsetof(T, f), .flags = fl, .unit = u, .doc = d}
+#define VECK(T, key, f, fl, u, d) {.name = key, .kind = SCENE_K_VEC3, .offset = offsetof(T, f), .flags = fl, .unit = u, .doc = d}
+#define BOOL(T, f, d) {.name = #f, .kind = SCENE_K_BOOL, .offset = offsetof(T, f), .unit = "", .doc = d}
+#define ENUM(T, f, nm, d) {.name = #f, .kind = SCENE_K_ENUM, .offset = offsetof(T, f), .unit = "", .doc = d, .names = nm}
+#define STR(T, f, fl, d) {.name = #f, .kind = SCENE_K_STRING, .offset = offsetof(T, f), .flags = fl, .unit = "", .doc = d, .size = sizeof(((T *)0)->f)}
+#define SEC(T, f, table, d) {.name = #f, .kind = SCENE_K_SECTION, .offset = offsetof(T, f), .unit = "", .doc = d, .keys = table}
+#define SECK(T, key, f, table, d) {.name = key, .kind = SCENE_K_SECTION, .offset = offsetof(T, f), .unit = "", .doc = d, .keys = table}
+#define END {.name = NULL}
+
 
 /* The mass properties of a body, at the top of its section. B is a plant_body member `body`
  * of the aircraft section, or the section itself for gimbal and antenna. */
 #define BODY_KEYS(T, B)                                                                        \
     NUMK(T, "mass", B mass, SCENE_F_POS, "kg", "mass"),                                        \
-    {"cg", SCENE_K_VEC3, offsetof(T, B cg), 0, "m", "centre of gravity in the body frame",     \
-     NULL, 0, 0, NULL},                                                                        \
+    VECK(T, "cg", B cg, 0, "m", "centre of gravity in the body frame"),                       \
     NUMK(T, "Ixx", B Ixx, 0, "kg m^2", "central inertia, xx"),                                 \
     NUMK(T, "Iyy", B Iyy, 0, "kg m^2", "central inertia, yy"),                                 \
     NUMK(T, "Izz", B Izz, 0, "kg m^2", "central inertia, zz"),                                 \
@@ -122,9 +125,9 @@ static const char *const axis_demand_types[] = {"fixed", "steps", "scan", NULL};
 static const scene_key axis_demand_keys[] = {
     ENUM(msn_axis_demand, type, axis_demand_types, "fixed angle, steps, or sinusoidal scan"),
     NUM(msn_axis_demand, angle, SCENE_F_ANGLE, "rad", "fixed angle, or the angle before the first step"),
-    {"steps", SCENE_K_STEPS, offsetof(msn_axis_demand, nsteps), 0, "s, rad",
-     "list of {t, angle}: the demand steps to angle at t", NULL, MSN_MAX_STEPS,
-     offsetof(msn_axis_demand, steps), NULL},
+    {.name = "steps", .kind = SCENE_K_STEPS, .offset = offsetof(msn_axis_demand, nsteps), .unit = "s, rad",
+     .doc = "list of {t, angle}: the demand steps to angle at t", .size = MSN_MAX_STEPS,
+     .aux = offsetof(msn_axis_demand, steps)},
     NUM(msn_axis_demand, center, SCENE_F_ANGLE, "rad", "scan centre"),
     NUM(msn_axis_demand, amplitude, SCENE_F_ANGLE, "rad", "scan amplitude"),
     NUM(msn_axis_demand, frequency, SCENE_F_NONNEG, "Hz", "scan frequency"),
@@ -132,7 +135,7 @@ static const scene_key axis_demand_keys[] = {
     NUM(msn_axis_demand, ramp, SCENE_F_NONNEG, "s", "scan amplitude ramp-in time from t = 0 (0 = none)"),
     END};
 
-static const char *const demand_modes[] = {"axes", "hold_inertial", NULL};
+static const char *const demand_modes[] = {"axes", "hold_inertial", "mission", NULL};
 static const scene_key demand_keys[] = {
     ENUM(scene_demand, mode, demand_modes, "per-axis demands, or hold a fixed direction in N"),
     BOOL(scene_demand, feedforward, "disturbance feedforward K_g g on both axes"),
@@ -164,6 +167,85 @@ static const scene_key output_keys[] = {
     BOOL(scene_output, frames, "render PNG frames"),
     END};
 
+/* ---- the mission (docs/mission.md) */
+static const char *const segment_kinds[] = {"straight", "turn", "weave", "waypoints", "evasive", NULL};
+static const scene_key segment_keys[] = {
+    ENUM(msn_segment, kind, segment_kinds, "straight, turn, weave, waypoints or evasive"),
+    NUM(msn_segment, start_time, 0, "s", "< 0: right after the previous segment; >= 0: straight until then"),
+    NUM(msn_segment, duration, 0, "s", "straight, turn, weave: how long"),
+    NUM(msn_segment, turn_rate, SCENE_F_ANGLE, "rad/s", "turn: horizontal turn rate, > 0 right"),
+    NUM(msn_segment, load_factor, 0, "g", "evasive: load factor of the break turn"),
+    NUM(msn_segment, heading_change, SCENE_F_ANGLE, "rad", "evasive: heading change, > 0 right"),
+    NUM(msn_segment, weave_amplitude, SCENE_F_ANGLE, "rad", "weave: heading amplitude"),
+    NUM(msn_segment, weave_period, 0, "s", "weave: period"),
+    {.name = "waypoints", .kind = SCENE_K_POINTS, .offset = offsetof(msn_segment, n_waypoints), .unit = "m",
+     .doc = "waypoints: the points in N the spline passes", .size = MSN_TARGET_MAX_WAYPOINTS,
+     .aux = offsetof(msn_segment, waypoints)},
+    NUM(msn_segment, speed, SCENE_F_NONNEG, "m/s", "waypoints: mean speed (0 = the entry speed)"),
+    END};
+
+static const char *const target_classes[] = {"ground", "aircraft", "missile", NULL};
+static const scene_key target_keys[] = {
+    {.name = "class", .kind = SCENE_K_ENUM, .offset = offsetof(msn_target_params, cls), .unit = "", .names = target_classes, .doc = "ground, aircraft or missile (sets the speed and load limits)"},
+    VECK(msn_target_params, "position", pos0, 0, "m", "position at t = 0 in N"),
+    VECK(msn_target_params, "velocity", vel0, 0, "m/s", "velocity at t = 0 in N"),
+    {.name = "segments", .kind = SCENE_K_LIST, .offset = offsetof(msn_target_params, n_segments), .unit = "",
+     .doc = "the track after t = 0, segment by segment", .size = MSN_TARGET_MAX_SEGMENTS,
+     .aux = offsetof(msn_target_params, segments), .keys = segment_keys, .elem = sizeof(msn_segment)},
+    END};
+
+static const scene_key radar_keys[] = {
+    NUM(msn_radar_params, beam_half_angle, SCENE_F_POS | SCENE_F_ANGLE, "rad", "beam half-angle about the boresight"),
+    NUM(msn_radar_params, range_max, SCENE_F_POS, "m", "detection range"),
+    NUM(msn_radar_params, dead_elevation, SCENE_F_ANGLE, "rad", "line-of-sight elevation beyond which the target is in the dead angle"),
+    NUM(msn_radar_params, dwell, SCENE_F_NONNEG, "s", "time in the beam before a detection counts"),
+    NUM(msn_radar_params, loss_time, SCENE_F_NONNEG, "s", "time outside the beam before the track is lost"),
+    NUM(msn_radar_params, shoot_range, SCENE_F_POS, "m", "range at which PURSUIT fires"),
+    END};
+
+static const scene_key mission_keys[] = {
+    NUM(msn_phase_params, track_time, SCENE_F_POS, "s", "time in TRACK before PURSUIT"),
+    NUM(msn_phase_params, shot_time, SCENE_F_POS, "s", "time in SHOOT before BREAK_AWAY"),
+    END};
+
+#define GDN(f, flags, unit, doc) NUM(msn_guidance_params, f, flags, unit, doc)
+static const scene_key guidance_keys[] = {
+    GDN(speed_cruise, SCENE_F_POS, "m/s", "speed in SEARCH, TRACK, ORBIT"),
+    GDN(speed_pursuit, SCENE_F_POS, "m/s", "speed in PURSUIT and SHOOT"),
+    GDN(speed_break, SCENE_F_POS, "m/s", "speed in BREAK_AWAY"),
+    GDN(speed_min, SCENE_F_POS, "m/s", "lowest speed"),
+    GDN(accel_max, SCENE_F_POS, "m/s^2", "speed rate bound"),
+    GDN(speed_tau, SCENE_F_POS, "s", "speed lag"),
+    GDN(bank_max, SCENE_F_POS | SCENE_F_ANGLE, "rad", "bank bound"),
+    GDN(roll_rate_max, SCENE_F_POS | SCENE_F_ANGLE, "rad/s", "roll rate bound"),
+    GDN(roll_tau, SCENE_F_POS, "s", "roll-rate lag"),
+    GDN(gamma_max, SCENE_F_POS | SCENE_F_ANGLE, "rad", "flight-path angle bound"),
+    GDN(gamma_rate_max, SCENE_F_POS | SCENE_F_ANGLE, "rad/s", "flight-path angle rate bound"),
+    GDN(gamma_tau, SCENE_F_POS, "s", "flight-path rate lag"),
+    GDN(heading_gain, SCENE_F_POS, "1/s", "heading rate per heading error"),
+    GDN(altitude_gain, SCENE_F_POS, "1/s", "climb rate per altitude error"),
+    GDN(altitude_min, 0, "m", "PURSUIT never aims below this altitude (up)"),
+    GDN(orbit_radius, SCENE_F_POS, "m", "ORBIT circle radius at cruise speed"),
+    BOOL(msn_guidance_params, orbit_right, "ORBIT circles to the right"),
+    GDN(break_offset, SCENE_F_ANGLE, "rad", "BREAK_AWAY keeps the target this far off the nose"),
+    GDN(n_max, SCENE_F_POS, "g", "load factor bound of the guidance"),
+    END};
+
+static const scene_key scan_axis_keys[] = {
+    NUM(msn_scan_axis, center, SCENE_F_ANGLE, "rad", "scan centre"),
+    NUM(msn_scan_axis, amplitude, SCENE_F_NONNEG | SCENE_F_ANGLE, "rad", "scan amplitude"),
+    NUM(msn_scan_axis, frequency, SCENE_F_NONNEG, "Hz", "scan frequency"),
+    NUM(msn_scan_axis, phase, SCENE_F_ANGLE, "rad", "scan phase"),
+    END};
+
+static const scene_key pointing_keys[] = {
+    SECK(msn_pointing_params, "azimuth", scan[0], scan_axis_keys, "the search scan in azimuth"),
+    SECK(msn_pointing_params, "elevation", scan[1], scan_axis_keys, "the search scan in elevation"),
+    NUM(msn_pointing_params, accel_max, SCENE_F_POS, "rad/s^2", "acceleration budget of a blend between demands"),
+    NUM(msn_pointing_params, blend_min, SCENE_F_POS, "s", "shortest blend"),
+    BOOL(msn_pointing_params, stabilised, "the search scan is roll and pitch stabilised"),
+    END};
+
 static const char *const engines[] = {"simbody", NULL};
 const scene_key scene_schema[] = {
     STR(scn_scene, scene, 0, "the scene's name"),
@@ -177,10 +259,15 @@ const scene_key scene_schema[] = {
     SEC(scn_scene, servo, servo_keys, "the two servo axes"),
     SEC(scn_scene, demand, demand_keys, "what the scanner is asked to do"),
     SEC(scn_scene, environment, environment_keys, "gravity and disturbance"),
+    SEC(scn_scene, target, target_keys, "the target the mission pursues"),
+    SEC(scn_scene, radar, radar_keys, "the radar: beam, range, dead angle, timings"),
+    SEC(scn_scene, mission, mission_keys, "the mission's phase timings"),
+    SEC(scn_scene, guidance, guidance_keys, "the aircraft's guidance in the mission"),
+    SEC(scn_scene, pointing, pointing_keys, "the scanner's search scan and blends in the mission"),
     SEC(scn_scene, solver, solver_keys, "integrator settings"),
     SEC(scn_scene, output, output_keys, "what a run writes"),
-    {"derived", SCENE_K_DERIVED, offsetof(scn_scene, derived_explicit), 0, "",
-     "the derived values that follow their base (written by the resolved scene)", NULL, 0, 0, NULL},
+    {.name = "derived", .kind = SCENE_K_DERIVED, .offset = offsetof(scn_scene, derived_explicit), .unit = "",
+     .doc = "the derived values that follow their base (written by the resolved scene)"},
     END};
 
 const scene_key *scene_schema_find(const char *key, void *s, void **value, int *in_deg,
@@ -212,6 +299,16 @@ const scene_key *scene_schema_find(const char *key, void *s, void **value, int *
             base += hit->offset;
             table = hit->keys;
             p++;
+            continue;
+        }
+        if (hit->kind == SCENE_K_LIST && *p == '[') { /* "segments[1].duration" */
+            char *end;
+            long i = strtol(p + 1, &end, 10);
+            if (end == p + 1 || *end != ']' || end[1] != '.' || i < 0 || i >= *(int *)(base + hit->offset))
+                return NULL;
+            base += hit->aux + (size_t)i * hit->elem;
+            table = hit->keys;
+            p = end + 2;
             continue;
         }
         *in_deg = deg;

@@ -14,7 +14,10 @@ typedef enum scene_kind {
     SCENE_K_STRING,  /* char[size] */
     SCENE_K_SECTION, /* a mapping: children */
     SCENE_K_STEPS,   /* the list of demand steps: int count at offset, msn_step[] at aux */
-    SCENE_K_DERIVED  /* the list of derived values that follow their base (unsigned mask) */
+    SCENE_K_DERIVED, /* the list of derived values that follow their base (unsigned mask) */
+    SCENE_K_LIST,    /* a list of sections: int count at offset, elements of elem bytes at aux,
+                        at most size of them, each read with the table keys */
+    SCENE_K_POINTS   /* a list of [x, y, z]: int count at offset, double[][3] at aux, at most size */
 } scene_kind;
 
 enum {
@@ -33,14 +36,16 @@ typedef struct scene_key {
     const char *const *names;      /* SCENE_K_ENUM: the value names, NULL-terminated */
     size_t size;                   /* SCENE_K_STRING: capacity; SCENE_K_STEPS: max count */
     size_t aux;                    /* SCENE_K_STEPS: offset of the msn_step array */
-    const struct scene_key *keys;  /* SCENE_K_SECTION: the children */
+    const struct scene_key *keys;  /* SCENE_K_SECTION, SCENE_K_LIST: the children */
+    size_t elem;                   /* SCENE_K_LIST: size of one element */
 } scene_key;
 
 /* The top-level table (the whole file). */
 extern const scene_key scene_schema[];
 
 /* Find the entry of a dotted key ("servo.azimuth.K_p", "scanner.alpha_deg",
- * "aircraft.initial.position[2]", "demand.azimuth.steps[0].angle_deg") and the address of its
+ * "aircraft.initial.position[2]", "demand.azimuth.steps[0].angle_deg",
+ * "target.segments[1].duration") and the address of its
  * value in s. *in_deg is set when the key is the _deg form of an angle; *component to the
  * [i] index of a vector (-1 for the whole value). Returns NULL if no such key. */
 const scene_key *scene_schema_find(const char *key, void *s, void **value, int *in_deg,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "error_internal.h"
@@ -137,6 +138,19 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
     if ((rc = module_check(err, kl, rc, msg, "servo.azimuth"))) return rc;
     rc = srv_params_check(&s->servo.elevation, msg, sizeof msg);
     if ((rc = module_check(err, kl, rc, msg, "servo.elevation"))) return rc;
+
+    /* the mission's modules, with the travel and rate limits of the servos */
+    msn_target *tg = malloc(sizeof *tg);
+    if (!tg) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+    rc = msn_target_init(tg, &s->target, msg, sizeof msg);
+    free(tg);
+    if ((rc = module_check(err, kl, rc, msg, ""))) return rc;
+    msn_radar_params rp = scene_radar_params(s);
+    if ((rc = module_check(err, kl, msn_radar_params_check(&rp, msg, sizeof msg), msg, ""))) return rc;
+    if ((rc = module_check(err, kl, msn_phase_params_check(&s->mission, msg, sizeof msg), msg, ""))) return rc;
+    if ((rc = module_check(err, kl, msn_guidance_params_check(&s->guidance, msg, sizeof msg), msg, ""))) return rc;
+    msn_pointing_params pt = scene_pointing_params(s);
+    if ((rc = module_check(err, kl, msn_pointing_params_check(&pt, msg, sizeof msg), msg, ""))) return rc;
 
     const double *d = s->demand.direction;
     if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 0))

@@ -13,7 +13,43 @@ int sim_holding_direction(const struct scn_sim *sim)
            !sim->disc.fixed_override[1];
 }
 
-void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, const double *plan,
+int sim_controls_nstates(const struct scn_sim *sim) { return MSN_NPLAN + (sim->mission ? MSN_GS_COUNT : 0); }
+
+int sim_controls_nroots(const struct scn_sim *sim) { return sim->mission ? MSN_ROOT_COUNT : 0; }
+
+/* The aircraft and scanner as the mission reads them. */
+static void kin_from_phys(const struct scn_sim *sim, const double *y, msn_kin *k)
+{
+    for (int i = 0; i < 3; i++) {
+        k->pos[i] = y[PLANT_Y_X + i];
+        k->vel[i] = y[PLANT_Y_VX + i];
+        k->pqr[i] = y[PLANT_Y_P + i];
+        k->r_S[i] = sim->scene.scanner.r_S[i];
+    }
+    k->psi = y[PLANT_Y_PSI];
+    k->theta = y[PLANT_Y_THETA];
+    k->phi = y[PLANT_Y_PHI];
+    k->alpha = y[PLANT_Y_ALPHA];
+    k->epsilon = y[PLANT_Y_EPSILON];
+    k->alpha_dot = y[PLANT_Y_ALPHA_DOT];
+    k->epsilon_dot = y[PLANT_Y_EPSILON_DOT];
+}
+
+void sim_controls_initial(const struct scn_sim *sim, const double *phys, double *xc)
+{
+    for (int i = 0; i < MSN_NPLAN; i++) xc[i] = sim->plan0[i];
+    if (!sim->mission) return;
+    msn_kin k;
+    kin_from_phys(sim, phys, &k);
+    msn_guidance_init(&sim->scene.guidance, &k, xc + MSN_NPLAN);
+}
+
+void sim_controls_roots(const struct scn_sim *sim, const sim_controls *c, double *g)
+{
+    if (sim->mission) msn_radar_roots(&sim->mission->radar, &c->los, g);
+}
+
+void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, const double *xc,
                        sim_controls *c)
 {
     const scn_scene *s = &sim->scene;
@@ -24,7 +60,13 @@ void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, con
     c->g_est[1] = -y[PLANT_Y_P] * sin(alpha) + y[PLANT_Y_Q] * cos(alpha);
 
     double th_d[2], rate_joint[2];
-    if (sim_holding_direction(sim)) {
+    const sim_mission *m = sim->mission;
+    if (m) {
+        msn_target_eval(&m->target, t, &c->target);
+        kin_from_phys(sim, y, &c->kin);
+        msn_los_eval(&c->kin, &c->target, &c->los);
+        msn_pointing_eval(&m->pointing, &m->pmem, t, &c->kin, &c->los, th_d, rate_joint);
+    } else if (sim_holding_direction(sim)) {
         msn_hold_demand(y[PLANT_Y_PSI], y[PLANT_Y_THETA], y[PLANT_Y_PHI], y + PLANT_Y_P,
                         s->demand.direction, th_d, rate_joint);
     } else {
@@ -50,7 +92,11 @@ void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, con
         in->g = s->demand.feedforward ? c->g_est[a] : 0.0;
         in->u_ext = sim->disc.u_ext[a];
     }
-    msn_flight_demand_at(&sim->plan, &sim->disc.flight, t, plan, &c->flight, c->plan_dot);
+    msn_flight_demand_at(&sim->plan, &sim->disc.flight, t, xc, &c->flight, c->xc_dot);
+    if (m) /* the mission's guidance replaces the flight plan */
+        msn_guidance_eval(&s->guidance, &m->gmem, t, xc + MSN_NPLAN,
+                          msn_phase_is_tracking(m->phase) ? &c->target : NULL, c->xc_dot + MSN_NPLAN,
+                          &c->flight);
     if (s->aircraft.fixed) return;
     const plant_body *b = &s->aircraft.body;
     const scene_aircraft_control *ac = &s->aircraft.control;
@@ -102,4 +148,17 @@ void sim_controls_sensors(const struct scn_sim *sim, double t, const double *y,
     o->epsilon_error = o->epsilon_d - o->epsilon;
     o->pointing_error = sim_holding_direction(sim) ? msn_angle_between(o->boresight, sim->scene.demand.direction)
                                                    : NAN;
+    o->phase = -1;
+    o->range = o->los_azimuth = o->los_elevation = o->sideslip = NAN;
+    for (int k = 0; k < 3; k++) o->target[k] = NAN;
+    if (sim->mission) {
+        o->phase = (int)sim->mission->phase;
+        for (int k = 0; k < 3; k++) o->target[k] = c->target.pos[k];
+        o->range = c->los.range;
+        o->los_azimuth = c->los.azimuth;
+        o->los_elevation = c->los.elevation;
+        msn_kin_flow_angles(&c->kin, &o->sideslip, NULL);
+        /* the angle between boresight and line of sight, where the scanner follows the target */
+        o->pointing_error = msn_phase_is_tracking(sim->mission->phase) ? c->los.off_boresight : NAN;
+    }
 }

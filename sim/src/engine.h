@@ -14,8 +14,9 @@
 
 struct scn_sim;
 
-/* Root functions every engine reports, in this order. */
-enum { SIM_ROOT_MODE_AZ = 0, SIM_ROOT_MODE_EL = 1, SIM_NROOTS = 2 };
+/* Root functions every engine reports, in this order, followed by those of the shared
+ * controls (controls.h: the mission's radar roots), at most SIM_MAX_ROOTS in all. */
+enum { SIM_ROOT_MODE_AZ = 0, SIM_ROOT_MODE_EL = 1, SIM_NROOTS = 2, SIM_MAX_ROOTS = SIM_NROOTS + 8 };
 
 /* Results of one engine step. */
 enum { SIM_STEP_OK = 0, SIM_STEP_ROOT = 1 };
@@ -32,9 +33,12 @@ typedef struct sim_engine_ops {
     /* Restart the integrator from the present state at time t after a discrete change. */
     int (*restart)(void *self, double t);
     /* One step towards t_stop (never beyond it). *t_reached is where the step ended; on
-     * SIM_STEP_ROOT, roots[SIM_NROOTS] says which root functions crossed (+1 rising, -1
+     * SIM_STEP_ROOT, roots[SIM_MAX_ROOTS] says which root functions crossed (+1 rising, -1
      * falling, 0 none). Returns SIM_STEP_OK, SIM_STEP_ROOT, or < 0 (message in sim). */
-    int (*step)(void *self, double t_stop, double *t_reached, int roots[SIM_NROOTS]);
+    int (*step)(void *self, double t_stop, double *t_reached, int roots[SIM_MAX_ROOTS]);
+    /* The physical state now (phys[PLANT_NY], plant.h's flat layout) and the controls' states
+     * (xc[sim_controls_nstates]). */
+    void (*physical)(void *self, double *phys, double *xc);
     /* The sensors at t: inside the step just taken (dense output), or at the present time. */
     int (*sample)(void *self, double t, scn_sensors *out);
     /* Move the state back to t inside the step just taken (an observer stopped there). */

@@ -4,14 +4,17 @@
  * found by root finding; outputs come from CVODE's dense output (CVodeGetDky), never by
  * shortening steps.
  *
- * The CVODE state y (SB_NY doubles) is
+ * The CVODE state y (e->ny doubles) is
  *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
  *   [SB_Y_AZ, SB_Y_AZ + SRV_NSTATE) the azimuth servo axis (servo/srv_axis.h layout)
  *   [SB_Y_EL, SB_Y_EL + SRV_NSTATE) the elevation servo axis
- *   [SB_Y_PLAN, SB_Y_PLAN + 3)      the flight plan (mission/msn_flight.h: north, east, heading)
- *   [SB_Y_E, SB_NY)                 energy integrals (electrical input, control work, drag
+ *   [SB_Y_C, e->y_e)                the controls' states (controls.h): the flight plan's
+ *                                   (north, east, heading), then the mission guidance's
+ *   [e->y_e, e->ny)                 energy integrals (electrical input, control work, drag
  *                                   work, disturbance work, servo dissipation, work of the
- *                                   servo torques on the bodies) */
+ *                                   servo torques on the bodies)
+ * (This order is deliberate: with the energy integrals last, maneuver-hold takes 2089 steps;
+ * with them before the plan's states, 2201, the dense LU pivoting in another order.) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,11 +32,9 @@
 enum {
     SB_Y_AZ = PLANT_NY,
     SB_Y_EL = PLANT_NY + SRV_NSTATE,
-    SB_Y_PLAN = PLANT_NY + 2 * SRV_NSTATE,
-    SB_Y_E = SB_Y_PLAN + MSN_NPLAN,
+    SB_Y_C = PLANT_NY + 2 * SRV_NSTATE,
     SB_E_ELECTRICAL = 0, SB_E_CONTROL = 1, SB_E_DRAG = 2, SB_E_DISTURBANCE = 3,
-    SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6,
-    SB_NY = SB_Y_E + SB_NE
+    SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6
 };
 
 typedef struct sb_engine {
@@ -44,6 +45,9 @@ typedef struct sb_engine {
     SUNMatrix A;
     SUNLinearSolver LS;
     N_Vector y, atol, scratch;
+    int y_e;                  /* SB_Y_C + the controls' states: where the energy integrals start */
+    int ny;                   /* y_e + SB_NE */
+    int nroots;               /* SIM_NROOTS + the controls' root functions */
     long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
     double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
 } sb_engine;
@@ -69,7 +73,7 @@ static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, d
 {
     scn_sim *sim = e->sim;
     const scn_scene *s = &sim->scene;
-    sim_controls_eval(sim, t, y, y + SB_Y_PLAN, &ev->c);
+    sim_controls_eval(sim, t, y, y + SB_Y_C, &ev->c);
     for (int a = 0; a < 2; a++) {
         int rc = srv_axis_deriv(axis_params(e, a), sim->disc.mode[a], y + sb_base[a], &ev->c.in[a],
                                 ydot ? ydot + sb_base[a] : e->work, &ev->out[a]);
@@ -104,8 +108,8 @@ static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, d
         snprintf(sim->message, sizeof sim->message, "%s", plant_last_error(e->pl));
         return rc;
     }
-    for (int k = 0; k < MSN_NPLAN; k++) ydot[SB_Y_PLAN + k] = ev->c.plan_dot[k];
-    for (int k = 0; k < SB_NE; k++) ydot[SB_Y_E + k] = ev->power[k];
+    for (int k = SB_Y_C; k < e->y_e; k++) ydot[k] = ev->c.xc_dot[k - SB_Y_C];
+    for (int k = 0; k < SB_NE; k++) ydot[e->y_e + k] = ev->power[k];
     return 0;
 }
 
@@ -125,6 +129,7 @@ static int sb_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *user_dat
     for (int a = 0; a < 2; a++)
         srv_axis_switch_functions(axis_params(e, a), e->sim->disc.mode[a], yy + sb_base[a],
                                   &ev.c.in[a], &gout[SIM_ROOT_MODE_AZ + a]);
+    sim_controls_roots(e->sim, &ev.c, gout + SIM_NROOTS);
     return 0;
 }
 
@@ -158,19 +163,19 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     const scene_solver *so = &e->sim->scene.solver;
     if (SUNContext_Create(NULL, &e->ctx) != 0)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "SUNContext_Create failed");
-    e->y = N_VNew_Serial(SB_NY, e->ctx);
-    e->atol = N_VNew_Serial(SB_NY, e->ctx);
+    e->y = N_VNew_Serial(e->ny, e->ctx);
+    e->atol = N_VNew_Serial(e->ny, e->ctx);
     e->scratch = e->y ? N_VClone(e->y) : NULL;
     if (!e->y || !e->atol || !e->scratch)
         return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "cannot allocate CVODE vectors");
     double *a = N_VGetArrayPointer(e->atol);
-    for (int i = 0; i < SB_NY; i++) a[i] = so->atol;
+    for (int i = 0; i < e->ny; i++) a[i] = so->atol;
     /* the energy integrals are bookkeeping in joules: an absolute floor of 1 uJ, well below
      * the servo's energy flows (tens to hundreds of J in a manoeuvre) */
-    for (int k = 0; k < SB_NE; k++) a[SB_Y_E + k] = fmax(so->atol, 1e-6);
-    memset(N_VGetArrayPointer(e->y), 0, SB_NY * sizeof(double));
+    for (int k = 0; k < SB_NE; k++) a[e->y_e + k] = fmax(so->atol, 1e-6);
+    memset(N_VGetArrayPointer(e->y), 0, e->ny * sizeof(double));
     e->cvode = CVodeCreate(CV_BDF, e->ctx);
-    e->A = SUNDenseMatrix(SB_NY, SB_NY, e->ctx);
+    e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
     e->LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
     if (!e->cvode || !e->A || !e->LS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
@@ -179,7 +184,7 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     rc |= CVodeSetErrHandlerFn(e->cvode, sb_error_handler, e->sim);
     rc |= CVodeSVtolerances(e->cvode, so->rtol, e->atol);
     rc |= CVodeSetLinearSolver(e->cvode, e->LS, e->A);
-    rc |= CVodeRootInit(e->cvode, SIM_NROOTS, sb_roots);
+    rc |= CVodeRootInit(e->cvode, e->nroots, sb_roots);
     rc |= CVodeSetMaxNumSteps(e->cvode, 100000);
     if (so->max_step > 0) rc |= CVodeSetMaxStep(e->cvode, so->max_step);
     /* a zero of a switch function at the start of an interval is not a new root */
@@ -195,7 +200,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     scn_sim *sim = e->sim;
     const scn_scene *s = &sim->scene;
     double *y = N_VGetArrayPointer(e->y);
-    memset(y, 0, SB_NY * sizeof *y);
+    memset(y, 0, e->ny * sizeof *y);
     char msg[512];
     plant_initial ic = scene_plant_initial(s);
     if (plant_set_initial(e->pl, &ic, y, msg, sizeof msg))
@@ -205,7 +210,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
         return scn_error_set(err, SCN_ERR_PLANT, s->file, 0, NULL, "%s", plant_last_error(e->pl));
     srv_axis_rest_state(&s->servo.azimuth, y[PLANT_Y_ALPHA], tau_static[0], y + SB_Y_AZ);
     srv_axis_rest_state(&s->servo.elevation, y[PLANT_Y_EPSILON], tau_static[1], y + SB_Y_EL);
-    memcpy(y + SB_Y_PLAN, sim->plan0, sizeof sim->plan0);
+    sim_controls_initial(sim, y, y + SB_Y_C);
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
@@ -217,6 +222,9 @@ static int sb_create(scn_sim *sim, void **self, scn_error *err)
     sb_engine *e = calloc(1, sizeof *e);
     if (!e) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
     e->sim = sim;
+    e->y_e = SB_Y_C + sim_controls_nstates(sim);
+    e->ny = e->y_e + SB_NE;
+    e->nroots = SIM_NROOTS + sim_controls_nroots(sim);
     *self = e;
     char msg[512];
     plant_params pp = scene_plant_params(&sim->scene);
@@ -260,7 +268,7 @@ static int sb_restart(void *self, double t)
     return SCN_OK;
 }
 
-static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_NROOTS])
+static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_MAX_ROOTS])
 {
     sb_engine *e = self;
     scn_sim *sim = e->sim;
@@ -283,6 +291,16 @@ static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_N
     if (flag != CV_ROOT_RETURN) return SIM_STEP_OK;
     CVodeGetRootInfo(e->cvode, roots);
     return SIM_STEP_ROOT;
+}
+
+/* The physical state (plant layout) and the controls' states now, for the simulation's own
+ * evaluations of the shared controls at events. */
+static void sb_physical(void *self, double *phys, double *xc)
+{
+    sb_engine *e = self;
+    const double *y = N_VGetArrayPointer(e->y);
+    memcpy(phys, y, PLANT_NY * sizeof *phys);
+    memcpy(xc, y + SB_Y_C, (size_t)(e->y_e - SB_Y_C) * sizeof *xc);
 }
 
 /* Sensors from (t, y). Returns 0, or != 0 if the model cannot be evaluated there. */
@@ -347,12 +365,13 @@ static int sb_energy(void *self, scn_energy *out)
     out->potential = po.potential;
     out->servo_stored = srv_axis_energy(axis_params(e, 0), y + SB_Y_AZ) +
                         srv_axis_energy(axis_params(e, 1), y + SB_Y_EL);
-    out->electrical_in = y[SB_Y_E + SB_E_ELECTRICAL];
-    out->control_work = y[SB_Y_E + SB_E_CONTROL];
-    out->drag_work = y[SB_Y_E + SB_E_DRAG];
-    out->disturbance_work = y[SB_Y_E + SB_E_DISTURBANCE];
-    out->dissipated = y[SB_Y_E + SB_E_DISSIPATED];
-    out->servo_work = y[SB_Y_E + SB_E_LOAD];
+    const double *en = y + e->y_e;
+    out->electrical_in = en[SB_E_ELECTRICAL];
+    out->control_work = en[SB_E_CONTROL];
+    out->drag_work = en[SB_E_DRAG];
+    out->disturbance_work = en[SB_E_DISTURBANCE];
+    out->dissipated = en[SB_E_DISSIPATED];
+    out->servo_work = en[SB_E_LOAD];
     out->initial_total = e->sim->energy0;
     return SCN_OK;
 }
@@ -382,16 +401,12 @@ static void sb_set_external(void *self, int a, int on)
     if (on) x[SRV_U_I] = x[SRV_X_B] = 0.0; /* the amplifier sees exactly the user's command */
 }
 
-static int sb_state_size(void *self)
-{
-    (void)self;
-    return SB_NY;
-}
+static int sb_state_size(void *self) { return ((sb_engine *)self)->ny; }
 
 static void sb_get_state(void *self, double *y)
 {
     sb_engine *e = self;
-    memcpy(y, N_VGetArrayPointer(e->y), SB_NY * sizeof *y);
+    memcpy(y, N_VGetArrayPointer(e->y), e->ny * sizeof *y);
 }
 
 static int sb_set_state(void *self, const double *y)
@@ -402,7 +417,7 @@ static int sb_set_state(void *self, const double *y)
                  "theta = %.6g deg is beyond the Cardan limit of 89 deg", y[PLANT_Y_THETA] * 180.0 / 3.14159265358979323846);
         return SCN_ERR_PLANT;
     }
-    memcpy(N_VGetArrayPointer(e->y), y, SB_NY * sizeof *y);
+    memcpy(N_VGetArrayPointer(e->y), y, e->ny * sizeof *y);
     return SCN_OK;
 }
 
@@ -423,6 +438,7 @@ const sim_engine_ops sim_engine_simbody = {
     .wanted_mode = sb_wanted_mode,
     .switch_mode = sb_switch_mode,
     .set_external = sb_set_external,
+    .physical = sb_physical,
     .state_size = sb_state_size,
     .get_state = sb_get_state,
     .set_state = sb_set_state,

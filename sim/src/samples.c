@@ -48,7 +48,15 @@ const sim_sample_column sim_sample_table[] = {
     D("g_az", g_az, "rad/s", "azimuth disturbance estimate (aircraft rate about the axis)"),
     D("g_el", g_el, "rad/s", "elevation disturbance estimate (aircraft rate about the axis)"),
     D("pointing_error", pointing_error, "rad",
-      "angle between boresight and the held direction (empty where undefined)"),
+      "angle between boresight and the held direction or the line of sight (empty where undefined)"),
+    I("phase", phase, "1", "mission phase (0 SEARCH, 1 TRACK, 2 PURSUIT, 3 SHOOT, 4 BREAK_AWAY, 5 ORBIT)"),
+    D("target_x", target[0], "m", "target north (N)"),
+    D("target_y", target[1], "m", "target east (N)"),
+    D("target_z", target[2], "m", "target down (N)"),
+    D("range", range, "m", "range from the scanner to the target"),
+    D("los_azimuth", los_azimuth, "rad", "line-of-sight azimuth in S"),
+    D("los_elevation", los_elevation, "rad", "line-of-sight elevation in S"),
+    D("sideslip", sideslip, "rad", "aircraft sideslip"),
 };
 
 const int sim_sample_count = (int)(sizeof sim_sample_table / sizeof sim_sample_table[0]);
@@ -57,7 +65,9 @@ double sim_sample_value(const scn_sensors *s, int i)
 {
     const sim_sample_column *c = &sim_sample_table[i];
     const char *p = (const char *)s + c->offset;
-    return c->is_int ? (double)*(const int *)p : *(const double *)p;
+    if (!c->is_int) return *(const double *)p;
+    int v = *(const int *)p;
+    return v < 0 ? NAN : (double)v; /* -1: undefined (no mission) */
 }
 
 int scn_sensor_count(void) { return sim_sample_count; }

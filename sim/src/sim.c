@@ -12,6 +12,7 @@
 
 #include "error_internal.h"
 #include "results_internal.h"
+#include "mission_run.h"
 #include "sim_internal.h"
 
 #define R2D (180.0 / 3.14159265358979323846)
@@ -20,10 +21,7 @@ static const char *const axis_name[2] = {"azimuth", "elevation"};
 
 /* Report an event to the results and the event listener. Returns 0, SCN_ERR_IO (the results
  * could not be written) or SCN_ERR_CALLBACK (the listener said stop), with the message set. */
-static int emit_event(scn_sim *sim, double t, const char *kind, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-
-static int emit_event(scn_sim *sim, double t, const char *kind, const char *fmt, ...)
+int sim_emit_event(scn_sim *sim, double t, const char *kind, const char *fmt, ...)
 {
     if (!sim->on_event && !sim->results) return 0;
     char detail[256];
@@ -52,8 +50,8 @@ static double next_time_event(const scn_sim *sim)
         if (!sim->disc.fixed_override[a]) next = fmin(next, msn_axis_next_step(ad[a], sim->disc.step_index[a]));
         if (sim->ctrl[a].fn) next = fmin(next, sim->ctrl[a].next_t);
     }
-    if (!s->aircraft.fixed) next = fmin(next, msn_flight_next_event(&sim->plan, &sim->disc.flight));
-    return next;
+    if (!s->aircraft.fixed && !sim->mission) next = fmin(next, msn_flight_next_event(&sim->plan, &sim->disc.flight));
+    return fmin(next, sim_mission_next_timer(sim));
 }
 
 /* Report the flight plan's event kind (msn_flight_apply_event) at t. */
@@ -62,15 +60,15 @@ static int report_flight_event(scn_sim *sim, int kind, double t)
     const msn_flight_plan *p = &sim->plan;
     const scene_flight *f = &sim->scene.aircraft.flight;
     if (kind == 2)
-        return emit_event(sim, t, "turn", "roll out: bank back to 0, peak roll rate %.0f deg/s",
+        return sim_emit_event(sim, t, "turn", "roll out: bank back to 0, peak roll rate %.0f deg/s",
                           f->roll_rate_max * R2D);
     if (kind == 1) {
         double n = f->load_factor, a = p->g * sqrt(n * n - 1.0);
-        return emit_event(sim, t, "turn", "level turn %s at %.3g g: radius %.1f m, rate %.3f deg/s once banked",
+        return sim_emit_event(sim, t, "turn", "level turn %s at %.3g g: radius %.1f m, rate %.3f deg/s once banked",
                           f->direction ? "right" : "left", n, a > 0 ? p->speed * p->speed / a : 0.0,
                           p->speed > 0 ? a / p->speed * R2D : 0.0);
     }
-    return emit_event(sim, t, "bank", "bank demand reached %.2f deg",
+    return sim_emit_event(sim, t, "bank", "bank demand reached %.2f deg",
                       sim->disc.flight.turning == 1 ? p->turn_sign * p->bank_final * R2D : 0.0);
 }
 
@@ -85,12 +83,13 @@ static int apply_time_events(scn_sim *sim, double t)
         int k = sim->disc.step_index[a];
         if (!sim->disc.fixed_override[a] && msn_axis_next_step(ad[a], k) <= t + eps) {
             sim->disc.step_index[a]++;
-            rc = emit_event(sim, t, "step", "%s demand steps to %.6g deg", axis_name[a],
+            rc = sim_emit_event(sim, t, "step", "%s demand steps to %.6g deg", axis_name[a],
                             ad[a]->steps[k].angle * R2D);
             sim->stats.time_events++;
         }
     }
-    if (!rc && !s->aircraft.fixed && msn_flight_next_event(&sim->plan, &sim->disc.flight) <= t + eps) {
+    if (!rc) rc = sim_mission_timers(sim, t);
+    if (!rc && !s->aircraft.fixed && !sim->mission && msn_flight_next_event(&sim->plan, &sim->disc.flight) <= t + eps) {
         int kind = msn_flight_apply_event(&sim->plan, &sim->disc.flight, t);
         if (kind) {
             rc = report_flight_event(sim, kind, t);
@@ -128,7 +127,7 @@ static int switch_mode(scn_sim *sim, int a, srv_mode want, double t, double rate
 {
     srv_mode before = sim->disc.mode[a];
     if (!sim->ops->switch_mode(sim->engine, a, want)) return 0;
-    return emit_event(sim, t, "mode", "%s servo %s -> %s (rate demand %.2f deg/s)", axis_name[a],
+    return sim_emit_event(sim, t, "mode", "%s servo %s -> %s (rate demand %.2f deg/s)", axis_name[a],
                       srv_mode_name(before), srv_mode_name(want), rate_d * R2D);
 }
 
@@ -142,7 +141,7 @@ static double rate_demand(scn_sim *sim, int a)
 /* Handle the mode-switch roots found at t. The root function of position mode rises through
  * zero where velocity control must start, that of velocity mode falls through zero where
  * position control must resume; a crossing in the other direction is no switch. */
-static int apply_mode_switches(scn_sim *sim, const int roots[SIM_NROOTS])
+static int apply_mode_switches(scn_sim *sim, const int roots[SIM_MAX_ROOTS])
 {
     for (int a = 0; a < 2; a++) {
         srv_mode m = sim->disc.mode[a], want = m;
@@ -221,7 +220,12 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
     if (sim->failed)
         return scn_error_set(err, SCN_ERR_STATE, NULL, 0, NULL, "the simulation failed earlier: %s", sim->message);
     sim->message[0] = '\0';
-    int rc = emit_outputs_until(sim, sim->t); /* a sample due now (t = 0) */
+    int rc = 0;
+    if (sim->mission_pending) {
+        sim->mission_pending = 0;
+        rc = sim_mission_start(sim);
+    }
+    if (!rc) rc = emit_outputs_until(sim, sim->t); /* a sample due now (t = 0) */
     if (!rc && next_time_event(sim) <= sim->t) {
         rc = apply_time_events(sim, sim->t);
         sim->need_restart = 1;
@@ -232,7 +236,7 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
         if (sim->need_restart && (rc = restart(sim))) break;
         double t_event = next_time_event(sim);
         double t_stop = fmin(t_end, t_event), t_reached = sim->t;
-        int roots[SIM_NROOTS] = {0};
+        int roots[SIM_MAX_ROOTS] = {0};
         int flag = sim->ops->step(sim->engine, t_stop, &t_reached, roots);
         if (flag < 0) {
             rc = flag;
@@ -243,6 +247,7 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
         sim->t = t_reached;
         if (flag == SIM_STEP_ROOT) {
             rc = apply_mode_switches(sim, roots);
+            if (!rc) rc = sim_mission_roots(sim, roots + SIM_NROOTS);
             sim->need_restart = 1;
         }
         if (!rc && t_event <= t_reached + 1e-12 * fmax(1.0, t_reached)) {
@@ -320,11 +325,12 @@ scn_sim *scn_sim_create(const scn_scene *scene, scn_error *err)
         free(sim);
         return NULL;
     }
-    if (sim->ops->create(sim, &sim->engine, err)) {
+    if (sim_mission_create(sim, err) || sim->ops->create(sim, &sim->engine, err)) {
         scn_sim_destroy(sim);
         return NULL;
     }
     remember_initial_energy(sim);
+    sim->mission_pending = 1; /* started at the first run, where its events can be reported */
     return sim;
 }
 
@@ -332,6 +338,7 @@ void scn_sim_destroy(scn_sim *sim)
 {
     if (!sim) return;
     if (sim->ops && sim->engine) sim->ops->destroy(sim->engine);
+    free(sim->mission);
     free(sim);
 }
 
@@ -346,6 +353,7 @@ int scn_sim_reset(scn_sim *sim, scn_error *err)
         return rc;
     }
     remember_initial_energy(sim);
+    sim->mission_pending = 1;
     return SCN_OK;
 }
 
@@ -401,7 +409,7 @@ int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle)
     sim->disc.fixed_override[axis] = 1;
     sim->disc.override_angle[axis] = angle;
     sim->need_restart = 1; /* the demand jumps: restart, and let the modes follow (sync_modes) */
-    return emit_event(sim, sim->t, "demand", "%s demand set to %.6g deg through the API",
+    return sim_emit_event(sim, sim->t, "demand", "%s demand set to %.6g deg through the API",
                       axis_name[axis], angle * R2D);
 }
 
@@ -428,7 +436,7 @@ int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn, do
         memset(c, 0, sizeof *c);
     }
     sim->need_restart = 1;
-    return emit_event(sim, sim->t, "controller",
+    return sim_emit_event(sim, sim->t, "controller",
                       fn ? "%s: user controller installed at %.6g Hz" : "%s: built-in control restored",
                       axis_name[axis], rate_hz);
 }

@@ -9,6 +9,11 @@
 
 #include "engine.h"
 #include "mission/msn_flight.h"
+#include "mission/msn_guidance.h"
+#include "mission/msn_phase.h"
+#include "mission/msn_pointing.h"
+#include "mission/msn_radar.h"
+#include "mission/msn_target.h"
 #include "scene/scene.h"
 #include "servo/srv_axis.h"
 
@@ -31,6 +36,19 @@ typedef struct sim_discrete {
     double override_angle[2];
 } sim_discrete;
 
+/* The mission's discrete state and bookkeeping (demand.mode: mission; docs/mission.md). */
+typedef struct sim_mission {
+    int active;
+    msn_target target;
+    msn_radar_params radar;
+    msn_pointing_params pointing;
+    msn_phase phase;
+    msn_guidance_memory gmem;
+    msn_pointing_memory pmem;
+    int timer_armed[MSN_TIMER_COUNT];
+    double timer_due[MSN_TIMER_COUNT];
+} sim_mission;
+
 struct scn_results;
 
 struct scn_sim {
@@ -38,6 +56,7 @@ struct scn_sim {
     msn_flight_plan plan;
     double plan0[MSN_NPLAN];  /* the plan's initial states */
     sim_discrete disc;
+    sim_mission *mission;     /* NULL unless the scene runs the mission */
     sim_controller ctrl[2];
     scn_observer_fn observer;
     void *observer_data;
@@ -49,11 +68,17 @@ struct scn_sim {
     int failed;               /* a solver failure: the object only answers queries now */
     double t;
     int need_restart;
+    int mission_pending;      /* the mission starts at the next run_until */
     long output_index;
     double next_output;
     scn_stats stats;
     double energy0;           /* initial mechanical + servo stored energy */
     char message[512];
 };
+
+/* Report an event to the results and the event listener (sim.c). Returns 0, SCN_ERR_IO or
+ * SCN_ERR_CALLBACK with the message set. */
+int sim_emit_event(scn_sim *sim, double t, const char *kind, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 
 #endif

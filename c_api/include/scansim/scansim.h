@@ -196,8 +196,15 @@ typedef struct scn_sensors {
     double psi, theta, phi;      /* aircraft Cardan angles (rad) */
     double pqr[3];               /* aircraft body rates (rad/s) */
     double boresight[3];         /* antenna boresight +X_A as a unit vector in N */
-    double pointing_error;       /* angle between boresight and the held direction (rad);
-                                    NaN (undefined) unless the scene holds an inertial direction */
+    double pointing_error;       /* angle between boresight and the held direction, or in a
+                                    mission the line of sight while tracking (rad); NaN where
+                                    undefined */
+    /* the mission (demand.mode: mission); NaN (phase -1) in other scenes */
+    int phase;                   /* 0 SEARCH, 1 TRACK, 2 PURSUIT, 3 SHOOT, 4 BREAK_AWAY, 5 ORBIT */
+    double target[3];            /* target position in N (m) */
+    double range;                /* scanner origin to target (m) */
+    double los_azimuth, los_elevation; /* line-of-sight angles in the scanner frame S (rad) */
+    double sideslip;             /* aircraft sideslip (rad), > 0 with the air from the right */
 } scn_sensors;
 
 /* ---- the sample table ----------------------------------------------------------------
