@@ -122,6 +122,17 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
             return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "expected a number, got '%s'", text);
         return scn_scene_set(s, key, x, err);
     }
+    if (k->kind == SCENE_K_STRING) { /* text is the value itself, not YAML to parse */
+        if (strlen(text) >= k->size)
+            return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "longer than %zu characters", k->size - 1);
+        scn_scene *c = scn_scene_copy(s);
+        if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+        snprintf((char *)c + ((char *)v - (char *)s), k->size, "%s", text);
+        scene_normalize(c);
+        int rc = commit(s, c, err);
+        free(c);
+        return rc;
+    }
     if (strchr(text, '\n'))
         return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "a value on one line, please");
     char yaml[1024];
@@ -162,9 +173,17 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
         }
         break;
     case SCENE_K_STEPS:
-        if (comp < 0) {
-            snprintf(buf, len, "%d steps", *(int *)v);
-            return SCN_OK;
+        if (comp < 0) { /* the list as a file gives it, so that set_text takes it back */
+            const msn_step *steps = (const msn_step *)((const char *)v - k->offset + k->aux);
+            size_t n = (size_t)snprintf(buf, len, "[");
+            for (int i = 0; i < *(const int *)v; i++)
+                n += (size_t)snprintf(buf + (n < len ? n : len), n < len ? len - n : 0,
+                                      "%s{t: %s, angle: %s}", i ? ", " : "",
+                                      scene_format_number(a, sizeof a, steps[i].t),
+                                      scene_format_number(b, sizeof b, steps[i].angle));
+            n += (size_t)snprintf(buf + (n < len ? n : len), n < len ? len - n : 0, "]");
+            return n < len ? SCN_OK
+                           : scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "buffer too small");
         }
         break;
     default: break;
