@@ -99,7 +99,10 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
         r->ts = rnd_csv_open(path, names, sim_sample_count, msg, sizeof msg);
         if (!r->ts) {
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", msg);
+            /* rnd_csv_open says "path: why"; the record names the path already */
+            size_t n = strlen(path);
+            const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
             results_free(r);
             return NULL;
         }
