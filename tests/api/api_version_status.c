@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "error_internal.h"
 #include "scansim/scansim.h"
 
 static void version_matches_header(void **state)
@@ -39,23 +38,55 @@ static void every_status_has_a_distinct_name(void **state)
 static void error_record_names_file_line_and_field(void **state)
 {
     (void)state;
+    /* records filled by the library itself, through the public API only */
     scn_error err;
-    scn_error_clear(&err);
-    assert_int_equal(err.status, SCN_OK);
-    int rc = scn_error_set(&err, SCN_ERR_PARAMETER, "scenes/bad.yaml", 12, "aircraft.mass",
-                           "must be > 0 (got %g)", -3.0);
-    assert_int_equal(rc, SCN_ERR_PARAMETER);
-    char buf[256];
-    assert_string_equal(scn_error_format(&err, buf, sizeof buf),
-                        "scenes/bad.yaml:12: aircraft.mass: must be > 0 (got -3)");
-    /* parts that do not apply are left out; truncation keeps a NUL */
-    scn_error_set(&err, SCN_ERR_IO, "out/x.csv", 0, NULL, "cannot open");
-    assert_string_equal(scn_error_format(&err, buf, sizeof buf), "out/x.csv: cannot open");
+    char buf[1024], expect[1400];
+    const char *text = "scene: x\nservo:\n  azimuth:\n    L_a: 0\n";
+    assert_null(scn_scene_load_string(text, strlen(text), "bad.yaml", &err));
+    assert_int_equal(err.status, SCN_ERR_PARAMETER);
+    assert_string_equal(err.file, "bad.yaml");
+    assert_int_equal(err.line, 4);
+    assert_string_equal(err.field, "servo.azimuth.L_a");
+    assert_true(strlen(err.message) > 0);
+    snprintf(expect, sizeof expect, "bad.yaml:4: servo.azimuth.L_a: %s", err.message);
+    assert_string_equal(scn_error_format(&err, buf, sizeof buf), expect);
+    assert_non_null(strstr(buf, "must be > 0"));
+    /* no line: the file and the message */
+    assert_null(scn_scene_load("no/such/scene.yaml", &err));
+    assert_int_equal(err.status, SCN_ERR_IO);
+    assert_int_equal(err.line, 0);
+    assert_string_equal(err.field, "");
+    snprintf(expect, sizeof expect, "no/such/scene.yaml: %s", err.message);
+    assert_string_equal(scn_error_format(&err, buf, sizeof buf), expect);
+    /* no file: the key and the message */
+    scn_scene *s = scn_scene_create_default();
+    assert_int_equal(scn_scene_set(s, "servo.azimuth.K_q", 1.0, &err), SCN_ERR_INPUT);
+    assert_string_equal(err.file, "");
+    snprintf(expect, sizeof expect, "servo.azimuth.K_q: %s", err.message);
+    assert_string_equal(scn_error_format(&err, buf, sizeof buf), expect);
+    scn_scene_free(s);
+    /* truncation keeps a NUL and the start of the text */
     char tiny[8];
     scn_error_format(&err, tiny, sizeof tiny);
     assert_int_equal(strlen(tiny), 7);
+    assert_memory_equal(tiny, "servo.a", 7);
+    /* clear: every part empty, and a cleared record formats as its status name */
+    scn_error_clear(&err);
+    assert_int_equal(err.status, SCN_OK);
+    assert_string_equal(err.file, "");
+    assert_int_equal(err.line, 0);
+    assert_string_equal(err.field, "");
+    assert_string_equal(err.message, "");
+    assert_string_equal(scn_error_format(&err, buf, sizeof buf), "SCN_OK");
+    assert_string_equal(scn_error_format(NULL, buf, sizeof buf), "");
     scn_error_clear(NULL); /* safe on NULL */
-    assert_int_equal(scn_error_set(NULL, SCN_ERR_IO, NULL, 0, NULL, "x"), SCN_ERR_IO);
+    /* a success clears what an earlier failure left */
+    assert_null(scn_scene_load("no/such/scene.yaml", &err));
+    s = scn_scene_create_default();
+    assert_int_equal(scn_scene_set(s, "until", 2.0, &err), 0);
+    assert_int_equal(err.status, SCN_OK);
+    assert_string_equal(err.file, "");
+    scn_scene_free(s);
 }
 
 int main(void)

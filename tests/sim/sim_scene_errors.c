@@ -101,6 +101,22 @@ static void rollout_before_rollin_ends(void **st)
                  SCN_ERR_PARAMETER, 5, "aircraft.flight.turn_end");
 }
 
+static void angle_in_radians_and_degrees(void **st)
+{
+    (void)st;
+    /* which one was meant? neither wins: the first of the two is named */
+    expect_error("both_forms", "scene: x\nscanner: {alpha: 0.5, alpha_deg: 45}\n", SCN_ERR_INPUT, 2,
+                 "scanner.alpha");
+    expect_error("both_forms_block", "scene: x\nscanner:\n  epsilon_deg: 10\n  epsilon: 0.1\n",
+                 SCN_ERR_INPUT, 3, "scanner.epsilon_deg");
+    expect_error("both_forms_step",
+                 "demand:\n  azimuth:\n    type: steps\n    steps:\n"
+                 "      - {t: 0.1, angle: 0.1, angle_deg: 5}\n",
+                 SCN_ERR_INPUT, 5, "demand.azimuth.steps[0].angle");
+    expect_error("both_forms_servo", "servo:\n  azimuth:\n    travel_deg: 60\n    travel: 1\n",
+                 SCN_ERR_INPUT, 3, "servo.azimuth.travel_deg");
+}
+
 static void missing_file(void **st)
 {
     (void)st;
@@ -149,7 +165,7 @@ int main(void)
         cmocka_unit_test(negative_mass),      cmocka_unit_test(triangle_inequality),
         cmocka_unit_test(zero_inductance),    cmocka_unit_test(yaml_syntax),
         cmocka_unit_test(bad_enum_and_steps), cmocka_unit_test(rollout_before_rollin_ends),
-        cmocka_unit_test(missing_file),
+        cmocka_unit_test(angle_in_radians_and_degrees), cmocka_unit_test(missing_file),
         cmocka_unit_test(shipped_scenes_load_and_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
