@@ -1,5 +1,6 @@
-/* scansim run SCENE [--out DIR] [--until T] [--engine simbody]
- * Runs a scene and writes DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and
+/* scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody]
+ * Runs a scene, with any key changed by --set (the checks of the file, scn_scene_set_text), and
+ * writes DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and
  * DIR/scene.resolved.yaml. Rows are written whole and flushed as they come, so a run that
  * fails leaves valid files up to the failure, and the summary says it failed and when. */
 #define _POSIX_C_SOURCE 200809L
@@ -42,50 +43,88 @@ static double now_s(void)
 
 static void usage(FILE *to)
 {
-    fprintf(to, "usage: scansim run SCENE [--out DIR] [--until T] [--engine simbody]\n"
-                "  writes DIR/timeseries.csv, events.csv, summary.json, scene.resolved.yaml and\n"
+    fprintf(to, "usage: scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody]\n"
+                "  runs the scene file SCENE and writes into DIR: scene.resolved.yaml (every value used),\n"
+                "  timeseries.csv (one row per output sample), events.csv, summary.json and the plots\n"
                 "  scanner.png, aircraft.png, track.png (each can be turned off in the scene's output)\n"
-                "  DIR defaults to the scene's output.dir; T to the scene's until (s)\n");
+                "  --set KEY=VALUE  change one scene key before the run, with the file's checks; repeat\n"
+                "                   for more. KEY is dotted: servo.azimuth.K_p=120, scanner.alpha_deg=10,\n"
+                "                   aircraft.initial.position[2]=-3000, demand.azimuth.steps[0].t=0.1,\n"
+                "                   demand.azimuth.type=scan ('scansim scene keys' lists every key)\n"
+                "  --out DIR        default: the scene's output.dir\n"
+                "  --until T        simulated end time (s); default: the scene's until\n");
+}
+
+/* Apply one "KEY=VALUE" to scene. Returns 0, or 2 (bad usage or value) with a message. */
+static int apply_set(scn_scene *scene, const char *arg)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg) {
+        fprintf(stderr, "scansim run: --set takes KEY=VALUE, got '%s'\n", arg);
+        return 2;
+    }
+    char key[256];
+    snprintf(key, sizeof key, "%.*s", (int)(eq - arg), arg);
+    scn_error err;
+    char msg[1024];
+    if (scn_scene_set_text(scene, key, eq + 1, &err)) {
+        fprintf(stderr, "scansim run: --set %s: %s\n", arg, scn_error_format(&err, msg, sizeof msg));
+        return 2;
+    }
+    return 0;
 }
 
 int cmd_run(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL, *engine = "simbody";
     double until = 0;
-    for (int i = 1; i < argc; i++) {
+    const char **sets = calloc((size_t)argc, sizeof *sets); /* the --set arguments, in order */
+    int nsets = 0;
+    if (!sets) return 1;
+    int rc_args = 0;
+    for (int i = 1; i < argc && !rc_args; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             usage(stdout);
+            free(sets);
             return 0;
-        } else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) sets[nsets++] = argv[++i];
+        else if (!strncmp(argv[i], "--set=", 6)) sets[nsets++] = argv[i] + 6;
+        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "--until") && i + 1 < argc) {
             char *end;
             until = strtod(argv[++i], &end);
             if (*end || !(until > 0)) {
                 fprintf(stderr, "scansim run: --until must be a time > 0 (s), got '%s'\n", argv[i]);
-                return 2;
+                rc_args = 2;
             }
         } else if (!strcmp(argv[i], "--engine") && i + 1 < argc) engine = argv[++i];
         else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
         else {
             fprintf(stderr, "scansim run: unexpected argument '%s'\n", argv[i]);
             usage(stderr);
-            return 2;
+            rc_args = 2;
         }
     }
-    if (!scene_path) {
+    if (!rc_args && !scene_path) {
         usage(stderr);
-        return 2;
+        rc_args = 2;
     }
-    if (strcmp(engine, "simbody")) {
+    if (!rc_args && strcmp(engine, "simbody")) {
         fprintf(stderr, "scansim run: engine '%s' is not available (only 'simbody' so far)\n", engine);
-        return 2;
+        rc_args = 2;
     }
     scn_error err;
     char msg[1024];
-    scn_scene *scene = scn_scene_load(scene_path, &err);
-    if (!scene) {
+    scn_scene *scene = rc_args ? NULL : scn_scene_load(scene_path, &err);
+    if (!rc_args && !scene) {
         fprintf(stderr, "scansim run: %s\n", scn_error_format(&err, msg, sizeof msg));
-        return 2;
+        rc_args = 2;
+    }
+    for (int i = 0; !rc_args && i < nsets; i++) rc_args = apply_set(scene, sets[i]);
+    free(sets);
+    if (rc_args) {
+        scn_scene_free(scene);
+        return rc_args;
     }
     if (until <= 0) until = scn_scene_until(scene);
     scn_outputs outs;

@@ -12,7 +12,8 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
-    {"run", cmd_run, "run a scene file: timeseries.csv, events.csv, summary.json"},
+    {"run", cmd_run, "run a scene file (--set KEY=VALUE changes a key): timeseries.csv, events.csv, summary.json, plots"},
+    {"scene", cmd_scene, "the scene format: list every key (keys), print the default scene (default)"},
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
 };

@@ -4,3 +4,9 @@ add_test(NAME sim_cli_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.sh
 add_test(NAME sim_cli_run_failure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_failure.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(sim_cli_run sim_cli_run_failure PROPERTIES TIMEOUT 300)
+# --set, scene keys, scene default (the parameters by dotted key, from the command line)
+add_test(NAME sim_cli_run_set COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_set.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_set)
+add_test(NAME sim_cli_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene)
+set_tests_properties(sim_cli_run_set sim_cli_scene PROPERTIES TIMEOUT 300)
