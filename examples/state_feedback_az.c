@@ -4,8 +4,10 @@
  * The maths. With the current loop closed (i = u / (G_cs R_cs) at low frequency) and the
  * gearbox taken as rigid, the azimuth axis is a double integrator
  *     theta'' = b u,   b = N_2 K_t / (G_cs R_cs (J_L + N_2^2 J_m))
- * (MODEL.md: N_2 = 60, K_t = 0.12 N m/A, G_cs R_cs = 1 V/A, J_m = 6e-5 kg m^2; the load J_L =
- * 0.7324 kg m^2 is the gimbal and antenna about Z_S), so b = 7.59 rad/s^2 per V. With the
+ * (docs/model.md). N_2, K_t, G_cs, R_cs and J_m are read from the scene
+ * (servo.azimuth.*; defaults 60, 0.12 N m/A, 1 V/V, 1 ohm, 6e-5 kg m^2); the load J_L =
+ * 0.7324 kg m^2 is the gimbal and antenna about Z_S at the default masses, so b = 7.59 rad/s^2
+ * per V by default. With the
  * state x = (z, e, w), z' = e = theta - theta_d, w = theta', the law u = -(k1 z + k2 e + k3 w)
  * gives the characteristic polynomial s^3 + b k3 s^2 + b k2 s + b k1. The demand enters through
  * the integral only (u = -(k1 z + k2 theta + k3 w)), so the closed loop from theta_d to theta
@@ -16,7 +18,7 @@
  * 2 kHz on the resolver angle and the tachometer, held between samples.
  * It runs the servo-step scene and prints overshoot, settling, rms error and peak current.
  *
- * Usage: example_state_feedback_az [SCENE.yaml] */
+ * Usage: example_state_feedback_az [SCENE.yaml [KEY=VALUE ...]]   e.g. servo.azimuth.K_t=0.1 */
 #include <math.h>
 #include <stdio.h>
 
@@ -44,12 +46,25 @@ static int sfb_step(const scn_sensors *s, double *u, void *user)
 
 int main(int argc, char **argv)
 {
-    const double b = 60.0 * 0.12 / (1.0 * (0.7324 + 60.0 * 60.0 * 6.0e-5));
+    scn_scene *scene = step_experiment_scene(argc, argv);
+    if (!scene) return 2;
+    const double J_L = 0.7324; /* kg m^2: gimbal and antenna about Z_S (docs/model.md) */
+    const double N_2 = step_experiment_get(scene, "servo.azimuth.N_2");
+    const double K_t = step_experiment_get(scene, "servo.azimuth.K_t");
+    const double G_cs = step_experiment_get(scene, "servo.azimuth.G_cs");
+    const double R_cs = step_experiment_get(scene, "servo.azimuth.R_cs");
+    const double J_m = step_experiment_get(scene, "servo.azimuth.J_m");
+    const double u_max = step_experiment_get(scene, "servo.azimuth.u_max");
+    const double b = N_2 * K_t / (G_cs * R_cs * (J_L + N_2 * N_2 * J_m));
+    if (!(b > 0) || !(u_max > 0)) {
+        scn_scene_free(scene);
+        return 2;
+    }
     const double p = 20.0, zeta = 0.8;
     sfb c = {.k1 = p * p * p / b, .k2 = (1 + 2 * zeta) * p * p / b, .k3 = (1 + 2 * zeta) * p / b,
-             .T = 1.0 / 2000.0, .u_max = 10.0};
-    printf("gains: k1=%.1f V/(rad s) k2=%.1f V/rad k3=%.2f V s/rad (poles at %.0f rad/s)\n", c.k1,
-           c.k2, c.k3, p);
-    return step_experiment_run(argc, argv, "state_feedback_pole_placement", sfb_step, &c, 2000.0,
-                               1.2, 0.5, 1.0);
+             .T = 1.0 / 2000.0, .u_max = u_max};
+    printf("b=%.3f rad/s^2/V gains: k1=%.1f V/(rad s) k2=%.1f V/rad k3=%.2f V s/rad (poles at %.0f rad/s)\n",
+           b, c.k1, c.k2, c.k3, p);
+    return step_experiment_run_scene(scene, "state_feedback_pole_placement", sfb_step, &c, 2000.0,
+                                     1.2, 0.5, 1.0);
 }

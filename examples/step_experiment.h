@@ -1,14 +1,21 @@
 /* The harness both controller examples share: load a scene (default: the servo-step scene,
- * a 5 deg azimuth step at 0.05 s with the aircraft fixed), put the user's controller on the
- * azimuth axis through the public API, run it, and print the tracking metrics:
+ * a 5 deg azimuth step at 0.05 s with the aircraft fixed), change any of its keys from the
+ * command line, put the user's controller on the azimuth axis through the public API, run it,
+ * and print the tracking metrics:
  *   overshoot_pct, settling_s (2 % band), rms_error_urad (after settle_window s), peak_current_a.
+ * The step's time and target angle are read from the scene ("demand.azimuth.steps[0].t" and
+ * ".angle"), so a changed step is measured as it is.
+ *
+ * Usage: PROGRAM [SCENE.yaml [KEY=VALUE ...]]   e.g.
+ *   example_pid_2khz scenes/servo-step.yaml demand.azimuth.steps[0].angle_deg=2 gimbal.Izz=0.5
  * Exit code 0 if the axis settled within max_settle s, 1 if not or the run failed, 2 for a
- * bad scene. Only scansim/scansim.h is used. */
+ * bad scene or argument. Only scansim/scansim.h is used. */
 #ifndef SCANSIM_EXAMPLES_STEP_EXPERIMENT_H
 #define SCANSIM_EXAMPLES_STEP_EXPERIMENT_H
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include <scansim/scansim.h>
 
@@ -17,7 +24,7 @@
 #endif
 
 typedef struct step_metrics {
-    double t_step, target, window;  /* step time (s), final angle (rad), rms from (s) */
+    double t_step, start, target, window; /* step time (s), angle before and after (rad), rms from (s) */
     double peak, peak_current, settle_t, sq;
     long n;
 } step_metrics;
@@ -26,9 +33,10 @@ static int step_metrics_watch(const scn_sensors *s, void *user)
 {
     step_metrics *m = user;
     if (s->t < m->t_step) return 0;
-    if (s->alpha > m->peak) m->peak = s->alpha;
+    const double size = fabs(m->target - m->start), sign = m->target >= m->start ? 1.0 : -1.0;
+    if (sign * (s->alpha - m->start) > m->peak) m->peak = sign * (s->alpha - m->start);
     if (fabs(s->i_az) > m->peak_current) m->peak_current = fabs(s->i_az);
-    if (fabs(s->alpha - m->target) > 0.02 * m->target) m->settle_t = s->t - m->t_step;
+    if (fabs(s->alpha - m->target) > 0.02 * size) m->settle_t = s->t - m->t_step;
     else if (s->t - m->t_step > m->window) {
         m->sq += (s->alpha - m->target) * (s->alpha - m->target);
         m->n++;
@@ -36,9 +44,9 @@ static int step_metrics_watch(const scn_sensors *s, void *user)
     return 0;
 }
 
-static int step_experiment_run(int argc, char **argv, const char *name, scn_controller_fn fn,
-                               void *controller, double rate_hz, double until, double window,
-                               double max_settle)
+/* Load argv[1] (or the default scene) and apply each KEY=VALUE of argv[2..]. NULL with a
+ * message on stderr if anything is refused. */
+static scn_scene *step_experiment_scene(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml";
     scn_error err;
@@ -46,6 +54,49 @@ static int step_experiment_run(int argc, char **argv, const char *name, scn_cont
     scn_scene *scene = scn_scene_load(path, &err);
     if (!scene) {
         fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
+        return NULL;
+    }
+    for (int i = 2; i < argc; i++) {
+        char key[256];
+        const char *eq = strchr(argv[i], '=');
+        if (!eq || eq == argv[i] || (size_t)(eq - argv[i]) >= sizeof key) {
+            fprintf(stderr, "expected KEY=VALUE, got '%s'\n", argv[i]);
+            scn_scene_free(scene);
+            return NULL;
+        }
+        snprintf(key, sizeof key, "%.*s", (int)(eq - argv[i]), argv[i]);
+        if (scn_scene_set_text(scene, key, eq + 1, &err)) {
+            fprintf(stderr, "%s: %s\n", argv[i], scn_error_format(&err, msg, sizeof msg));
+            scn_scene_free(scene);
+            return NULL;
+        }
+    }
+    return scene;
+}
+
+/* A number the scene has (key as `scansim scene keys` lists it); NaN with a message if not. */
+static double step_experiment_get(const scn_scene *scene, const char *key)
+{
+    double v = NAN;
+    scn_error err;
+    char msg[1024];
+    if (scn_scene_get(scene, key, &v, &err)) fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
+    return v;
+}
+
+/* Run the experiment on scene (freed here). Returns the exit code described above. */
+static int step_experiment_run_scene(scn_scene *scene, const char *name, scn_controller_fn fn,
+                                     void *controller, double rate_hz, double until, double window,
+                                     double max_settle)
+{
+    scn_error err;
+    char msg[1024];
+    step_metrics m = {.window = window};
+    if (scn_scene_get(scene, "demand.azimuth.steps[0].t", &m.t_step, &err) ||
+        scn_scene_get(scene, "demand.azimuth.steps[0].angle", &m.target, &err) ||
+        scn_scene_get(scene, "demand.azimuth.angle", &m.start, &err)) {
+        fprintf(stderr, "the scene needs an azimuth step: %s\n", scn_error_format(&err, msg, sizeof msg));
+        scn_scene_free(scene);
         return 2;
     }
     scn_sim *sim = scn_sim_create(scene, &err);
@@ -54,8 +105,6 @@ static int step_experiment_run(int argc, char **argv, const char *name, scn_cont
         fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
         return 1;
     }
-    step_metrics m = {.t_step = 0.05, .target = 5.0 * 3.14159265358979323846 / 180.0,
-                      .window = window};
     scn_sim_set_controller(sim, SCN_AXIS_AZIMUTH, fn, rate_hz, controller);
     scn_sim_set_observer(sim, step_metrics_watch, &m);
     int rc = scn_sim_run_until(sim, until, &err);
@@ -64,8 +113,10 @@ static int step_experiment_run(int argc, char **argv, const char *name, scn_cont
         fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
         return 1;
     }
+    const double size = fabs(m.target - m.start);
     printf("controller=%s\n", name);
-    printf("overshoot_pct=%.3f\n", 100.0 * (m.peak - m.target) / m.target);
+    printf("step=%.4g deg at %.4g s\n", (m.target - m.start) * 180.0 / 3.14159265358979323846, m.t_step);
+    printf("overshoot_pct=%.3f\n", 100.0 * (m.peak - size) / size);
     printf("settling_s=%.4f\n", m.settle_t);
     printf("rms_error_urad=%.2f\n", m.n > 0 ? 1e6 * sqrt(m.sq / (double)m.n) : 0.0);
     printf("peak_current_a=%.3f\n", m.peak_current);

@@ -105,7 +105,7 @@ static void state_errors(void **st)
     scn_sim *sim = create(scene);
     int n = scn_sim_state_size(sim);
     /* the plant (16), two servo axes, the flight plan (3) and the energy integrals (6) */
-    assert_true(n > 16 + 3 + 6);
+    assert_int_equal(n, 16 + 2 * 6 + 3 + 6); /* the layout docs/c-api.md gives */
     assert_int_equal(scn_sim_state_size(NULL), 0);
     double *y = calloc((size_t)n + 1, sizeof *y), *before = calloc((size_t)n, sizeof *y);
     assert_int_equal(scn_sim_get_state(sim, before, n), 0);
