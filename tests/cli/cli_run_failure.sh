@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A run that fails part-way (the aircraft pitches through the 89 deg Cardan limit, MODEL.md
-# section 7) ends with exit code 1 and a clear message, and leaves valid results: complete
+# A run that fails part-way (the aircraft pitches through the 89 deg Cardan limit,
+# docs/model.md) ends with exit code 1 and a clear message, and leaves valid results: complete
 # CSV rows up to the failure and a summary that says it failed and when.
 set -euo pipefail
 scansim=$1 src=$2 out=$3
