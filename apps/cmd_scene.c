@@ -1,5 +1,5 @@
-/* scansim scene keys | default
- * keys:    every key of the scene format with its unit, its value in the default scene and
+/* scansim scene keys [PREFIX] | default
+ * keys:    every key (or those starting with PREFIX) of the scene format with its unit, its value in the default scene and
  *          what it means, made from the schema (scn_scene_key_info) so it cannot drift.
  * default: the default scene as a YAML scene file on stdout (it loads back). */
 #define _POSIX_C_SOURCE 200809L
@@ -13,8 +13,9 @@
 
 static void usage(FILE *to)
 {
-    fprintf(to, "usage: scansim scene keys      list every scene key: unit, default, meaning\n"
-                "       scansim scene default   print the default scene as YAML (it loads back)\n"
+    fprintf(to, "usage: scansim scene keys [PREFIX]  list every scene key (or those starting with\n"
+                "                                 PREFIX, e.g. servo.azimuth): unit, default, meaning\n"
+                "       scansim scene default         print the default scene as YAML (it loads back)\n"
                 "  keys are dotted paths as `scansim run SCENE --set KEY=VALUE` takes them;\n"
                 "  an angle may also be given in degrees as KEY_deg; a vector's component as KEY[i];\n"
                 "  a step of a steps demand as demand.AXIS.steps[i].t or .angle_deg.\n"
@@ -28,7 +29,7 @@ static void degree_unit(const char *unit, char *out, size_t len)
     else snprintf(out, len, "%s", unit);
 }
 
-static int list_keys(void)
+static int list_keys(const char *prefix)
 {
     scn_scene *d = scn_scene_create_default();
     if (!d) {
@@ -36,10 +37,12 @@ static int list_keys(void)
         return 1;
     }
     int n = scn_scene_key_count();
-    int wkey = 3, wunit = 4;
+    const size_t np = prefix ? strlen(prefix) : 0;
+    int wkey = 3, wunit = 4, listed = 0;
     for (int i = 0; i < n; i++) {
         scn_key_info k;
         scn_scene_key_info(i, &k);
+        if (strncmp(k.key, prefix ? prefix : "", np)) continue;
         int lk = (int)strlen(k.key), lu = (int)strlen(k.unit);
         if (lk > wkey) wkey = lk;
         if (lu > wunit) wunit = lu;
@@ -50,6 +53,8 @@ static int list_keys(void)
         char value[1024], extra[600] = "";
         scn_error err;
         scn_scene_key_info(i, &k);
+        if (strncmp(k.key, prefix ? prefix : "", np)) continue;
+        listed++;
         if (scn_scene_get_text(d, k.key, value, sizeof value, &err)) snprintf(value, sizeof value, "?");
         if (!value[0]) snprintf(value, sizeof value, "\"\"");
         if (k.angle) {
@@ -64,6 +69,10 @@ static int list_keys(void)
                k.doc, extra);
     }
     scn_scene_free(d);
+    if (!listed) {
+        fprintf(stderr, "scansim scene keys: no key starts with '%s'\n", prefix);
+        return 2;
+    }
     return 0;
 }
 
@@ -118,15 +127,20 @@ int cmd_scene(int argc, char **argv)
         usage(stdout);
         return 0;
     }
+    const char *prefix = NULL;
     for (int i = 2; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             usage(stdout);
             return 0;
         }
+        if (!strcmp(what, "keys") && !prefix && argv[i][0] != '-') {
+            prefix = argv[i];
+            continue;
+        }
         fprintf(stderr, "scansim scene %s: unexpected argument '%s'\n", what, argv[i]);
         return 2;
     }
-    if (!strcmp(what, "keys")) return list_keys();
+    if (!strcmp(what, "keys")) return list_keys(prefix);
     if (!strcmp(what, "default")) return print_default();
     fprintf(stderr, "scansim scene: unknown subcommand '%s'\n", what);
     usage(stderr);

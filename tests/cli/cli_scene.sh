@@ -38,6 +38,10 @@ echo "${args[*]}" | grep -qF -- "--set aircraft.Ixx=" || fail "a key with a unit
   fail "setting the listed defaults fails"
 diff <(tail -n +3 "$out/run/scene.resolved.yaml") <(tail -n +3 "$out/again/scene.resolved.yaml") > /dev/null ||
   fail "a listed default is not the default scene's value"
+# a prefix lists that section only
+"$scansim" scene keys servo.elevation > "$out/el.txt" || fail "scene keys PREFIX: exit $?"
+[ "$(tail -n +2 "$out/el.txt" | grep -vc '^servo\.elevation\.')" -eq 0 ] || fail "scene keys servo.elevation lists other keys"
+[ "$(tail -n +2 "$out/el.txt" | wc -l)" -eq "$(grep -c '^servo\.elevation\.' "$out/keys.txt")" ] || fail "scene keys servo.elevation misses keys"
 # help and bad usage
 "$scansim" scene --help > "$out/help" || fail "scene --help: exit $?"
 grep -q "keys" "$out/help" && grep -q "default" "$out/help" || fail "scene --help: $(cat "$out/help")"
@@ -45,6 +49,8 @@ grep -q "keys" "$out/help" && grep -q "default" "$out/help" || fail "scene --hel
 set +e
 "$scansim" scene > /dev/null 2>&1; a=$?
 "$scansim" scene frobnicate > /dev/null 2>&1; b=$?
+"$scansim" scene keys no.such.section > /dev/null 2>&1; c=$?
+"$scansim" scene default extra > /dev/null 2>&1; d=$?
 set -e
-[ "$a" -eq 2 ] && [ "$b" -eq 2 ] || fail "bad usage exit codes $a $b"
+[ "$a" -eq 2 ] && [ "$b" -eq 2 ] && [ "$c" -eq 2 ] && [ "$d" -eq 2 ] || fail "bad usage exit codes $a $b $c $d"
 echo "cli scene: ok ($n keys)"
