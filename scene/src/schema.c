@@ -220,7 +220,7 @@ const scene_key *scene_schema_find(const char *key, void *s, void **value, int *
         if (*p != '[' || end == p + 1 || *end != ']' || i < 0) return NULL;
         p = end + 1;
         if (hit->kind == SCENE_K_VEC3) {
-            if (*p || i > 2 || deg) return NULL;
+            if (*p || i > 2) return NULL; /* pqr_deg[1]: one component in degrees */
             *component = (int)i;
             return hit;
         }
