@@ -50,6 +50,12 @@ static void each_kind_of_key(void **st)
     assert_true(get(s, "aircraft.initial.position[2]") == -3000.0);
     assert_true(get(s, "aircraft.initial.position[0]") == y0);
     assert_true(get(s, "aircraft.initial.position[1]") == y1);
+    /* a component of an angle vector, in degrees */
+    set_ok(s, "aircraft.initial.pqr_deg[1]", 10.0);
+    assert_true(get(s, "aircraft.initial.pqr[1]") == 10.0 * DEG);
+    assert_true(fabs(get(s, "aircraft.initial.pqr_deg[1]") - 10.0) <= 1e-12);
+    assert_true(get(s, "aircraft.initial.pqr[0]") == 0.0);
+    set_ok(s, "aircraft.initial.pqr[1]", 0.0);
     /* a step of a steps demand (servo-step: one azimuth step at 0.05 s to 5 deg) */
     assert_true(get(s, "demand.azimuth.steps[0].t") == 0.05);
     assert_true(fabs(get(s, "demand.azimuth.steps[0].angle") - (5.0 * DEG)) <= 1e-15);
