@@ -14,6 +14,7 @@
 #include "results_internal.h"
 #include "samples_internal.h"
 #include "scene/scene.h"
+#include "sim_internal.h"
 
 /* The plots keep at most this many points per column: beyond it every other point is dropped
  * and the stride doubles, so memory stays bounded on long runs (a plot is ~1000 px wide). */
@@ -255,6 +256,8 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+    /* sim must not write into what is freed here if it runs again */
+    if (sim && sim->results == r) sim->results = NULL;
     results_free(r);
     return rc;
 }

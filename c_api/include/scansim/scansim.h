@@ -355,8 +355,8 @@ SCN_API const char *scn_results_dir(const scn_results *res);
 SCN_API long scn_results_rows(const scn_results *res);
 
 /* Write summary.json (status "ok" when run_status is 0, else "failed" with message) and the
- * plots of what was computed, close every file and free res (safe on NULL). wall_s is the
- * wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
+ * plots of what was computed, close every file and free res (safe on NULL); if sim (may be
+ * NULL: no summary) feeds res, it is detached. wall_s is the wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
 SCN_API int scn_results_close(scn_results *res, scn_sim *sim, int run_status, const char *message,
                               double wall_s, scn_error *err);
 
