@@ -92,7 +92,6 @@ int main(int argc, char **argv)
     if (rc) fail("run", &err);
     long rows = scn_results_rows(res);
     if (scn_results_close(res, sim, rc, rc ? err.message : "", 0.0, &err)) return fail("close", &err);
-    scn_sim_set_results(sim, NULL); /* closed: detach it before running again */
     if (rc) return 1;
     scn_outputs outs;
     scn_scene_outputs(scene, &outs);

@@ -51,6 +51,9 @@ static void same_files_as_the_command_line(void **st)
     assert_int_equal(rc, 0);
     assert_int_equal(scn_results_rows(res), 1201); /* 1 kHz over 1.2 s */
     assert_int_equal(scn_results_close(res, sim, rc, "", 1.0, &err), 0);
+    /* closing detached the results: the simulation runs on without writing into them */
+    assert_int_equal(scn_sim_reset(sim, &err), 0);
+    assert_int_equal(scn_sim_run_until(sim, 0.01, &err), 0);
     scn_sim_destroy(sim);
     scn_scene_free(scene);
 
