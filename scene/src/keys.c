@@ -123,6 +123,17 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
             return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "expected a number, got '%s'", text);
         return scn_scene_set(s, key, x, err);
     }
+    if (k->kind == SCENE_K_STRING) { /* text is the value itself, not YAML to parse */
+        if (strlen(text) >= k->size)
+            return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "longer than %zu characters", k->size - 1);
+        scn_scene *c = scn_scene_copy(s);
+        if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+        snprintf((char *)c + ((char *)v - (char *)s), k->size, "%s", text);
+        scene_normalize(c);
+        int rc = commit(s, c, err);
+        free(c);
+        return rc;
+    }
     if (strchr(text, '\n'))
         return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "a value on one line, please");
     char yaml[1024];

@@ -14,6 +14,7 @@
 #include "results_internal.h"
 #include "samples_internal.h"
 #include "scene/scene.h"
+#include "sim_internal.h"
 
 /* The plots keep at most this many points per column: beyond it every other point is dropped
  * and the stride doubles, so memory stays bounded on long runs (a plot is ~1000 px wide). */
@@ -161,7 +162,10 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
         r->ts = rnd_csv_open(path, names, sim_sample_count, msg, sizeof msg);
         if (!r->ts) {
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", msg);
+            /* rnd_csv_open says "path: why"; the record names the path already */
+            size_t n = strlen(path);
+            const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
             results_free(r);
             return NULL;
         }
@@ -364,6 +368,8 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+    /* sim must not write into what is freed here if it runs again */
+    if (sim && sim->results == r) sim->results = NULL;
     results_free(r);
     return rc;
 }
