@@ -41,6 +41,8 @@ typedef enum msn_timer_action {
 typedef struct msn_phase_params {
     double track_time; /* time in TRACK before PURSUIT (s) > 0; default 4 s */
     double shot_time;  /* time in SHOOT (the missile's release, nose held) (s) > 0; default 1 s */
+    msn_phase start;   /* the phase a run starts in: SEARCH (default) or ORBIT (circle and scan
+                          from the start) */
 } msn_phase_params;
 
 /* What happened: a root function crossed zero or a timer fired. */

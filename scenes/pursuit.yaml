@@ -4,7 +4,7 @@
 # and closes to the shooting distance, fires, and breaks away keeping it in the radar field.
 scene: pursuit
 description: search, detect, track, pursue, shoot and break away (the paper's figures 13 and 14)
-until: 90
+until: 110
 aircraft:
   initial:
     position: [0, 0, -5000]

@@ -13,6 +13,7 @@ void msn_phase_params_default(msn_phase_params *p)
 {
     p->track_time = 4.0;
     p->shot_time = 1.0;
+    p->start = MSN_PHASE_SEARCH;
 }
 
 int msn_phase_params_check(const msn_phase_params *p, char *err, size_t len)
@@ -22,6 +23,8 @@ int msn_phase_params_check(const msn_phase_params *p, char *err, size_t len)
         return msn_fail(err, len, "mission.track_time", "must be > 0 s");
     if (!(isfinite(p->shot_time) && p->shot_time > 0))
         return msn_fail(err, len, "mission.shot_time", "must be > 0 s");
+    if (p->start != MSN_PHASE_SEARCH && p->start != MSN_PHASE_ORBIT)
+        return msn_fail(err, len, "mission.start", "a run starts in SEARCH or ORBIT");
     return 0;
 }
 

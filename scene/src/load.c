@@ -102,7 +102,9 @@ static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_
     for (int i = 0; i < n; i++) {
         char ipath[200];
         snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
-        int rc = scene_load_map(L, ydoc_seq_item(&L->d, seq, i), ipath, k->keys, base + k->aux + (size_t)i * k->elem);
+        yaml_node_t *item = ydoc_seq_item(&L->d, seq, i);
+        scene_keylines_add(&L->kl, ipath, ydoc_line(item));
+        int rc = scene_load_map(L, item, ipath, k->keys, base + k->aux + (size_t)i * k->elem);
         if (rc) return rc;
     }
     *(int *)(base + k->offset) = n;

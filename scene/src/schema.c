@@ -203,7 +203,10 @@ static const scene_key radar_keys[] = {
     NUM(msn_radar_params, shoot_range, SCENE_F_POS, "m", "range at which PURSUIT fires"),
     END};
 
+/* the phase names in msn_phase order; only search and orbit are a valid start */
+static const char *const phase_names[] = {"search", "track", "pursuit", "shoot", "break_away", "orbit", NULL};
 static const scene_key mission_keys[] = {
+    ENUM(msn_phase_params, start, phase_names, "the phase a run starts in: search or orbit"),
     NUM(msn_phase_params, track_time, SCENE_F_POS, "s", "time in TRACK before PURSUIT"),
     NUM(msn_phase_params, shot_time, SCENE_F_POS, "s", "time in SHOOT before BREAK_AWAY"),
     END};

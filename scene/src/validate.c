@@ -144,6 +144,8 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
     if (!tg) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
     rc = msn_target_init(tg, &s->target, msg, sizeof msg);
     free(tg);
+    char *nw = strstr(msg, ".n_waypoints:"); /* the module counts what the file lists */
+    if (nw) memmove(nw + 1, nw + 3, strlen(nw + 3) + 1);
     if ((rc = module_check(err, kl, rc, msg, ""))) return rc;
     msn_radar_params rp = scene_radar_params(s);
     if ((rc = module_check(err, kl, msn_radar_params_check(&rp, msg, sizeof msg), msg, ""))) return rc;

@@ -9,6 +9,8 @@
 #include "controls.h"
 #include "error_internal.h"
 #include "mission_run.h"
+#include "results_internal.h"
+#include "results_mission.h"
 
 #define R2D (180.0 / 3.14159265358979323846)
 
@@ -49,7 +51,17 @@ static int apply(scn_sim *sim, const msn_phase_result *res, const sim_controls *
     }
     msn_phase old = m->phase;
     int rc = 0;
-    if (res->shot)
+    if (res->shot) sim_results_mission_news(sim->results, t, SIM_NEWS_SHOT, c->los.range);
+    if (res->changed && res->phase == MSN_PHASE_TRACK && !msn_phase_is_tracking(old)) {
+        sim_results_mission_news(sim->results, t, SIM_NEWS_DETECTION, c->los.range);
+        rc = sim_emit_event(sim, t, "detection", "target detected at %.0f m, %.2f deg off the boresight",
+                            c->los.range, c->los.off_boresight * R2D);
+    }
+    if (!rc && res->changed && res->phase == MSN_PHASE_ORBIT) {
+        sim_results_mission_news(sim->results, t, SIM_NEWS_LOSS, c->los.range);
+        rc = sim_emit_event(sim, t, "loss", "track lost at %.0f m: %s", c->los.range, res->reason);
+    }
+    if (!rc && res->shot)
         rc = sim_emit_event(sim, t, "shot", "fired at %.0f m (line of sight %.2f deg off the boresight)",
                             c->los.range, c->los.off_boresight * R2D);
     if (!rc && res->reason[0] && res->changed)
@@ -80,7 +92,7 @@ int sim_mission_start(scn_sim *sim)
     memset(m->timer_armed, 0, sizeof m->timer_armed);
     double phys[PLANT_NY], xc[SIM_MAX_CSTATES];
     sim->ops->physical(sim->engine, phys, xc);
-    m->phase = MSN_PHASE_SEARCH;
+    m->phase = sim->scene.mission.start == MSN_PHASE_ORBIT ? MSN_PHASE_ORBIT : MSN_PHASE_SEARCH;
     msn_guidance_enter(&sim->scene.guidance, m->phase, sim->t, xc + MSN_NPLAN, NULL, &m->gmem);
     memset(&m->pmem, 0, sizeof m->pmem);
     const double a0[2] = {phys[PLANT_Y_ALPHA], phys[PLANT_Y_EPSILON]}, r0[2] = {0.0, 0.0};
@@ -88,6 +100,7 @@ int sim_mission_start(scn_sim *sim)
     sim_controls_eval(sim, sim->t, phys, xc, &c); /* kin and the line of sight at t = 0 */
     msn_pointing_enter(&m->pointing, m->phase, sim->t, a0, r0, &c.kin, NULL, &m->pmem);
     controls_now(sim, &c);
+    /* a target already detectable is detected now, from SEARCH or ORBIT alike */
     msn_phase_result res;
     if (msn_phase_start(msn_radar_flags(&m->radar, &c.los), c.los.range, &m->radar, &sim->scene.mission, &res))
         return 0;

@@ -12,6 +12,7 @@
 #include "error_internal.h"
 #include "render/csv.h"
 #include "results_internal.h"
+#include "results_mission.h"
 #include "samples_internal.h"
 #include "scene/scene.h"
 #include "sim_internal.h"
@@ -53,6 +54,7 @@ struct scn_results {
     char error[1700];
     axis_response resp[2];
     double peak_pointing;     /* NaN while the pointing error was never defined */
+    sim_mission_stats *mission; /* NULL unless the scene runs the mission */
     double t_last;
 };
 
@@ -120,6 +122,7 @@ static void results_free(scn_results *r)
     rnd_csv_close(r->ts);
     if (r->events) fclose(r->events);
     for (int c = 0; c < sim_sample_count; c++) free(r->col[c]);
+    free(r->mission);
     free(r);
 }
 
@@ -144,6 +147,16 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
     int axes = scene->demand.mode == SCENE_DEMAND_AXES;
     response_init(&r->resp[0], &scene->demand.azimuth, axes);
     response_init(&r->resp[1], &scene->demand.elevation, axes);
+    if (scene->demand.mode == SCENE_DEMAND_MISSION) {
+        r->mission = calloc(1, sizeof *r->mission);
+        if (!r->mission) {
+            scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+            results_free(r);
+            return NULL;
+        }
+        r->mission->active = 1;
+        r->mission->beam_half_angle = scene->radar.beam_half_angle;
+    }
     char path[1100];
     if (sim_mkdir_p(r->dir) != 0) {
         scn_error_set(err, SCN_ERR_IO, r->dir, 0, NULL, "cannot create directory: %s", strerror(errno));
@@ -229,9 +242,15 @@ int sim_results_sample(scn_results *r, const scn_sensors *s)
     response_sample(&r->resp[0], s->t, s->alpha, s->alpha_error, s->i_az);
     response_sample(&r->resp[1], s->t, s->epsilon, s->epsilon_error, s->i_el);
     if (isfinite(s->pointing_error) && !(s->pointing_error <= r->peak_pointing)) r->peak_pointing = s->pointing_error;
+    if (r->mission) sim_mission_stats_sample(r->mission, s->pointing_error);
     r->t_last = s->t;
     r->rows++;
     return 0;
+}
+
+void sim_results_mission_news(scn_results *r, double t, int what, double range)
+{
+    if (r && r->mission) sim_mission_stats_news(r->mission, t, (sim_mission_news)what, range);
 }
 
 int sim_results_event(scn_results *r, double t, const char *kind, const char *detail)
@@ -342,6 +361,7 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
                 e.disturbance_work, e.dissipated, e.servo_work, in - e.dissipated - change);
     }
     write_response(f, r);
+    if (r->mission) sim_mission_stats_json(f, r->mission);
     fprintf(f, "\n}\n");
     int bad = ferror(f);
     return fclose(f) == 0 && !bad ? 0 : -1;
@@ -364,6 +384,8 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
         char perr[600];
         if (sim_results_plots(r->dir, r->scene_name, r->col, r->n, perr, sizeof perr) && !rc)
             rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
+        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !rc)
+            rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
     }
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)

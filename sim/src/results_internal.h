@@ -11,6 +11,10 @@ int sim_results_sample(scn_results *res, const scn_sensors *s);
 /* One event row. Returns 0 or < 0 as above. */
 int sim_results_event(scn_results *res, double t, const char *kind, const char *detail);
 
+/* A detection, a loss or the shot of the mission at t (range in m): the summary's mission
+ * figures and the markers of figure 13. what is a sim_mission_news. res may be NULL. */
+void sim_results_mission_news(scn_results *res, double t, int what, double range);
+
 /* Nonzero after a write failed; the message names the file. */
 int sim_results_failed(const scn_results *res);
 const char *sim_results_error(const scn_results *res);

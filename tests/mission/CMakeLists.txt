@@ -4,3 +4,5 @@ foreach(t mission_los mission_roots mission_target mission_phase mission_guidanc
           mission_pointing mission_loop)
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_mission)
 endforeach()
+# The mission in the whole simulation, on the shipped scenes.
+scansim_add_test(NAME mission_scenes SOURCES mission_scenes.c LIBS scansim_capi PkgConfig::PNG)

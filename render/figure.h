@@ -1,0 +1,66 @@
+/* Figures with free x-y axes through PLplot's cairo driver (rnd_ prefix): curves with their own
+ * x and y, line styles and markers, shaded x-intervals (the phases of a run), horizontal
+ * reference lines, equal scales for maps. One figure is a column of axes. render/plot.h draws
+ * the simpler time-series panels. PLplot keeps a global stream table: plot from one thread at
+ * a time. */
+#ifndef SCANSIM_RENDER_FIGURE_H
+#define SCANSIM_RENDER_FIGURE_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum rnd_style {
+    RND_LINE = 0,   /* a solid line (NaN breaks it) */
+    RND_DASHED = 1, /* a dashed line */
+    RND_MARKS = 2   /* a marker at each finite point */
+} rnd_style;
+
+/* One curve: n points (x[i], y[i]); NaN points are skipped. */
+typedef struct rnd_curve {
+    const char *name;       /* legend text; NULL or "" for none */
+    const double *x, *y;
+    size_t n;
+    int colour;             /* palette index (rnd_palette) */
+    rnd_style style;
+    int mark;               /* RND_MARKS: 0 circle, 1 triangle, 2 cross, 3 star, 4 square */
+} rnd_curve;
+
+/* A shaded interval of x (for example a phase of the run). */
+typedef struct rnd_band {
+    double x0, x1;
+    int colour;             /* palette index; drawn light */
+    const char *label;      /* legend text (bands with the same label share one entry) */
+} rnd_band;
+
+/* A horizontal reference line at y (for example a limit), labelled in the legend. */
+typedef struct rnd_hline {
+    double y;
+    const char *label;
+} rnd_hline;
+
+typedef struct rnd_axes {
+    const char *title, *xlabel, *ylabel;
+    int equal;              /* nonzero: the same scale on x and y (a map) */
+    const rnd_curve *curves;
+    int ncurves;
+    const rnd_band *bands;
+    int nbands;
+    const rnd_hline *hlines;
+    int nhlines;
+} rnd_axes;
+
+/* The palette: 0 blue, 1 red, 2 green, 3 purple, 4 orange, 5 cyan, 6 grey, 7 olive. */
+enum { RND_PALETTE_SIZE = 8 };
+
+/* Write png_path (width x height pixels) with naxes axes stacked top to bottom. Returns 0, or
+ * < 0 with a message naming the file in err (may be NULL): nothing to plot, cannot write. */
+int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
+                  char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

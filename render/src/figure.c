@@ -1,0 +1,235 @@
+/* PLplot (pngcairo) implementation of rnd_plot_axes (see render/figure.h). */
+#include "render/figure.h"
+
+#include <math.h>
+#include <plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const int palette[RND_PALETTE_SIZE][3] = {
+    {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
+    {255, 127, 14}, {23, 190, 207}, {127, 127, 127}, {188, 189, 34}};
+
+/* Colour map 0 entries: 0 background, 1 black, 2.. the palette, 10.. the palette lightened. */
+static void set_colours(void)
+{
+    plscmap0n(10 + RND_PALETTE_SIZE); /* room for the light shades */
+    plscolbg(255, 255, 255);
+    plscol0(1, 0, 0, 0);
+    for (int i = 0; i < RND_PALETTE_SIZE; i++) {
+        const int *c = palette[i];
+        plscol0(2 + i, c[0], c[1], c[2]);
+        plscol0(10 + i, 255 - (255 - c[0]) / 5, 255 - (255 - c[1]) / 5, 255 - (255 - c[2]) / 5);
+    }
+}
+
+static int colour_of(int i) { return ((i % RND_PALETTE_SIZE) + RND_PALETTE_SIZE) % RND_PALETTE_SIZE; }
+
+static void extend(double v, double *lo, double *hi)
+{
+    if (!isfinite(v)) return;
+    if (v < *lo) *lo = v;
+    if (v > *hi) *hi = v;
+}
+
+/* The data window of one axes, padded; equal scales widen the narrower side to the aspect of
+ * the viewport (vw x vh pixels). */
+static void window_of(const rnd_axes *a, double vw, double vh, double w[4])
+{
+    double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
+    for (int c = 0; c < a->ncurves; c++)
+        for (size_t i = 0; i < a->curves[c].n; i++)
+            if (isfinite(a->curves[c].x[i]) && isfinite(a->curves[c].y[i])) {
+                extend(a->curves[c].x[i], &xlo, &xhi);
+                extend(a->curves[c].y[i], &ylo, &yhi);
+            }
+    for (int h = 0; h < a->nhlines; h++) extend(a->hlines[h].y, &ylo, &yhi);
+    for (int b = 0; b < a->nbands; b++) { /* the bands span the run: show all of it */
+        extend(a->bands[b].x0, &xlo, &xhi);
+        extend(a->bands[b].x1, &xlo, &xhi);
+    }
+    if (!(xhi >= xlo)) xlo = 0, xhi = 1;
+    if (!(yhi >= ylo)) ylo = 0, yhi = 1;
+    double dx = xhi - xlo, dy = yhi - ylo;
+    if (dx <= 1e-12 * fmax(1.0, fabs(xlo))) dx = fmax(1.0, fabs(xlo) * 0.1), xlo -= dx / 2, xhi += dx / 2;
+    if (dy <= 1e-12 * fmax(1.0, fabs(ylo))) dy = fmax(1.0, fabs(ylo) * 0.1), ylo -= dy / 2, yhi += dy / 2;
+    dx = xhi - xlo;
+    dy = yhi - ylo;
+    if (a->equal) { /* metres per pixel the same both ways */
+        double s = fmax(dx / vw, dy / vh);
+        double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
+        dx = s * vw;
+        dy = s * vh;
+        xlo = cx - dx / 2, xhi = cx + dx / 2, ylo = cy - dy / 2, yhi = cy + dy / 2;
+    }
+    w[0] = xlo - 0.03 * dx, w[1] = xhi + 0.03 * dx, w[2] = ylo - 0.05 * dy, w[3] = yhi + 0.05 * dy;
+}
+
+static void draw_curve(const rnd_curve *c, PLFLT *bx, PLFLT *by)
+{
+    static const PLINT marks[] = {4, 7, 5, 3, 6}; /* Hershey symbols via plpoin codes */
+    plcol0(2 + colour_of(c->colour));
+    plwidth(c->style == RND_MARKS ? 1.5 : 1.8);
+    if (c->style == RND_DASHED) {
+        PLINT mark = 1200, space = 800;
+        plstyl(1, &mark, &space);
+    }
+    size_t run = 0;
+    for (size_t i = 0; i <= c->n; i++) {
+        int ok = i < c->n && isfinite(c->x[i]) && isfinite(c->y[i]);
+        if (ok) {
+            bx[run] = c->x[i];
+            by[run] = c->y[i];
+            run++;
+        }
+        if ((!ok || i == c->n) && run > 0) {
+            if (c->style == RND_MARKS) {
+                plssym(0.0, 1.6);
+                plpoin((PLINT)run, bx, by, marks[c->mark % 5]);
+            } else if (run > 1) {
+                plline((PLINT)run, bx, by);
+            }
+            run = 0;
+        }
+    }
+    plstyl(0, NULL, NULL);
+    plwidth(1.0);
+}
+
+/* The legend, right of the axes: curves, then bands (one entry per label), then lines. */
+static void draw_legend(const rnd_axes *a, double top, double bottom)
+{
+    plvpor(0.0, 1.0, bottom, top);
+    plwind(0, 1, 0, 1);
+    double y = 0.92, dy = fmin(0.10, 0.9 / fmax(1.0, (double)(a->ncurves + a->nbands + a->nhlines)));
+    for (int c = 0; c < a->ncurves; c++) {
+        const rnd_curve *cv = &a->curves[c];
+        if (!cv->name || !cv->name[0]) continue;
+        plcol0(2 + colour_of(cv->colour));
+        PLFLT lx[2] = {0.815, 0.845}, ly[2] = {y, y};
+        if (cv->style == RND_MARKS) {
+            static const PLINT marks[] = {4, 7, 5, 3, 6};
+            PLFLT mx = 0.83, my = y;
+            plssym(0.0, 1.6);
+            plpoin(1, &mx, &my, marks[cv->mark % 5]);
+        } else {
+            if (cv->style == RND_DASHED) {
+                PLINT mark = 1200, space = 800;
+                plstyl(1, &mark, &space);
+            }
+            plwidth(1.8);
+            plline(2, lx, ly);
+            plstyl(0, NULL, NULL);
+            plwidth(1.0);
+        }
+        plcol0(1);
+        plptex(0.85, y - 0.012, 1, 0, 0, cv->name);
+        y -= dy;
+    }
+    for (int b = 0; b < a->nbands; b++) {
+        const char *label = a->bands[b].label;
+        if (!label || !label[0]) continue;
+        int seen = 0;
+        for (int j = 0; j < b; j++) seen |= a->bands[j].label && !strcmp(a->bands[j].label, label);
+        if (seen) continue;
+        plcol0(10 + colour_of(a->bands[b].colour));
+        PLFLT bx[4] = {0.815, 0.845, 0.845, 0.815}, by[4] = {y - 0.025, y - 0.025, y + 0.025, y + 0.025};
+        plfill(4, bx, by);
+        plcol0(1);
+        plptex(0.85, y - 0.015, 1, 0, 0, label);
+        y -= dy;
+    }
+    for (int h = 0; h < a->nhlines; h++) {
+        plcol0(2 + 1);
+        plwidth(2.0);
+        PLINT mark = 600, space = 400;
+        plstyl(1, &mark, &space);
+        PLFLT lx[2] = {0.815, 0.845}, ly[2] = {y, y};
+        plline(2, lx, ly);
+        plstyl(0, NULL, NULL);
+        plwidth(1.0);
+        plcol0(1);
+        plptex(0.85, y - 0.015, 1, 0, 0, a->hlines[h].label ? a->hlines[h].label : "");
+        y -= dy;
+    }
+}
+
+int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
+                  char *err, size_t errlen)
+{
+    size_t nmax = 2;
+    int points = 0;
+    for (int a = 0; axes && a < naxes; a++)
+        for (int c = 0; c < axes[a].ncurves; c++) {
+            if (axes[a].curves[c].n > nmax) nmax = axes[a].curves[c].n;
+            for (size_t i = 0; i < axes[a].curves[c].n && !points; i++)
+                points = isfinite(axes[a].curves[c].x[i]) && isfinite(axes[a].curves[c].y[i]);
+        }
+    if (!png_path || !axes || naxes < 1 || !points || width < 100 || height < 100) {
+        if (err) snprintf(err, errlen, "%s: nothing to plot", png_path ? png_path : "(null)");
+        return -1;
+    }
+    FILE *probe = fopen(png_path, "wb"); /* PLplot reports open failures only on stderr */
+    if (!probe) {
+        if (err) snprintf(err, errlen, "%s: cannot open for writing", png_path);
+        return -3;
+    }
+    fclose(probe);
+    PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
+    if (!bx || !by) {
+        free(bx);
+        free(by);
+        if (err) snprintf(err, errlen, "%s: out of memory", png_path);
+        return -2;
+    }
+    char geometry[32];
+    snprintf(geometry, sizeof geometry, "%dx%d", width, height);
+    PLINT stream;
+    plmkstrm(&stream); /* a fresh stream: no state leaks between figures */
+    plsdev("pngcairo");
+    plsfnam(png_path);
+    plsetopt("geometry", geometry);
+    set_colours();
+    plinit();
+    pladv(0);
+    plschr(0.0, 0.8);
+    /* the title line and the x label below the last axes need room */
+    const double top = 0.93, bottom = 0.12, gap = 0.10, left = 0.10, right = 0.80;
+    double h = (top - bottom - gap * (naxes - 1)) / naxes;
+    for (int i = 0; i < naxes; i++) {
+        const rnd_axes *a = &axes[i];
+        double y1 = top - i * (h + gap), y0 = y1 - h;
+        double w[4];
+        window_of(a, (right - left) * width, h * height, w);
+        plvpor(left, right, y0, y1);
+        plwind(w[0], w[1], w[2], w[3]);
+        for (int b = 0; b < a->nbands; b++) { /* the bands under everything */
+            double x0 = fmax(a->bands[b].x0, w[0]), x1 = fmin(a->bands[b].x1, w[1]);
+            if (!(x1 > x0)) continue;
+            plcol0(10 + colour_of(a->bands[b].colour));
+            PLFLT fx[4] = {x0, x1, x1, x0}, fy[4] = {w[2], w[2], w[3], w[3]};
+            plfill(4, fx, fy);
+        }
+        plcol0(1);
+        plbox("bcnstg", 0, 0, "bcnstvg", 0, 0);
+        pllab(a->xlabel ? a->xlabel : "", a->ylabel ? a->ylabel : "", a->title ? a->title : "");
+        for (int hl = 0; hl < a->nhlines; hl++) { /* reference lines: red, dashed */
+            plcol0(2 + 1);
+            plwidth(2.0);
+            PLINT mark = 600, space = 400;
+            plstyl(1, &mark, &space);
+            PLFLT lx[2] = {w[0], w[1]}, ly[2] = {a->hlines[hl].y, a->hlines[hl].y};
+            plline(2, lx, ly);
+            plstyl(0, NULL, NULL);
+            plwidth(1.0);
+            plcol0(1);
+        }
+        for (int c = 0; c < a->ncurves; c++) draw_curve(&a->curves[c], bx, by);
+        draw_legend(a, y1, y0);
+    }
+    plend1();
+    free(bx);
+    free(by);
+    return 0;
+}
