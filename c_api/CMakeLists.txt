@@ -3,17 +3,23 @@
 # (used by the CLI and the tests); scansim is the shared library users link
 # (find_package(scansim) -> scansim::scansim), which exports only the SCN_API functions
 # declared in include/scansim/. Both are made of the same objects.
+# scansim_api: the public header alone (include/scansim/), for every module that uses its types.
+add_library(scansim_api INTERFACE)
+target_include_directories(scansim_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# scansim_error: the error record's functions, and internal/error_internal.h (the setter the
+# library's modules use): scene/ and sim/ link it PRIVATE, so the internal door stops there.
 add_library(scansim_error_objs OBJECT src/error.c src/version.c)
-target_include_directories(scansim_error_objs PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_include_directories(scansim_error_objs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
+target_link_libraries(scansim_error_objs PUBLIC scansim_api)
 target_compile_definitions(scansim_error_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
 scansim_warnings(scansim_error_objs)
 add_library(scansim_error STATIC $<TARGET_OBJECTS:scansim_error_objs>)
-target_link_libraries(scansim_error PUBLIC scansim_error_objs)
+target_include_directories(scansim_error INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
+target_link_libraries(scansim_error PUBLIC scansim_api)
 
 add_library(scansim_capi INTERFACE)
-target_link_libraries(scansim_capi INTERFACE scansim_sim scansim_scene scansim_error)
+target_link_libraries(scansim_capi INTERFACE scansim_sim scansim_scene scansim_api
+  $<LINK_ONLY:scansim_error>)
 
 # sim's prelinked object is made by a custom command in sim/: say so here, and build it first.
 set_source_files_properties(${SCN_SIM_PRELINKED} PROPERTIES GENERATED TRUE EXTERNAL_OBJECT TRUE)

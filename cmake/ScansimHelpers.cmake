@@ -39,13 +39,38 @@ function(scansim_use_sundials target visibility)
   target_link_options(${target} PUBLIC -Wl,--exclude-libs,${_hide})
 endfunction()
 
-# A module's static library: sources, headers reachable as "<folder>/<name>.h".
+# scansim_door(target NAME prefix HEADERS h...): the module's one door. The headers listed,
+# and only they, become reachable as "<prefix>/<header>" for the target and whatever links it:
+# they are linked into <build>/doors/<target>/<prefix>/, which is the include path the target
+# exports. Nothing else of the folder (its src/, its private headers) is on anyone's path, so a
+# module cannot reach into another's insides. An INTERFACE target gets an INTERFACE door.
+function(scansim_door target)
+  cmake_parse_arguments(D "" "NAME" "HEADERS" ${ARGN})
+  set(door ${CMAKE_BINARY_DIR}/doors/${target})
+  file(REMOVE_RECURSE ${door})
+  file(MAKE_DIRECTORY ${door}/${D_NAME})
+  foreach(h ${D_HEADERS})
+    get_filename_component(name ${h} NAME)
+    get_filename_component(abs ${h} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    file(CREATE_LINK ${abs} ${door}/${D_NAME}/${name} SYMBOLIC)
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${D_HEADERS})
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${door}>)
+  else()
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${door}>)
+  endif()
+endfunction()
+
+# A module's static library with its door: scansim_module(target SOURCES ... DOOR prefix
+# HEADERS ...). Its own sources reach their private headers by relative paths.
 function(scansim_module target)
-  cmake_parse_arguments(M "" "" "SOURCES" ${ARGN})
+  cmake_parse_arguments(M "" "DOOR" "SOURCES;HEADERS" ${ARGN})
   add_library(${target} STATIC ${M_SOURCES})
-  target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/c_api/include>)
+  if(M_DOOR)
+    scansim_door(${target} NAME ${M_DOOR} HEADERS ${M_HEADERS})
+  endif()
   scansim_warnings(${target})
 endfunction()
 
@@ -57,28 +82,24 @@ function(scansim_executable target)
   scansim_warnings(${target})
 endfunction()
 
-# scansim_prelink_sundials(NAME name OBJECTS objlib {KEEP pattern... | KEEP_FILE file}
-#                          OUTPUT_VAR var)
+# scansim_prelink_sundials(NAME name OBJECTS objlib KEEP pattern... OUTPUT_VAR var)
 # The robust cure for the SUNDIALS/libSimTKmath symbol clash: in an executable that also
 # links Simbody, the link order decides whether a call to, say, N_VGetArrayPointer binds to
 # SUNDIALS 6 or to libSimTKmath's old copy (--exclude-libs does not help when the linker
 # never pulls the archive member because the shared library already defines the symbol).
 # So the objects of objlib are combined with the SUNDIALS 6 archives by `ld -r` and every
-# defined symbol except those matching KEEP (wildcards, e.g. "scn_*") or listed in KEEP_FILE
-# (one name a line) is made local: the
+# defined symbol except those matching KEEP (the module's prefix as a wildcard, e.g. "srv_*",
+# "bg_*", "scn_*") is made local: the
 # CVODE/IDA calls are bound inside the object whatever the final link order. The path of the
 # resulting object file is put in var, to be listed among a library's sources (the servo rig
 # was the first to need this; see servo/CMakeLists.txt).
 function(scansim_prelink_sundials)
-  cmake_parse_arguments(P "" "NAME;OBJECTS;OUTPUT_VAR;KEEP_FILE" "KEEP" ${ARGN})
+  cmake_parse_arguments(P "" "NAME;OBJECTS;OUTPUT_VAR" "KEEP" ${ARGN})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${P_NAME}_prelinked.o)
   set(keep_args "")
   foreach(k ${P_KEEP})
     list(APPEND keep_args "--keep-global-symbol=${k}")
   endforeach()
-  if(P_KEEP_FILE)
-    list(APPEND keep_args "--keep-global-symbols=${P_KEEP_FILE}")
-  endif()
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_LINKER} -r -o ${out}.tmp $<TARGET_OBJECTS:${P_OBJECTS}>
       --start-group
@@ -89,7 +110,7 @@ function(scansim_prelink_sundials)
       $<TARGET_FILE:SUNDIALS::nvecserial_static> $<TARGET_FILE:SUNDIALS::generic_static>
       --end-group
     COMMAND ${CMAKE_OBJCOPY} --wildcard ${keep_args} ${out}.tmp ${out}
-    DEPENDS ${P_OBJECTS} $<TARGET_OBJECTS:${P_OBJECTS}> ${P_KEEP_FILE}
+    DEPENDS ${P_OBJECTS} $<TARGET_OBJECTS:${P_OBJECTS}>
     COMMAND_EXPAND_LISTS
     COMMENT "Prelinking ${P_NAME} with SUNDIALS 6 (SUNDIALS symbols kept private)")
   set(${P_OUTPUT_VAR} ${out} PARENT_SCOPE)

@@ -8,12 +8,12 @@ add_library(scansim_sim_objs OBJECT
   src/status_codes.c src/mission_run.c src/results_mission.c)
 target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
 target_link_libraries(scansim_sim_objs PRIVATE SUNDIALS::cvode_static
-  PUBLIC scansim_scene scansim_error scansim_servo scansim_plant scansim_mission scansim_render)
+  scansim_error PUBLIC scansim_scene scansim_api scansim_servo scansim_plant scansim_mission scansim_render)
 scansim_warnings(scansim_sim_objs)
 scansim_prelink_sundials(NAME scansim_sim OBJECTS scansim_sim_objs KEEP "scn_*" "sim_*"
   OUTPUT_VAR SCN_SIM_PRELINKED)
 set(SCN_SIM_PRELINKED ${SCN_SIM_PRELINKED} PARENT_SCOPE)
 add_library(scansim_sim STATIC ${SCN_SIM_PRELINKED})
 set_target_properties(scansim_sim PROPERTIES LINKER_LANGUAGE C)
-target_link_libraries(scansim_sim PUBLIC scansim_scene scansim_error scansim_servo scansim_plant
-  scansim_mission scansim_render ${MATH_LIBRARY})
+target_link_libraries(scansim_sim PUBLIC scansim_scene scansim_api scansim_servo scansim_plant
+  scansim_mission scansim_render ${MATH_LIBRARY} PRIVATE scansim_error)
