@@ -9,51 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void bg_clear_analysis(bg_model *m)
-{
-    free(m->varname);
-    free(m->var_eq);
-    free(m->eqs);
-    free(m->srcs);
-    free(m->signs);
-    free(m->coefs);
-    free(m->var_bond);
-    for (int k = 0; k < m->nowned; k++)
-        bg_expr_free(m->owned[k]);
-    free(m->owned);
-    m->coefs = NULL;
-    m->var_bond = NULL;
-    m->owned = NULL;
-    m->nowned = 0;
-    free(m->state_var);
-    free(m->rate_var);
-    free(m->state_elem);
-    free(m->break_var);
-    free(m->break_tmp);
-    free(m->break_diff);
-    for (int k = 0; k < m->nzcps; k++)
-        free(m->zcps[k].bonds);
-    free(m->zcps);
-    free(m->vals);
-    if (m->colnames) {
-        for (int k = 0; k < m->noutputs + 2; k++)
-            free(m->colnames[k]);
-        free(m->colnames);
-    }
-    m->varname = NULL;
-    m->var_eq = NULL;
-    m->eqs = NULL;
-    m->srcs = NULL;
-    m->signs = NULL;
-    m->state_var = m->rate_var = m->state_elem = NULL;
-    m->break_var = m->break_tmp = m->break_diff = NULL;
-    m->zcps = NULL;
-    m->vals = NULL;
-    m->colnames = NULL;
-    m->neqs = m->nsrcs = m->capsrcs = m->nstates = m->nbreaks = m->nzcps = m->nvars = 0;
-    m->analyzed = 0;
-}
-
 typedef struct builder {
     bg_model *m;
     bg_eq *eqs;
@@ -737,11 +692,25 @@ static int alloc_names(bg_model *m, int nvars)
     return 0;
 }
 
-int bg_build_equations(bg_model *m, char *err, size_t errlen)
+/* Work shared by the steps of bg_build_equations (one per analysis, freed at its end). */
+typedef struct eqbuild {
+    bg_model *m;
+    builder B;     /* the unsorted equations */
+    int nbondvars; /* slots 0..nbondvars-1 are bond efforts and flows */
+    int rate0;     /* first integrator-input slot */
+    int nv;        /* all slots, including one break temporary per equation */
+    int neqs;
+    graph g;       /* consumers of each equation */
+    tarjan T;      /* strongly connected components of g */
+    char *cut;     /* equations whose variable is a break variable */
+    int *work, *nodes;
+} eqbuild;
+
+/* Step 1a: variable slots: bond e and f, energy variables and signals, integrator inputs
+ * (the break temporaries are added once the equations are counted). */
+static void assign_slots(eqbuild *E)
 {
-    int rc = 0;
-    /* 1. variable slots: bond e and f, energy variables and signals, integrator inputs,
-     * then one temporary per potential break (at most one per equation) */
+    bg_model *m = E->m;
     int nv = 0;
     for (int b = 0; b < m->nbonds; b++) {
         m->bonds[b].e_var = nv;
@@ -749,7 +718,8 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
         m->bonds[b].f_var = nv;
         nv += m->bonds[b].dim;
     }
-    int nbondvars = nv, nint = 0;
+    int nint = 0;
+    E->nbondvars = nv;
     for (int e = 0; e < m->nelems; e++) {
         bg_elem *el = &m->elems[e];
         el->energy_var = -1;
@@ -760,9 +730,14 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
         }
         if (el->type == BG_INT) nint += el->dim;
     }
-    int rate0 = nv; /* integrator input slots */
-    nv += nint;
-    /* resolve references now that slots exist */
+    E->rate0 = nv;
+    E->nv = nv + nint;
+}
+
+/* Step 1b: resolve the references of every expression now that the slots exist. */
+static int resolve_references(bg_model *m, char *err, size_t errlen)
+{
+    int rc;
     for (int e = 0; e < m->nelems; e++) {
         if ((rc = resolve(m, m->elems[e].par, e, 0, err, errlen))) return rc;
         for (int k = 0; k < m->elems[e].rows * m->elems[e].cols; k++)
@@ -770,11 +745,36 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
     }
     for (int o = 0; o < m->noutputs; o++)
         if ((rc = resolve(m, m->outputs[o].x, -1, m->outputs[o].line, err, errlen))) return rc;
+    return 0;
+}
 
-    builder B = {m, NULL, 0, 0, 0};
+/* The error of a failed element_equations: re-run each element alone to name it. */
+static int name_failed_element(bg_model *m, char *err, size_t errlen)
+{
+    for (int e = 0; e < m->nelems; e++) {
+        builder T = {m, NULL, 0, 0, 0};
+        element_equations(&T, e);
+        free(T.eqs);
+        if (T.failed > 1)
+            return bg_fail(err, errlen, T.failed == 4 ? BG_ERR_PARAMETER : BG_ERR_CAUSALITY, m,
+                           m->elems[e].line, m->elems[e].name, "%s",
+                           T.failed == 2 ? "its matrix is singular and this causality needs "
+                                           "its inverse"
+                           : T.failed == 4 ? "its parameter is 0 and this causality divides by it"
+                                           : "this causality needs the inverse of a modulated "
+                                             "matrix (declare it orthogonal if it is one)");
+    }
+    return BG_ERR_NOMEM;
+}
+
+/* Step 1c: the equations of every element, then the states (integral storage components,
+ * then integrators, whose rate equations are added here). */
+static int collect_equations(eqbuild *E, char *err, size_t errlen)
+{
+    bg_model *m = E->m;
+    builder *B = &E->B;
     for (int e = 0; e < m->nelems; e++)
-        element_equations(&B, e);
-    /* states: integral storage, then integrators */
+        element_equations(B, e);
     int nst = 0;
     for (int e = 0; e < m->nelems; e++) {
         bg_elem *el = &m->elems[e];
@@ -789,9 +789,8 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
     m->state_var = malloc(sizeof(int) * (size_t)(nst + 1));
     m->rate_var = malloc(sizeof(int) * (size_t)(nst + 1));
     m->state_elem = malloc(sizeof(int) * (size_t)(nst + 1));
-    if (!m->state_var || !m->rate_var || !m->state_elem) B.failed = 1;
-    int ii = 0;
-    for (int e = 0; e < m->nelems && !B.failed; e++) {
+    if (!m->state_var || !m->rate_var || !m->state_elem) B->failed = 1;
+    for (int e = 0; e < m->nelems && !B->failed; e++) {
         bg_elem *el = &m->elems[e];
         if ((el->type == BG_C || el->type == BG_I) && !el->unused) {
             el->state = m->nstates;
@@ -805,49 +804,45 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
             if (el->state == m->nstates) el->state = -1;
         }
     }
-    for (int e = 0; e < m->nelems && !B.failed; e++) {
+    int ii = 0;
+    for (int e = 0; e < m->nelems && !B->failed; e++) {
         bg_elem *el = &m->elems[e];
         if (el->type != BG_INT) continue;
         el->state = m->nstates;
         for (int c = 0; c < el->dim; c++) {
-            int slot = rate0 + ii++;
-            add_eq(&B, EQ_EXPR, e, slot, el->mat ? el->mat[c] : el->par);
+            int slot = E->rate0 + ii++;
+            add_eq(B, EQ_EXPR, e, slot, el->mat ? el->mat[c] : el->par);
             m->state_var[m->nstates] = el->energy_var + c;
             m->rate_var[m->nstates] = slot;
             m->state_elem[m->nstates++] = e;
         }
     }
-    if (B.failed) {
-        free(B.eqs);
-        if (B.failed == 1) return BG_ERR_NOMEM;
-        for (int e = 0; e < m->nelems; e++) { /* name the element: re-run to find it */
-            builder T = {m, NULL, 0, 0, 0};
-            element_equations(&T, e);
-            free(T.eqs);
-            if (T.failed > 1)
-                return bg_fail(err, errlen, T.failed == 4 ? BG_ERR_PARAMETER : BG_ERR_CAUSALITY, m,
-                               m->elems[e].line, m->elems[e].name, "%s",
-                               T.failed == 2 ? "its matrix is singular and this causality needs "
-                                               "its inverse"
-                               : T.failed == 4
-                                   ? "its parameter is 0 and this causality divides by it"
-                                   : "this causality needs the inverse of a modulated "
-                                     "matrix (declare it orthogonal if it is one)");
-        }
-        return BG_ERR_NOMEM;
-    }
-    int neqs = B.neqs;
-    nv += neqs; /* room for break temporaries */
-    m->nvars = nv;
-    if (alloc_names(m, nv)) {
-        free(B.eqs);
-        return BG_ERR_NOMEM;
-    }
+    if (B->failed) return B->failed == 1 ? BG_ERR_NOMEM : name_failed_element(m, err, errlen);
+    E->neqs = B->neqs;
+    E->nv += E->neqs; /* room for break temporaries */
+    m->nvars = E->nv;
+    return 0;
+}
+
+/* "q_C1", "p_I[2]", "y_th": the name of an energy variable or signal component. */
+static void name_energy_var(bg_model *m, const bg_elem *el, int c)
+{
+    const char *k = el->type == BG_C ? "q" : el->type == BG_I ? "p" : "y";
+    if (el->dim == 1)
+        snprintf(m->varname[el->energy_var], sizeof m->varname[0], "%s_%s", k, el->name);
+    else
+        snprintf(m->varname[el->energy_var + c], sizeof m->varname[0], "%s_%.63s[%d]", k,
+                 el->name, c + 1);
+}
+
+/* Step 1d: names of the variable slots (for reports and errors) and the bond of each. */
+static int name_variables(eqbuild *E)
+{
+    bg_model *m = E->m;
+    int nv = E->nv;
+    if (alloc_names(m, nv)) return BG_ERR_NOMEM;
     m->var_bond = malloc(sizeof(int) * (size_t)nv);
-    if (!m->var_bond) {
-        free(B.eqs);
-        return BG_ERR_NOMEM;
-    }
+    if (!m->var_bond) return BG_ERR_NOMEM;
     for (int v = 0; v < nv; v++)
         m->var_bond[v] = -1;
     for (int b = 0; b < m->nbonds; b++) {
@@ -865,112 +860,123 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
             }
         }
     }
-    ii = 0;
+    int ii = 0;
     for (int e = 0; e < m->nelems; e++) {
         const bg_elem *el = &m->elems[e];
         if (el->energy_var < 0) continue;
         for (int c = 0; c < el->dim; c++) {
-            if (el->dim == 1)
-                snprintf(m->varname[el->energy_var], sizeof m->varname[0], "%s_%s",
-                         el->type == BG_C   ? "q"
-                         : el->type == BG_I ? "p"
-                                            : "y",
-                         el->name);
-            else
-                snprintf(m->varname[el->energy_var + c], sizeof m->varname[0], "%s_%.63s[%d]",
-                         el->type == BG_C   ? "q"
-                         : el->type == BG_I ? "p"
-                                            : "y",
-                         el->name, c + 1);
+            name_energy_var(m, el, c);
             if (el->type == BG_INT && el->dim == 1)
-                snprintf(m->varname[rate0 + ii++], sizeof m->varname[0], "u_%s", el->name);
+                snprintf(m->varname[E->rate0 + ii++], sizeof m->varname[0], "u_%s", el->name);
             else if (el->type == BG_INT)
-                snprintf(m->varname[rate0 + ii++], sizeof m->varname[0], "u_%.63s[%d]", el->name,
-                         c + 1);
+                snprintf(m->varname[E->rate0 + ii++], sizeof m->varname[0], "u_%.63s[%d]",
+                         el->name, c + 1);
         }
     }
-    for (int i = 0; i < neqs; i++) {
-        int t = B.eqs[i].target;
-        if (m->var_eq[t] >= 0) { /* two equations for one variable: a bug in the rules */
-            free(B.eqs);
-            return bg_fail(err, errlen, BG_ERR_CAUSALITY, m, m->elems[B.eqs[i].elem].line,
-                           m->elems[B.eqs[i].elem].name, "variable %s defined twice",
+    return 0;
+}
+
+/* Step 1e: the defining equation of each variable; every bond variable must have exactly one
+ * (either error is a bug in the causality rules, named by element and line). */
+static int index_definitions(eqbuild *E, char *err, size_t errlen)
+{
+    bg_model *m = E->m;
+    const bg_eq *eqs = E->B.eqs;
+    for (int i = 0; i < E->neqs; i++) {
+        int t = eqs[i].target;
+        if (m->var_eq[t] >= 0)
+            return bg_fail(err, errlen, BG_ERR_CAUSALITY, m, m->elems[eqs[i].elem].line,
+                           m->elems[eqs[i].elem].name, "variable %s defined twice",
                            m->varname[t]);
-        }
         m->var_eq[t] = i;
     }
-    for (int v = 0; v < nbondvars; v++)
+    for (int v = 0; v < E->nbondvars; v++)
         if (m->var_eq[v] < 0) {
-            free(B.eqs);
             const bg_bond *bd = &m->bonds[m->var_bond[v]];
             const bg_elem *fe = &m->elems[bd->from];
             return bg_fail(err, errlen, BG_ERR_CAUSALITY, m, bd->line ? bd->line : fe->line,
                            fe->name, "variable %s of bond %s [%s, %s] has no equation",
                            m->varname[v], bd->name, fe->name, m->elems[bd->to].name);
         }
+    return 0;
+}
 
-    /* 2. algebraic loops: SCCs of the dependency graph, break variables */
-    graph g = {0, NULL, NULL};
-    tarjan T = {0};
-    int *work = NULL, *nodes = NULL;
-    char *cut = calloc((size_t)neqs + 1, 1);
-    if (build_graph(m, B.eqs, neqs, m->var_eq, &g) || !cut) rc = BG_ERR_NOMEM;
-    T.g = &g;
-    T.index = malloc(sizeof(int) * (size_t)(neqs + 1));
-    T.low = malloc(sizeof(int) * (size_t)(neqs + 1));
-    T.onstack = calloc((size_t)neqs + 1, sizeof(int));
-    T.stack = malloc(sizeof(int) * (size_t)(neqs + 1));
-    T.comp = malloc(sizeof(int) * (size_t)(neqs + 1));
-    work = malloc(sizeof(int) * 3 * (size_t)(neqs + 1));
-    nodes = malloc(sizeof(int) * (size_t)(neqs + 1));
-    if (!T.index || !T.low || !T.onstack || !T.stack || !T.comp || !work || !nodes)
-        rc = BG_ERR_NOMEM;
-    if (!rc) {
-        for (int i = 0; i < neqs; i++)
-            T.index[i] = -1;
-        for (int i = 0; i < neqs; i++)
-            if (T.index[i] < 0) strongconnect(&T, i);
-        for (int c = 0; c < T.ncomp; c++) {
-            int nn = 0;
-            for (int i = 0; i < neqs; i++)
-                if (T.comp[i] == c) nodes[nn++] = i;
-            int self = 0;
-            if (nn == 1)
-                for (int k = g.start[nodes[0]]; k < g.start[nodes[0] + 1]; k++)
-                    self |= g.adj[k] == nodes[0];
-            if (nn > 1 || self) {
-                /* prefer the energy variable of a storage element in derivative causality:
-                 * it becomes a differential unknown whose initial value is the element's
-                 * q0 or p0, so the loop is opened where the physics gives a start value */
-                int np = 0;
-                for (int i = 0; i < nn; i++) {
-                    int t = B.eqs[nodes[i]].var, pref = 0;
-                    for (int e = 0; e < m->nelems; e++)
-                        pref |= m->elems[e].derivative && m->elems[e].energy_var >= 0 &&
-                                t >= m->elems[e].energy_var &&
-                                t < m->elems[e].energy_var + m->elems[e].dim;
-                    if (pref) {
-                        int x = nodes[np];
-                        nodes[np++] = nodes[i];
-                        nodes[i] = x;
-                    }
-                }
-                choose_breaks(&g, T.comp, c, nodes, nn, cut, work);
-            }
-        }
-    }
-    /* 3. break variables and their temporaries */
-    int nbr = 0;
+/* Nonzero when variable slot t is (a component of) the energy variable of a storage element
+ * in derivative causality. */
+static int is_derivative_energy_var(const bg_model *m, int t)
+{
+    for (int e = 0; e < m->nelems; e++)
+        if (m->elems[e].derivative && m->elems[e].energy_var >= 0 &&
+            t >= m->elems[e].energy_var && t < m->elems[e].energy_var + m->elems[e].dim)
+            return 1;
+    return 0;
+}
+
+/* Step 2: algebraic loops are the strongly connected components of the dependency graph;
+ * choose the break variables of each (marks E->cut). */
+static int open_loops(eqbuild *E)
+{
+    bg_model *m = E->m;
+    int neqs = E->neqs;
+    graph *g = &E->g;
+    tarjan *T = &E->T;
+    E->cut = calloc((size_t)neqs + 1, 1);
+    if (build_graph(m, E->B.eqs, neqs, m->var_eq, g) || !E->cut) return BG_ERR_NOMEM;
+    T->g = g;
+    T->index = malloc(sizeof(int) * (size_t)(neqs + 1));
+    T->low = malloc(sizeof(int) * (size_t)(neqs + 1));
+    T->onstack = calloc((size_t)neqs + 1, sizeof(int));
+    T->stack = malloc(sizeof(int) * (size_t)(neqs + 1));
+    T->comp = malloc(sizeof(int) * (size_t)(neqs + 1));
+    E->work = malloc(sizeof(int) * 3 * (size_t)(neqs + 1));
+    E->nodes = malloc(sizeof(int) * (size_t)(neqs + 1));
+    if (!T->index || !T->low || !T->onstack || !T->stack || !T->comp || !E->work || !E->nodes)
+        return BG_ERR_NOMEM;
+    int *nodes = E->nodes;
     for (int i = 0; i < neqs; i++)
-        nbr += cut[i];
+        T->index[i] = -1;
+    for (int i = 0; i < neqs; i++)
+        if (T->index[i] < 0) strongconnect(T, i);
+    for (int c = 0; c < T->ncomp; c++) {
+        int nn = 0;
+        for (int i = 0; i < neqs; i++)
+            if (T->comp[i] == c) nodes[nn++] = i;
+        int self = 0;
+        if (nn == 1)
+            for (int k = g->start[nodes[0]]; k < g->start[nodes[0] + 1]; k++)
+                self |= g->adj[k] == nodes[0];
+        if (nn == 1 && !self) continue;
+        /* prefer the energy variable of a storage element in derivative causality: it becomes
+         * a differential unknown whose initial value is the element's q0 or p0, so the loop
+         * is opened where the physics gives a start value */
+        int np = 0;
+        for (int i = 0; i < nn; i++)
+            if (is_derivative_energy_var(m, E->B.eqs[nodes[i]].var)) {
+                int x = nodes[np];
+                nodes[np++] = nodes[i];
+                nodes[i] = x;
+            }
+        choose_breaks(g, T->comp, c, nodes, nn, E->cut, E->work);
+    }
+    return 0;
+}
+
+/* Step 3: each cut equation writes a temporary z* instead of its variable z, which becomes an
+ * unknown of IDA with the residual z - z*. */
+static int make_breaks(eqbuild *E)
+{
+    bg_model *m = E->m;
+    int nbr = 0;
+    for (int i = 0; i < E->neqs; i++)
+        nbr += E->cut[i];
     m->break_var = malloc(sizeof(int) * (size_t)(nbr + 1));
     m->break_tmp = malloc(sizeof(int) * (size_t)(nbr + 1));
     m->break_diff = calloc((size_t)nbr + 1, sizeof(int));
-    if (!m->break_var || !m->break_tmp || !m->break_diff) rc = BG_ERR_NOMEM;
-    int tmp = nv - neqs;
-    for (int i = 0; i < neqs && !rc; i++) {
-        if (!cut[i]) continue;
-        int v = B.eqs[i].var, k = m->nbreaks++;
+    if (!m->break_var || !m->break_tmp || !m->break_diff) return BG_ERR_NOMEM;
+    int tmp = E->nv - E->neqs;
+    for (int i = 0; i < E->neqs; i++) {
+        if (!E->cut[i]) continue;
+        int v = E->B.eqs[i].var, k = m->nbreaks++;
         m->break_var[k] = v;
         m->break_tmp[k] = tmp;
         char nm[BG_NAME + 24];
@@ -980,96 +986,131 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
         nm[L] = '*';
         nm[L + 1] = 0;
         memcpy(m->varname[tmp], nm, L + 2);
-        B.eqs[i].target = tmp++;
+        E->B.eqs[i].target = tmp++;
     }
-    /* 4. topological order (Kahn), edges out of break variables removed */
+    return 0;
+}
+
+/* Step 4: topological order (Kahn) with the edges out of break variables removed. */
+static int sort_equations(eqbuild *E, char *err, size_t errlen)
+{
+    bg_model *m = E->m;
+    const graph *g = &E->g;
+    int neqs = E->neqs, *indeg = E->work, *nodes = E->nodes;
     m->eqs = malloc(sizeof(bg_eq) * (size_t)(neqs + 1));
-    int *indeg = work;
-    if (!m->eqs) rc = BG_ERR_NOMEM;
-    if (!rc) {
-        for (int i = 0; i < neqs; i++)
-            indeg[i] = 0;
-        for (int i = 0; i < neqs; i++)
-            if (!cut[i])
-                for (int k = g.start[i]; k < g.start[i + 1]; k++)
-                    indeg[g.adj[k]]++;
-        int head = 0, tail = 0;
-        for (int i = 0; i < neqs; i++)
-            if (!indeg[i]) nodes[tail++] = i;
-        while (head < tail) {
-            int v = nodes[head++];
-            m->eqs[m->neqs++] = B.eqs[v];
-            if (cut[v]) continue;
-            for (int k = g.start[v]; k < g.start[v + 1]; k++)
-                if (--indeg[g.adj[k]] == 0) nodes[tail++] = g.adj[k];
-        }
-        if (m->neqs != neqs) { /* name an element whose equation was never released */
-            int left = 0;
-            for (int i = 0; i < neqs; i++)
-                if (indeg[i] > 0) {
-                    left = i;
-                    break;
-                }
-            const bg_elem *le = &m->elems[B.eqs[left].elem];
-            rc = bg_fail(err, errlen, BG_ERR_CAUSALITY, m, le->line, le->name,
-                         "internal: equations still cyclic after choosing break variables (at "
-                         "%s)",
-                         m->varname[B.eqs[left].var]);
-        }
-        for (int v = 0; v < nv; v++)
-            m->var_eq[v] = -1;
-        for (int i = 0; i < m->neqs && !rc; i++)
-            m->var_eq[m->eqs[i].target] = i;
+    if (!m->eqs) return BG_ERR_NOMEM;
+    for (int i = 0; i < neqs; i++)
+        indeg[i] = 0;
+    for (int i = 0; i < neqs; i++)
+        if (!E->cut[i])
+            for (int k = g->start[i]; k < g->start[i + 1]; k++)
+                indeg[g->adj[k]]++;
+    int head = 0, tail = 0;
+    for (int i = 0; i < neqs; i++)
+        if (!indeg[i]) nodes[tail++] = i;
+    while (head < tail) {
+        int v = nodes[head++];
+        m->eqs[m->neqs++] = E->B.eqs[v];
+        if (E->cut[v]) continue;
+        for (int k = g->start[v]; k < g->start[v + 1]; k++)
+            if (--indeg[g->adj[k]] == 0) nodes[tail++] = g->adj[k];
     }
-    /* 5. derivatives: which slots have a known time derivative; which breaks are differential */
+    if (m->neqs != neqs) { /* name an element whose equation was never released */
+        int left = 0;
+        for (int i = 0; i < neqs; i++)
+            if (indeg[i] > 0) {
+                left = i;
+                break;
+            }
+        const bg_elem *le = &m->elems[E->B.eqs[left].elem];
+        return bg_fail(err, errlen, BG_ERR_CAUSALITY, m, le->line, le->name,
+                       "internal: equations still cyclic after choosing break variables (at %s)",
+                       m->varname[E->B.eqs[left].var]);
+    }
+    for (int v = 0; v < E->nv; v++)
+        m->var_eq[v] = -1;
+    for (int i = 0; i < m->neqs; i++)
+        m->var_eq[m->eqs[i].target] = i;
+    return 0;
+}
+
+/* Step 5: which slots have a known time derivative (a derivative-causality storage driven by
+ * one without is a second derivative: refused), and which break variables are differential
+ * (their derivative reaches an EQ_DERIV equation). */
+static int mark_derivatives(eqbuild *E, char *err, size_t errlen)
+{
+    bg_model *m = E->m;
+    int nv = E->nv, rc = 0, in[MAXIN];
     char *dvalid = calloc((size_t)nv + 1, 1), *reach = calloc((size_t)nv + 1, 1);
-    if (!dvalid || !reach) rc = rc ? rc : BG_ERR_NOMEM;
-    int in[MAXIN];
+    if (!dvalid || !reach) rc = BG_ERR_NOMEM;
     if (!rc) {
         for (int s = 0; s < m->nstates; s++)
             dvalid[m->state_var[s]] = 1;
         for (int k = 0; k < m->nbreaks; k++)
             dvalid[m->break_var[k]] = 1;
-        for (int i = 0; i < m->neqs && !rc; i++) {
-            const bg_eq *q = &m->eqs[i];
-            int n = eq_inputs(m, q, in, MAXIN), ok = 1;
-            for (int k = 0; k < n; k++)
-                ok &= in[k] >= 0 && dvalid[in[k]];
-            if (q->kind == EQ_DERIV) {
-                if (!ok)
-                    rc = bg_fail(err, errlen, BG_ERR_CAUSALITY, m, m->elems[q->elem].line,
-                                 m->elems[q->elem].name,
-                                 "storage in derivative causality driven by another storage in "
-                                 "derivative causality (second derivative): not supported yet");
-                ok = 0;
-            }
-            dvalid[q->target] = (char)ok;
+    }
+    for (int i = 0; i < m->neqs && !rc; i++) {
+        const bg_eq *q = &m->eqs[i];
+        int n = eq_inputs(m, q, in, MAXIN), ok = 1;
+        for (int k = 0; k < n; k++)
+            ok &= in[k] >= 0 && dvalid[in[k]];
+        if (q->kind == EQ_DERIV) {
+            if (!ok)
+                rc = bg_fail(err, errlen, BG_ERR_CAUSALITY, m, m->elems[q->elem].line,
+                             m->elems[q->elem].name,
+                             "storage in derivative causality driven by another storage in "
+                             "derivative causality (second derivative): not supported yet");
+            ok = 0;
         }
-        for (int k = 0; k < m->nbreaks && !rc; k++) {
-            memset(reach, 0, (size_t)nv);
-            reach[m->break_var[k]] = 1;
-            for (int i = 0; i < m->neqs; i++) {
-                const bg_eq *q = &m->eqs[i];
-                int n = eq_inputs(m, q, in, MAXIN), r = 0;
-                for (int j = 0; j < n; j++)
-                    r |= in[j] >= 0 && reach[in[j]];
-                if (r && q->kind == EQ_DERIV) m->break_diff[k] = 1;
-                reach[q->target] |= (char)r;
-            }
+        dvalid[q->target] = (char)ok;
+    }
+    for (int k = 0; k < m->nbreaks && !rc; k++) {
+        memset(reach, 0, (size_t)nv);
+        reach[m->break_var[k]] = 1;
+        for (int i = 0; i < m->neqs; i++) {
+            const bg_eq *q = &m->eqs[i];
+            int n = eq_inputs(m, q, in, MAXIN), r = 0;
+            for (int j = 0; j < n; j++)
+                r |= in[j] >= 0 && reach[in[j]];
+            if (r && q->kind == EQ_DERIV) m->break_diff[k] = 1;
+            reach[q->target] |= (char)r;
         }
     }
     free(dvalid);
     free(reach);
-    free(g.start);
-    free(g.adj);
-    free(T.index);
-    free(T.low);
-    free(T.onstack);
-    free(T.stack);
-    free(T.comp);
-    free(work);
-    free(nodes);
-    free(cut);
-    free(B.eqs);
+    return rc;
+}
+
+static void eqbuild_free(eqbuild *E)
+{
+    free(E->g.start);
+    free(E->g.adj);
+    free(E->T.index);
+    free(E->T.low);
+    free(E->T.onstack);
+    free(E->T.stack);
+    free(E->T.comp);
+    free(E->work);
+    free(E->nodes);
+    free(E->cut);
+    free(E->B.eqs);
+}
+
+int bg_build_equations(bg_model *m, char *err, size_t errlen)
+{
+    eqbuild E;
+    memset(&E, 0, sizeof E);
+    E.m = m;
+    E.B.m = m;
+    assign_slots(&E);
+    int rc = resolve_references(m, err, errlen);
+    if (!rc) rc = collect_equations(&E, err, errlen);
+    if (!rc) rc = name_variables(&E);
+    if (!rc) rc = index_definitions(&E, err, errlen);
+    if (!rc) rc = open_loops(&E);
+    if (!rc) rc = make_breaks(&E);
+    if (!rc) rc = sort_equations(&E, err, errlen);
+    if (!rc) rc = mark_derivatives(&E, err, errlen);
+    eqbuild_free(&E);
     return rc;
 }

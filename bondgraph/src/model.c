@@ -525,3 +525,10 @@ int bg_elem_sets_effort(const bg_model *m, int e, int b)
     if (bd->eset == BG_END_NONE) return 0;
     return (bd->eset == BG_END_FROM ? bd->from : bd->to) == e;
 }
+
+int bg_bond_outward(const bg_model *m, int b)
+{
+    const bg_bond *bd = &m->bonds[b];
+    bg_type t = m->elems[bd->from].type;
+    return (t == BG_R || t == BG_C || t == BG_I) && bd->from != bd->to;
+}

@@ -183,13 +183,6 @@ int bg_model_write_analysis(const bg_model *m, FILE *out, int json)
     return ferror(out) ? BG_ERR_IO : 0;
 }
 
-int bg_bond_outward(const bg_model *m, int b)
-{
-    const bg_bond *bd = &m->bonds[b];
-    bg_type t = m->elems[bd->from].type;
-    return (t == BG_R || t == BG_C || t == BG_I) && bd->from != bd->to;
-}
-
 int bg_model_write_warnings(const bg_model *m, FILE *out)
 {
     if (!m || !out) return BG_ERR_ARGUMENT;
