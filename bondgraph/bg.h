@@ -188,6 +188,22 @@ int bg_model_zcp(const bg_model *m, int k, bg_zcp_class *cls, const char **end1,
 /* Index of element name, or -1. */
 int bg_model_find_element(const bg_model *m, const char *name);
 
+/* Number of elements (0 for NULL). */
+int bg_model_element_count(const bg_model *m);
+
+/* Element k (0 <= k < count): its name and type (either may be NULL). Returns 0 or
+ * BG_ERR_ARGUMENT. */
+int bg_model_element(const bg_model *m, int k, const char **name, bg_type *type);
+
+/* Number of bonds (0 for NULL). */
+int bg_model_bond_count(const bg_model *m);
+
+/* Bond k (0 <= k < count) as written in the model: its name, the element names it runs from
+ * and to (the half-arrow points to "to") and its dimension; any pointer may be NULL. Returns 0
+ * or BG_ERR_ARGUMENT. */
+int bg_model_bond(const bg_model *m, int k, const char **name, const char **from, const char **to,
+                  int *dim);
+
 /* Nonzero when the element is a storage element put in derivative causality by analysis. */
 int bg_model_is_derivative(const bg_model *m, const char *element);
 

@@ -532,3 +532,33 @@ int bg_bond_outward(const bg_model *m, int b)
     bg_type t = m->elems[bd->from].type;
     return (t == BG_R || t == BG_C || t == BG_I) && bd->from != bd->to;
 }
+
+int bg_model_element_count(const bg_model *m)
+{
+    return m ? m->nelems : 0;
+}
+
+int bg_model_element(const bg_model *m, int k, const char **name, bg_type *type)
+{
+    if (!m || k < 0 || k >= m->nelems) return BG_ERR_ARGUMENT;
+    if (name) *name = m->elems[k].name;
+    if (type) *type = m->elems[k].type;
+    return 0;
+}
+
+int bg_model_bond_count(const bg_model *m)
+{
+    return m ? m->nbonds : 0;
+}
+
+int bg_model_bond(const bg_model *m, int k, const char **name, const char **from, const char **to,
+                  int *dim)
+{
+    if (!m || k < 0 || k >= m->nbonds) return BG_ERR_ARGUMENT;
+    const bg_bond *b = &m->bonds[k];
+    if (name) *name = b->name;
+    if (from) *from = m->elems[b->from].name;
+    if (to) *to = m->elems[b->to].name;
+    if (dim) *dim = b->dim;
+    return 0;
+}

@@ -11,12 +11,17 @@
 
 #include <math.h>
 
-#include "bg_test_util.h"
+#include "bg_power_check.h"
+
+/* Junction power balance from the reported e, f of every bond (bg_power_check.h); the junction
+ * equations are exact, so rounding only: 1e-12 relative. */
+#define POWER_BOUND 1e-12
 
 static void same_motion_as_the_scalar_model(void **state)
 {
     (void)state;
-    bg_model *a = bgt_load("rigid_body"), *b = bgt_load("rigid_body_mb");
+    bgt_power pw;
+    bg_model *a = bgt_load("rigid_body"), *b = bgt_load_with_power("rigid_body_mb", &pw);
     assert_non_null(a);
     assert_non_null(b);
     bg_summary s;
@@ -30,7 +35,8 @@ static void same_motion_as_the_scalar_model(void **state)
     assert_int_equal(ra.n, rb.n);
     const double c = cos(M_PI / 6), sn = sin(M_PI / 6);
     double worst = 0, w2min = 1, dE = 0, dL = 0;
-    double E0 = bgt_at(&rb, 0, 4), L0 = sqrt(bgt_at(&rb, 0, 3));
+    const int kE = bg_model_output_count(b) - 2; /* E_stored */
+    double E0 = bgt_at(&rb, 0, kE), L0 = sqrt(bgt_at(&rb, 0, 3));
     size_t first_flip = 0;
     for (size_t i = 0; i < rb.n; i++) {
         double w1 = bgt_at(&ra, i, 0), w2 = bgt_at(&ra, i, 1), w3 = bgt_at(&ra, i, 2);
@@ -39,7 +45,7 @@ static void same_motion_as_the_scalar_model(void **state)
             worst = fmax(worst, fabs(bgt_at(&rb, i, k) - x[k]));
         w2min = fmin(w2min, w2);
         if (!first_flip && w2 < 0) first_flip = i;
-        dE = fmax(dE, fabs(bgt_at(&rb, i, 4) - E0) / E0);
+        dE = fmax(dE, fabs(bgt_at(&rb, i, kE) - E0) / E0);
         dL = fmax(dL, fabs(sqrt(bgt_at(&rb, i, 3)) - L0) / L0);
     }
     printf("multibond rigid body: max |w_mb - Q w_scalar| = %.2e rad/s over %.0f s (first flip "
@@ -54,7 +60,7 @@ static void same_motion_as_the_scalar_model(void **state)
     assert_true(dE < 1e-8);
     assert_true(dL < 1e-8);
     /* power balance of the multibond junction and MGY at every sample */
-    assert_true(rb.worst_imbalance < 1e-13);
+    assert_true(bgt_worst_junction_imbalance(b, &rb, &pw, 1e-12, NULL) < POWER_BOUND);
     bgt_free(&ra);
     bgt_free(&rb);
     bg_model_destroy(a);
@@ -91,7 +97,8 @@ static void orthogonal_mtf_in_the_inverse_causality(void **state)
 {
     (void)state;
     const double m_ = 2.0, F = 3.0, w = 5.0;
-    bg_model *m = bgt_load("rotating_force");
+    bgt_power pw;
+    bg_model *m = bgt_load_with_power("rotating_force", &pw);
     assert_non_null(m);
     bgt_run r;
     assert_int_equal(bgt_simulate(m, &r, 2.0, 1e-3, 1e-10, 1e-12), 0);
@@ -104,16 +111,22 @@ static void orthogonal_mtf_in_the_inverse_causality(void **state)
         worst = fmax(worst, fabs(bgt_at(&r, i, 2) - (c * vx + sn * vy)) / scale);
         worst = fmax(worst, fabs(bgt_at(&r, i, 3) - (-sn * vx + c * vy)) / scale);
     }
+    double imb = bgt_worst_junction_imbalance(m, &r, &pw, 1e-12, NULL);
     printf("orthogonal MTF: max relative error %.2e (%ld steps), power imbalance %.1e\n", worst,
-           r.steps, r.worst_imbalance);
+           r.steps, imb);
     /* integration error at rtol 1e-10 (measured 5.9e-9): bound 1e-7 */
     assert_true(worst < 1e-7);
-    assert_true(r.worst_imbalance < 1e-13);
+    assert_true(imb < POWER_BOUND);
     bgt_free(&r);
     bg_model_destroy(m);
     /* the same matrix not declared orthogonal: this causality cannot be evaluated */
-    bg_model *n = bgt_load_variant("rotating_force", "orthogonal: true", "orthogonal: false");
-    assert_null(n); /* bgt_load_variant printed the message, which names R */
+    char err[512];
+    assert_int_equal(bgt_variant_error("rotating_force", "orthogonal: true", "orthogonal: false",
+                                       err, sizeof err),
+                     BG_ERR_CAUSALITY);
+    printf("%s\n", err);
+    assert_non_null(strstr(err, ": R: ")); /* names the MTF, and says what to do */
+    assert_non_null(strstr(err, "declare it orthogonal"));
 }
 
 /* Geared inertia fields without compliance (2-D): J2 in derivative causality, one class-1
@@ -121,7 +134,8 @@ static void orthogonal_mtf_in_the_inverse_causality(void **state)
 static void geared_inertia_fields(void **state)
 {
     (void)state;
-    bg_model *m = bgt_load("geared_mb");
+    bgt_power pw;
+    bg_model *m = bgt_load_with_power("geared_mb", &pw);
     assert_non_null(m);
     bg_summary s;
     bg_model_summary(m, &s);
@@ -161,7 +175,7 @@ static void geared_inertia_fields(void **state)
     printf("geared inertia fields: max error / max|w1'| = %.2e s (%ld steps)\n", worst, r.steps);
     /* linear growth: BDF is exact for it, only the Newton tolerance remains (1e-8 s) */
     assert_true(worst < 1e-8);
-    assert_true(r.worst_imbalance < 1e-13);
+    assert_true(bgt_worst_junction_imbalance(m, &r, &pw, 1e-12, NULL) < POWER_BOUND);
     bgt_free(&r);
     bg_model_destroy(m);
 }
@@ -173,7 +187,8 @@ static void mass_matrix_in_mixed_causality(void **state)
 {
     (void)state;
     const double m1 = 2, m2 = 3, m12 = 0.5, F1 = 4, V0 = 0.2, w = 3;
-    bg_model *m = bgt_load("mass_matrix");
+    bgt_power pw;
+    bg_model *m = bgt_load_with_power("mass_matrix", &pw);
     assert_non_null(m);
     bg_summary s;
     bg_model_summary(m, &s);
@@ -190,12 +205,12 @@ static void mass_matrix_in_mixed_causality(void **state)
         worst = fmax(worst, fabs(bgt_at(&r, i, 1) - F2) / 4);
         worst = fmax(worst, fabs(bgt_at(&r, i, 2) - p1) / 8);
         worst = fmax(worst, fabs(bgt_at(&r, i, 3) - p2) / 8);
-        worst = fmax(worst, fabs(bgt_at(&r, i, 4) - 0.5 * (p1 * v1 + p2 * v2)) / 8);
+        worst = fmax(worst, fabs(bgt_at(&r, i, bg_model_output_count(m) - 2) - 0.5 * (p1 * v1 + p2 * v2)) / 8);
     }
     printf("mass matrix, mixed causality: max relative error %.2e (%ld steps)\n", worst, r.steps);
     /* p1 grows linearly (exact for BDF); v2 and F2 are exact duals: Newton tolerance only */
     assert_true(worst < 1e-8);
-    assert_true(r.worst_imbalance < 1e-13);
+    assert_true(bgt_worst_junction_imbalance(m, &r, &pw, 1e-12, NULL) < POWER_BOUND);
     bgt_free(&r);
     bg_model_destroy(m);
 }

@@ -14,7 +14,6 @@ typedef struct bgt_run {
     size_t n, cap;          /* samples */
     double *t;              /* n times */
     double *y;              /* n x ncols */
-    double worst_imbalance; /* largest junction power imbalance over the samples */
     bg_model *m;
     long steps;
 } bgt_run;
@@ -66,6 +65,34 @@ static inline bg_model *bgt_load_variant(const char *name, const char *from, con
     return m;
 }
 
+/* The message of loading and analysing bondgraph/models/<name>.yaml with the first occurrence
+ * of from replaced by to, into err: returns the failing status (0 if the variant loads and
+ * analyses). */
+static inline int bgt_variant_error(const char *name, const char *from, const char *to, char *err,
+                                    size_t errlen)
+{
+    char path[1024], out[1024], text[16384];
+    snprintf(path, sizeof path, "%s/bondgraph/models/%s.yaml", SCANSIM_SOURCE_DIR, name);
+    FILE *f = fopen(path, "r");
+    if (!f) return BG_ERR_IO;
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = 0;
+    char *at = strstr(text, from);
+    if (!at) return BG_ERR_ARGUMENT;
+    snprintf(out, sizeof out, "%s/tests/%s_variant.yaml", SCANSIM_BINARY_DIR, name);
+    f = fopen(out, "w");
+    if (!f) return BG_ERR_IO;
+    fwrite(text, 1, (size_t)(at - text), f);
+    fputs(to, f);
+    fputs(at + strlen(from), f);
+    fclose(f);
+    bg_model *m = bg_model_load(out, err, errlen);
+    int rc = m ? bg_model_analyze(m, err, errlen) : BG_ERR_INPUT;
+    bg_model_destroy(m);
+    return rc;
+}
+
 static inline int bgt_observe(void *user, double t, const double *out, int n)
 {
     bgt_run *r = user;
@@ -78,8 +105,6 @@ static inline int bgt_observe(void *user, double t, const double *out, int n)
     r->t[r->n] = t;
     memcpy(r->y + r->n * (size_t)n, out, sizeof(double) * (size_t)n);
     r->n++;
-    double imb = bg_model_last_power_imbalance(r->m);
-    if (imb > r->worst_imbalance) r->worst_imbalance = imb;
     return 0;
 }
 
