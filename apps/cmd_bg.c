@@ -20,7 +20,57 @@ static void usage(FILE *to)
             "       scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
             "simulate writes DIR/bg.csv (t, the outputs, E_stored, P_dissipated) and DIR/bg.png;\n"
             "DIR defaults to out/bg. Every command takes --set NAME=VALUE (repeatable) to\n"
-            "override a parameter of the file.\n");
+            "override a parameter of the file. scansim bg SUBCOMMAND --help says what each does.\n");
+}
+
+/* What each subcommand does and writes (scansim bg SUB --help). */
+static const struct {
+    const char *name, *help;
+} subcommand_help[] = {
+    {"analyze",
+     "usage: scansim bg analyze FILE [--json] [--set NAME=VALUE ...]\n"
+     "Assigns causality (SCAP) to the bond graph in FILE, finds its zero-order causal paths and\n"
+     "chooses break variables. Writes to stdout: elements and bonds, the storage elements in\n"
+     "derivative causality, the ZCPs by class with their ends and bonds, the break variables\n"
+     "and the size of the DAE (differential and algebraic unknowns); with --json one JSON\n"
+     "object with the same content. Warnings (bonds pointing out of an R, C or I) go to\n"
+     "stderr. Exit status 0, or 2 with file:line: element: message on bad input.\n"},
+    {"equations",
+     "usage: scansim bg equations FILE [--set NAME=VALUE ...]\n"
+     "Writes to stdout the sorted causal equations of FILE, one per line with the element that\n"
+     "owns each, then the differential equations d/dt x = rate and the algebraic constraints\n"
+     "0 = z - z* of the break variables.\n"},
+    {"dot",
+     "usage: scansim bg dot FILE [--set NAME=VALUE ...]\n"
+     "Writes to stdout a Graphviz drawing of FILE: elements, bonds as half-arrows with their\n"
+     "causal strokes, bonds on zero-order causal paths highlighted. Render it with\n"
+     "  scansim bg dot FILE | dot -Tpng -o graph.png\n"},
+    {"simulate",
+     "usage: scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
+     "                           [--set NAME=VALUE ...]\n"
+     "Solves the bond graph's DAE with SUNDIALS IDA from t = 0 to T seconds (consistent initial\n"
+     "values by IDACalcIC). Writes DIR/bg.csv (column t, one column per output named as in the\n"
+     "file, E_stored in J and P_dissipated in W, one row every D seconds, default T/1000) and\n"
+     "DIR/bg.png (the outputs over time). DIR defaults to out/bg; R and A default to 1e-8 and\n"
+     "1e-10.\n"},
+};
+
+/* Prints the help of subcommand sub to stdout and returns 1, or returns 0 if there is none. */
+static int subcommand_usage(const char *sub)
+{
+    for (size_t k = 0; k < sizeof subcommand_help / sizeof subcommand_help[0]; k++)
+        if (!strcmp(sub, subcommand_help[k].name)) {
+            fputs(subcommand_help[k].help, stdout);
+            return 1;
+        }
+    return 0;
+}
+
+static int wants_help(int argc, char **argv)
+{
+    for (int i = 0; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
+    return 0;
 }
 
 #define MAXSET 64
@@ -233,6 +283,12 @@ int cmd_bg(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const char *sub = argv[1];
+    if (wants_help(argc - 2, argv + 2)) {
+        if (subcommand_usage(sub)) return 0;
+        fprintf(stderr, "scansim bg: unknown subcommand '%s'\n", sub);
+        usage(stderr);
+        return 2;
+    }
     if (argc < 3) {
         usage(stderr);
         return 2;

@@ -33,7 +33,15 @@ enum {
     OP_COSH,
     OP_ATAN2,
     OP_MIN,
-    OP_MAX
+    OP_MAX,
+    OP_LT, /* comparisons: 1 or 0, derivative 0 */
+    OP_LE,
+    OP_GT,
+    OP_GE,
+    OP_EQ,
+    OP_NE,
+    OP_STEP, /* step(x): 1 for x >= 0, else 0; derivative 0 */
+    OP_IF    /* if(c, a, b): a where c != 0, else b (value and derivative of that branch) */
 };
 
 typedef struct op {
@@ -129,7 +137,8 @@ static const struct {
              {"abs", OP_ABS, 1},   {"tanh", OP_TANH, 1},   {"asin", OP_ASIN, 1},
              {"acos", OP_ACOS, 1}, {"atan", OP_ATAN, 1},   {"sinh", OP_SINH, 1},
              {"cosh", OP_COSH, 1}, {"atan2", OP_ATAN2, 2}, {"min", OP_MIN, 2},
-             {"max", OP_MAX, 2},   {"pow", OP_POW, 2}};
+             {"max", OP_MAX, 2},   {"pow", OP_POW, 2},     {"step", OP_STEP, 1},
+             {"if", OP_IF, 3}};
 
 static const struct {
     const char *name;
@@ -336,7 +345,7 @@ static void parse_term(parser *p)
     }
 }
 
-static void parse_expr(parser *p)
+static void parse_sum(parser *p)
 {
     parse_term(p);
     for (;;) {
@@ -347,6 +356,28 @@ static void parse_expr(parser *p)
         p->pos++;
         parse_term(p);
         emit(p, c == '+' ? OP_ADD : OP_SUB, 0, 0, -1);
+    }
+}
+
+/* Comparisons bind more loosely than + and -: "V0*(t > 0.1)", "a + b >= c". */
+static void parse_expr(parser *p)
+{
+    parse_sum(p);
+    for (;;) {
+        if (p->failed) return;
+        skip(p);
+        const char *c = p->s + p->pos;
+        int code = -1, len = 2;
+        if (c[0] == '<' && c[1] == '=') code = OP_LE;
+        else if (c[0] == '>' && c[1] == '=') code = OP_GE;
+        else if (c[0] == '=' && c[1] == '=') code = OP_EQ;
+        else if (c[0] == '!' && c[1] == '=') code = OP_NE;
+        else if (c[0] == '<') code = OP_LT, len = 1;
+        else if (c[0] == '>') code = OP_GT, len = 1;
+        if (code < 0) return;
+        p->pos += (size_t)len;
+        parse_sum(p);
+        emit(p, code, 0, 0, -1);
     }
 }
 
@@ -504,6 +535,12 @@ bg_dual bg_expr_eval(const bg_expr *x, double t, const bg_dual *vars, bg_expr_cb
         case OP_ATAN2:
         case OP_MIN:
         case OP_MAX:
+        case OP_LT:
+        case OP_LE:
+        case OP_GT:
+        case OP_GE:
+        case OP_EQ:
+        case OP_NE:
             b = st[--sp];
             a = st[sp - 1];
             switch (o->code) {
@@ -530,11 +567,34 @@ bg_dual bg_expr_eval(const bg_expr *x, double t, const bg_dual *vars, bg_expr_cb
             case OP_MIN:
                 a = (a.v <= b.v) ? a : b;
                 break;
+            case OP_LT:
+                a = (bg_dual){a.v < b.v, 0};
+                break;
+            case OP_LE:
+                a = (bg_dual){a.v <= b.v, 0};
+                break;
+            case OP_GT:
+                a = (bg_dual){a.v > b.v, 0};
+                break;
+            case OP_GE:
+                a = (bg_dual){a.v >= b.v, 0};
+                break;
+            case OP_EQ:
+                a = (bg_dual){a.v == b.v, 0};
+                break;
+            case OP_NE:
+                a = (bg_dual){a.v != b.v, 0};
+                break;
             default:
                 a = (a.v >= b.v) ? a : b;
                 break;
             }
             st[sp - 1] = a;
+            break;
+        case OP_IF:
+            b = st[--sp]; /* else */
+            a = st[--sp]; /* then */
+            st[sp - 1] = st[sp - 1].v != 0 ? a : b;
             break;
         default: {
             a = st[sp - 1];
@@ -586,6 +646,9 @@ bg_dual bg_expr_eval(const bg_expr *x, double t, const bg_dual *vars, bg_expr_cb
                 break;
             case OP_COSH:
                 a = (bg_dual){cosh(v), sinh(v) * d};
+                break;
+            case OP_STEP:
+                a = (bg_dual){v >= 0, 0};
                 break;
             default:
                 a = (bg_dual){NAN, NAN};

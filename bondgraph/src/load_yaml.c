@@ -139,7 +139,17 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
     const char *type = NULL;
     for (yaml_node_pair_t *p = v->data.mapping.pairs.start; p < v->data.mapping.pairs.top; p++) {
         const char *key = scalar(node(L, p->key));
-        if (key && !strcmp(key, "type")) type = scalar(node(L, p->value));
+        if (!key || strcmp(key, "type")) continue;
+        yaml_node_t *tn = node(L, p->value);
+        type = scalar(tn);
+        /* YAML 1.1 reads an unquoted 0 or 1 as a number; libyaml hands us the text, but the
+         * same file read by any other YAML tool would say "type: 0 (int)": refuse it */
+        if (type && tn->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+            (!strcmp(type, "0") || !strcmp(type, "1")))
+            return fail(L, tn, name,
+                        "type: %s without quotes is a number in YAML: write the junction type "
+                        "in quotes (type: \"0\" or type: \"1\")",
+                        type);
     }
     if (!type) return fail(L, v, name, "missing type%s", NULL);
     int ti = -1;

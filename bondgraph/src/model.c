@@ -294,9 +294,20 @@ static int field_kind(bg_model *m, int i, const char *field, char *err, size_t e
     const char *pf = par_field(e->type), *inf = init_field(e->type);
     if (inf && !strcmp(field, inf)) return 1;
     if (pf && !strcmp(field, pf)) return 0;
+    /* every field the element takes, the loader's own (causality, orthogonal) included */
+    char takes[96] = "";
+    const char *all[] = {pf, inf,
+                         (e->type == BG_R || e->type == BG_C || e->type == BG_I) ? "causality"
+                                                                                 : NULL,
+                         (e->type == BG_MTF || e->type == BG_MGY) ? "orthogonal" : NULL};
+    for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
+        if (all[k]) {
+            if (takes[0]) strncat(takes, ", ", sizeof takes - strlen(takes) - 1);
+            strncat(takes, all[k], sizeof takes - strlen(takes) - 1);
+        }
     bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line ? m->cur_line : e->line, e->name,
-            "field '%s' does not belong to a %s element%s%s%s%s", field, bg_type_name(e->type),
-            pf ? " (it takes " : "", pf ? pf : "", inf ? ", " : "", inf ? inf : (pf ? ")" : ""));
+            "field '%s' does not belong to element type %s (%s%s)", field,
+            bg_type_name(e->type), takes[0] ? "it takes " : "it takes no fields", takes);
     return -1;
 }
 

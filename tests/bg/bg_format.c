@@ -97,6 +97,19 @@ static void unknown_type_and_field(void **state)
                       "bonds:\n  - [U, R1]\n";
     const char *w2[] = {"unknown_field.yaml:4:", "R1:", "field 'c'"};
     expect_error("unknown_field", t2, w2, 3);
+    /* the message lists every field the element takes, closed (it was cut off after p0) */
+    const char t3[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 10}\n"
+                      "  M: {type: I, inertia: 2}\nbonds:\n  - [U, M]\n";
+    const char *w3[] = {"wrong_field.yaml:4:", "M:",
+                        "field 'inertia' does not belong to element type I (it takes i, p0, "
+                        "causality)"};
+    expect_error("wrong_field", t3, w3, 3);
+    /* an unquoted junction type (YAML 1.1 reads 0 as a number) is refused with its line */
+    const char t4[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 10}\n  J: {type: 0}\n"
+                      "  R1: {type: R, r: 1}\nbonds:\n  - [U, J]\n  - [J, R1]\n";
+    const char *w4[] = {"unquoted_type.yaml:4:", "J:", "type: 0 without quotes",
+                        "type: \"0\""};
+    expect_error("unquoted_type", t4, w4, 4);
 }
 
 static void issue_example_with_unconnected_elements(void **state)
@@ -229,6 +242,86 @@ static void dual_numbers_give_exact_derivatives(void **state)
     }
 }
 
+/* Comparisons (1/0), step() and if(): values against the same rules written in C, and their
+ * time derivatives (through a capacitor in derivative causality: f = e'(t)): a comparison or
+ * a step has derivative 0, if() the derivative of the branch it takes. Exact (1e-12). */
+static void comparisons_step_and_if(void **state)
+{
+    (void)state;
+    const char *expr = "(t<0.2) + 2*(t<=0.25) + 4*(t>0.7) + 8*(t>=0.75) + 16*(t==0.5) + "
+                       "32*(t!=0.5) + 64*step(t-0.625) + if(t < 0.3, t, 3*t) + 2*(t+1 > 1.5)";
+    bg_model *m = bg_model_create("cmp");
+    char err[256];
+    assert_true(bg_model_add_element(m, "U", BG_SE, err, sizeof err) >= 0);
+    assert_true(bg_model_add_element(m, "C1", BG_C, err, sizeof err) >= 0);
+    assert_int_equal(bg_model_set_field(m, "U", "e", expr, err, sizeof err), 0);
+    assert_int_equal(bg_model_set_field(m, "C1", "c", "1", err, sizeof err), 0);
+    assert_true(bg_model_add_bond(m, "U", "C1", NULL, err, sizeof err) >= 0);
+    assert_true(bg_model_add_output(m, "e(C1)", err, sizeof err) >= 0);
+    assert_true(bg_model_add_output(m, "f(C1)", err, sizeof err) >= 0);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bgt_run r;
+    assert_int_equal(bgt_simulate(m, &r, 1.0, 0.125, 0, 0), 0); /* samples hit 0.25, 0.5, 0.75 */
+    assert_int_equal(r.n, 9);
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        double v = (t < 0.2) + 2 * (t <= 0.25) + 4 * (t > 0.7) + 8 * (t >= 0.75) +
+                   16 * (t == 0.5) + 32 * (t != 0.5) + 64 * (t - 0.625 >= 0) +
+                   (t < 0.3 ? t : 3 * t) + 2 * (t + 1 > 1.5);
+        double d = t < 0.3 ? 1 : 3;
+        assert_true(fabs(bgt_at(&r, i, 0) - v) < 1e-12);
+        assert_true(fabs(bgt_at(&r, i, 1) - d) < 1e-12);
+    }
+    bgt_free(&r);
+    bg_model_destroy(m);
+    /* a comparison without its right-hand side is refused with the column */
+    m = bg_model_create("cmp_bad");
+    assert_true(bg_model_add_element(m, "U", BG_SE, err, sizeof err) >= 0);
+    assert_true(bg_model_set_field(m, "U", "e", "t >", err, sizeof err) < 0);
+    printf("%s\n", err);
+    assert_non_null(strstr(err, "column 4"));
+    bg_model_destroy(m);
+}
+
+/* The issue's "V0*(t>0.1)": an RC circuit switched on at 0.1 s. The discontinuity is put at
+ * a stop (advance to 0.1 s, reset, go on), as docs/bondgraph-format.md asks; then
+ * e_C = V0 (1 - exp(-(t - 0.1)/(R C))) for t > 0.1 and 0 before. Tolerance 1e-6 V = 100 rtol
+ * V0 (measured in the output). */
+static void switched_source_at_a_stop(void **state)
+{
+    (void)state;
+    const char *text = "bondgraph: rc_switch\n"
+                       "parameters: {V0: 10, R: 100, C: 1.0e-3}\n"
+                       "elements:\n"
+                       "  U: {type: Se, e: \"V0*(t>0.1)\"}\n"
+                       "  J: {type: \"1\"}\n"
+                       "  R1: {type: R, r: R}\n"
+                       "  C1: {type: C, c: C, q0: 0}\n"
+                       "bonds: [[U, J], [J, R1], [J, C1]]\n"
+                       "outputs: [e(C1)]\n";
+    const char *path = write_tmp("rc_switch", text);
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {0.5, 0.01, 1e-8, 1e-10, 0};
+    bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+    assert_non_null(s);
+    double worst = 0, out[3];
+    for (int k = 1; k <= 50; k++) {
+        double t = 0.01 * k;
+        assert_int_equal(bg_sim_advance(s, t, err, sizeof err), 0);
+        if (k == 10) assert_int_equal(bg_sim_reset(s, err, sizeof err), 0); /* at the switch */
+        assert_int_equal(bg_sim_outputs(s, out), 0);
+        double want = t > 0.1 + 1e-12 ? 10 * (1 - exp(-(t - 0.1) / 0.1)) : 0;
+        worst = fmax(worst, fabs(out[0] - want));
+    }
+    printf("V0*(t>0.1) into RC, reset at the switch: max error %.2e V\n", worst);
+    assert_true(worst < 1e-6);
+    bg_sim_destroy(s);
+    bg_model_destroy(m);
+}
+
 /* Nesting deeper than 256 levels fails with file:line: element (it crashed the recursive
  * descent with 200000 levels); 250 levels still parse and give the right value. */
 static void deep_nesting(void **state)
@@ -358,6 +451,8 @@ int main(void)
         cmocka_unit_test(yaml_syntax_and_causal_conflict),
         cmocka_unit_test(unknown_callback_and_zero_parameter),
         cmocka_unit_test(dual_numbers_give_exact_derivatives),
+        cmocka_unit_test(comparisons_step_and_if),
+        cmocka_unit_test(switched_source_at_a_stop),
         cmocka_unit_test(deep_nesting),
         cmocka_unit_test(outward_bond_warned),
         cmocka_unit_test(reserved_parameter_names),
