@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "bondgraph/bg.h"
+#include "bg_ladder.h" /* tests/bg */
 
 static double now(void)
 {
@@ -33,48 +34,6 @@ static double horizon(const char *name)
     if (strstr(name, "resistive_loop") || strstr(name, "geared")) return 1;
     if (strstr(name, "dc_motor")) return 0.2;
     return 0.05;
-}
-
-/* An RLC ladder of n sections built through the C API (series R and L, shunt C), for the cost
- * per bond on a larger graph: 4 n + 1 bonds, 2 n states. */
-static bg_model *ladder(int n)
-{
-    char err[256], a[32], b[32];
-    bg_model *m = bg_model_create("rlc_ladder");
-    bg_model_add_element(m, "U", BG_SE, err, sizeof err);
-    bg_model_set_field(m, "U", "e", "sin(100*t)", err, sizeof err);
-    for (int i = 0; i < n; i++) {
-        const char *kinds[5] = {"S", "R", "L", "N", "C"};
-        const bg_type types[5] = {BG_ONE, BG_R, BG_I, BG_ZERO, BG_C};
-        const char *fields[5] = {NULL, "r", "i", NULL, "c"},
-                   *values[5] = {NULL, "0.1", "1e-3", NULL, "1e-3"};
-        for (int k = 0; k < 5; k++) {
-            snprintf(a, sizeof a, "%s%d", kinds[k], i);
-            bg_model_add_element(m, a, types[k], err, sizeof err);
-            if (fields[k]) bg_model_set_field(m, a, fields[k], values[k], err, sizeof err);
-        }
-        snprintf(a, sizeof a, "S%d", i);
-        if (i == 0)
-            bg_model_add_bond(m, "U", a, NULL, err, sizeof err);
-        else {
-            snprintf(b, sizeof b, "N%d", i - 1);
-            bg_model_add_bond(m, b, a, NULL, err, sizeof err);
-        }
-        snprintf(b, sizeof b, "R%d", i);
-        bg_model_add_bond(m, a, b, NULL, err, sizeof err);
-        snprintf(b, sizeof b, "L%d", i);
-        bg_model_add_bond(m, a, b, NULL, err, sizeof err);
-        snprintf(b, sizeof b, "N%d", i);
-        bg_model_add_bond(m, a, b, NULL, err, sizeof err);
-        snprintf(a, sizeof a, "C%d", i);
-        bg_model_add_bond(m, b, a, NULL, err, sizeof err);
-    }
-    if (bg_model_analyze(m, err, sizeof err)) {
-        fprintf(stderr, "ladder: %s\n", err);
-        bg_model_destroy(m);
-        return NULL;
-    }
-    return m;
 }
 
 static void bench_model(bg_model *m, const char *label, double T);
@@ -115,13 +74,30 @@ static void bench_model(bg_model *m, const char *label, double T)
         med[r] = (now() - t0) / CALLS * 1e9;
     }
     qsort(med, REPS, sizeof med[0], cmp);
-    bg_sim_options o = {T, T / 100, 1e-8, 1e-10, 0};
-    long steps = 0;
-    double t0 = now();
-    int rc = bg_simulate(m, &o, NULL, NULL, &steps, err, sizeof err);
-    double wall = now() - t0;
-    printf("%-20s %5d %4d %9.1f %9.2f   %8.3g %10.0f %10.3g%s\n", label, s.bonds, n, med[REPS / 2],
-           med[REPS / 2] / s.bonds, T, steps / T, wall / T, rc ? "  (simulation failed)" : "");
+    /* the same run with IDA's dense difference-quotient Jacobian and with the grouped one */
+    double wall[2];
+    long steps[2] = {0, 0};
+    int groups[2] = {n, n}, rc = 0;
+    long evals[2] = {0, 0};
+    wall[0] = wall[1] = INFINITY;
+    for (int rep = 0; rep < 6; rep++) { /* alternating, the faster of three each (warm caches) */
+        int j = rep % 2;
+        bg_sim_options o = {T, T / 100, 1e-8, 1e-10, 0, j ? BG_JAC_COLORED : BG_JAC_DENSE_DQ};
+        double t0 = now();
+        bg_sim *sim = bg_sim_create(m, &o, err, sizeof err);
+        for (int k = 1; sim && k <= 100 && !rc; k++)
+            rc = bg_sim_advance(sim, k == 100 ? T : k * T / 100, err, sizeof err);
+        wall[j] = fmin(wall[j], now() - t0);
+        rc |= !sim;
+        steps[j] = bg_sim_steps(sim);
+        groups[j] = bg_sim_jacobian_groups(sim);
+        evals[j] = bg_sim_residual_evals(sim);
+        bg_sim_destroy(sim);
+    }
+    printf("%-20s %5d %4d %9.1f %9.2f   %8.3g %10.0f %10.3g %6d %10.3g %8.2f %8ld %8ld%s\n", label,
+           s.bonds, n, med[REPS / 2], med[REPS / 2] / s.bonds, T, steps[1] / T, wall[0] / T,
+           groups[1], wall[1] / T, wall[0] / wall[1], evals[0], evals[1],
+           rc ? "  (simulation failed)" : "");
 }
 
 int main(int argc, char **argv)
@@ -130,8 +106,12 @@ int main(int argc, char **argv)
         "rlc",           "rlc_step",       "dc_motor",      "caps_parallel", "caps_series",
         "geared",        "resistive_loop", "rc_derivative", "pendulum",      "rigid_body",
         "rigid_body_mb", "geared_mb",      "rotating_force"};
-    printf("%-20s %5s %4s %9s %9s   %8s %10s %10s\n", "model", "bonds", "n", "F ns", "ns/bond",
-           "T sim s", "steps/s", "wall s/s");
+    printf("%-20s %5s %4s %9s %9s   %8s %10s %10s %6s %10s %8s %8s %8s\n", "model", "bonds", "n",
+           "F ns", "ns/bond", "T sim s", "steps/s", "wall s/s", "groups", "grouped", "speed-up",
+           "F DQ", "F grp");
+    printf("(wall s/s: IDA's dense difference-quotient Jacobian, n residuals each; grouped: the\n"
+           " pattern's column groups, 'groups' residuals each; both with the dense LU. F DQ, F grp:\n"
+           " residual evaluations of the whole run, Jacobians included)\n");
     if (argc > 1) {
         for (int i = 1; i < argc; i++)
             bench(argv[i]);
@@ -143,7 +123,7 @@ int main(int argc, char **argv)
         bench(path);
     }
     for (int n = 10; n <= 100; n *= 10) {
-        bg_model *m = ladder(n);
+        bg_model *m = bgt_ladder(n);
         char label[32];
         snprintf(label, sizeof label, "rlc_ladder_%d (API)", n);
         if (m) bench_model(m, label, 0.05);

@@ -143,7 +143,8 @@ int bg_model_fix_causality(bg_model *m, const char *element, bg_fixed c, char *e
 int bg_model_add_bond(bg_model *m, const char *from, const char *to, const char *name, char *err,
                       size_t errlen);
 
-/* Add an output expression (its text names its CSV column). Returns its index or < 0. */
+/* Add an output expression (its text names its CSV column); an earlier analysis is discarded
+ * (analyse again). Returns its index or < 0. */
 int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen);
 
 /* A C callback usable in expressions as cb(name): returns the value and its time derivative
@@ -155,6 +156,13 @@ typedef int (*bg_callback)(void *user, double t, bg_dual *out);
 /* Register callback fn under name (for cb(name) in expressions added afterwards). Returns 0
  * or < 0. */
 int bg_model_set_callback(bg_model *m, const char *name, bg_callback fn, void *user);
+
+/* Declare a discrete variable name with its initial value: expressions read it as d(name)
+ * (value, derivative 0); it is constant during integration and changed between steps with
+ * bg_sim_set_discrete() (a mode, a sampled controller output, a switch). Declare it before
+ * the expressions that use it are analysed. Returns its index (>= 0) or < 0 (bad or duplicate
+ * name) with a message. */
+int bg_model_add_discrete(bg_model *m, const char *name, double value, char *err, size_t errlen);
 
 /* ---- analysis ---------------------------------------------------------------------- */
 
@@ -223,6 +231,14 @@ int bg_model_write_dot(const bg_model *m, FILE *out);
 
 /* ---- simulation -------------------------------------------------------------------- */
 
+/* Jacobian of the DAE for IDA's Newton iteration. */
+enum {
+    BG_JAC_COLORED = 0, /* difference quotients over groups of structurally independent
+                         * unknowns (the pattern from the sorted equations): one residual per
+                         * group instead of one per unknown */
+    BG_JAC_DENSE_DQ = 1 /* IDA's own dense difference quotient (one residual per unknown) */
+};
+
 /* Options of bg_simulate(); zero fields take the defaults shown. */
 typedef struct bg_sim_options {
     double t_end;    /* s, required > 0 */
@@ -230,6 +246,7 @@ typedef struct bg_sim_options {
     double rtol;     /* 0: 1e-8 */
     double atol;     /* 0: 1e-10 */
     double max_step; /* 0: no limit */
+    int jacobian;    /* BG_JAC_*: 0 (BG_JAC_COLORED) the default */
 } bg_sim_options;
 
 /* Number of output columns written per sample: outputs, then total stored energy (J) and
@@ -276,7 +293,15 @@ int bg_sim_reset(bg_sim *s, char *err, size_t errlen);
 /* Current time (s); NaN for NULL. */
 double bg_sim_time(const bg_sim *s);
 
-/* IDA steps taken so far (0 for a model without unknowns or NULL). */
+/* Residual evaluations so far, over all resets: IDA's own, those of its difference-quotient
+ * Jacobian, and those of the grouped Jacobian (0 for NULL). */
+long bg_sim_residual_evals(const bg_sim *s);
+
+/* Residual evaluations per Jacobian: the number of column groups with BG_JAC_COLORED, the
+ * number of unknowns with IDA's dense difference quotient (0 for NULL or no unknowns). */
+int bg_sim_jacobian_groups(const bg_sim *s);
+
+/* IDA steps taken so far, over all resets (0 for a model without unknowns or NULL). */
 long bg_sim_steps(const bg_sim *s);
 
 /* Copy the unknowns y and y' (either may be NULL). Returns their number, or < 0. */
@@ -284,6 +309,38 @@ int bg_sim_state(const bg_sim *s, double *y, double *yp);
 
 /* Free; safe on NULL. */
 void bg_sim_destroy(bg_sim *s);
+
+/* Status of bg_sim_advance when it stopped at a root of a root function (information, > 0). */
+#define BG_ROOT 1
+
+/* Root functions: fill g[0..nroots-1] at time t from the output columns (outputs[0..n-1], as
+ * bg_sim_outputs gives them, at IDA's trial point). Return 0, or < 0 to stop the run. Called
+ * at IDA's trial times, not in increasing order: a function of its arguments only. */
+typedef int (*bg_root_fn)(void *user, double t, const double *outputs, int n, double *g);
+
+/* Find roots of fn's nroots functions during bg_sim_advance: it then stops at the first root
+ * and returns BG_ROOT. direction (may be NULL: both) gives per function +1 (only rising
+ * zero-crossings), -1 (only falling) or 0 (both). nroots 0 removes the root functions.
+ * Returns 0 or < 0 (BG_ERR_ARGUMENT; a model without unknowns cannot find roots). */
+int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn, void *user,
+                     char *err, size_t errlen);
+
+/* After bg_sim_advance returned BG_ROOT: found[k] = +1 where function k crossed rising, -1
+ * falling, 0 not (nroots entries). Returns 0 or < 0. */
+int bg_sim_roots_found(const bg_sim *s, int *found);
+
+/* A time IDA must not step beyond (s): the next scheduled discontinuity (an event, a
+ * controller sample), so that bg_sim_advance(s, t_stop) ends exactly there without having
+ * integrated through the change. 0 clears it (back to the options' t_end). Returns 0 or < 0. */
+int bg_sim_set_stop_time(bg_sim *s, double t_stop);
+
+/* Set discrete variable name to value from the current time on. The change is a
+ * discontinuity: call bg_sim_reset() before advancing again. Returns 0 or < 0
+ * (BG_ERR_ARGUMENT: no such discrete variable). */
+int bg_sim_set_discrete(bg_sim *s, const char *name, double value);
+
+/* Current value of discrete variable name (NaN if there is none). */
+double bg_sim_discrete(const bg_sim *s, const char *name);
 
 /* Evaluate the residual F(t, y, y') once (for benchmarks and tests): n unknowns in y, yp,
  * res (n from bg_model_summary: differential + algebraic). Returns 0 or < 0. */

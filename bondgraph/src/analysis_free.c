@@ -31,7 +31,7 @@ void bg_clear_analysis(bg_model *m)
     free(m->zcps);
     free(m->vals);
     if (m->colnames) {
-        for (int k = 0; k < m->noutputs + 2; k++)
+        for (int k = 0; k < m->ncolnames; k++)
             free(m->colnames[k]);
         free(m->colnames);
     }
@@ -45,6 +45,7 @@ void bg_clear_analysis(bg_model *m)
     m->zcps = NULL;
     m->vals = NULL;
     m->colnames = NULL;
+    m->ncolnames = 0;
     m->neqs = m->nsrcs = m->capsrcs = m->nstates = m->nbreaks = m->nzcps = m->nvars = 0;
     m->analyzed = 0;
 }

@@ -27,6 +27,7 @@ int bg_model_analyze(bg_model *m, char *err, size_t errlen)
         m->vals = calloc((size_t)m->nvars + 1, sizeof(bg_dual));
         m->colnames = calloc((size_t)m->noutputs + 2, sizeof(char *));
         if (!m->vals || !m->colnames) rc = BG_ERR_NOMEM;
+        else m->ncolnames = m->noutputs + 2;
         for (int o = 0; o < m->noutputs && !rc; o++)
             if (!(m->colnames[o] = dupstr(bg_expr_text(m->outputs[o].x)))) rc = BG_ERR_NOMEM;
         if (!rc && (!(m->colnames[m->noutputs] = dupstr("E_stored")) ||
@@ -91,7 +92,7 @@ int bg_model_output_count(const bg_model *m)
 
 const char *bg_model_output_name(const bg_model *m, int k)
 {
-    if (!m || !m->colnames || k < 0 || k >= m->noutputs + 2) return NULL;
+    if (!m || !m->colnames || k < 0 || k >= m->ncolnames) return NULL;
     return m->colnames[k];
 }
 

@@ -89,6 +89,14 @@ typedef struct bg_param {
     double value;
 } bg_param;
 
+/* A discrete variable: read as d(name), constant between events, changed by bg_sim. */
+typedef struct bg_discrete {
+    char name[BG_NAME];
+    double initial; /* value at bg_sim_create */
+    double value;   /* current value */
+    int slot;       /* its variable slot (analysis) */
+} bg_discrete;
+
 struct bg_model {
     char name[BG_NAME];
     char file[256];
@@ -103,7 +111,10 @@ struct bg_model {
     int noutputs, capoutputs;
     bg_cbent *cbs;
     int ncbs, capcbs;
+    bg_discrete *discs;
+    int ndiscs, capdiscs;
     char **colnames; /* outputs + energy + dissipation */
+    int ncolnames;   /* entries of colnames (outputs may be added after an analysis) */
 
     /* analysis results */
     int analyzed;
@@ -147,6 +158,8 @@ int bg_fail(char *err, size_t errlen, int code, const bg_model *m, int line, con
 int bg_find_elem(const bg_model *m, const char *name);
 /* Index of the bond or -1. */
 int bg_find_bond(const bg_model *m, const char *name);
+/* Index of discrete variable name or -1. */
+int bg_find_discrete(const bg_model *m, const char *name);
 /* Parameter lookup for bg_expr_parse (ctx is the model). */
 int bg_param_lookup_model(void *ctx, const char *name, double *value);
 
@@ -154,6 +167,10 @@ int bg_param_lookup_model(void *ctx, const char *name, double *value);
 int bg_assign_causality(bg_model *m, char *err, size_t errlen);
 /* Equations, sort, break variables, states (after causality). */
 int bg_build_equations(bg_model *m, char *err, size_t errlen);
+/* Marks in reach[0..nvars-1] every variable slot that depends on slot through the sorted
+ * equations (slot itself included). Returns nonzero when the dependency passes through the
+ * time derivative of a storage element in derivative causality (after equations). */
+int bg_reach(const bg_model *m, int slot, char *reach);
 /* ZCP enumeration (after equations). */
 int bg_find_zcps(bg_model *m, char *err, size_t errlen);
 /* Free analysis results. */
@@ -176,6 +193,21 @@ int bg_bond_outward(const bg_model *m, int b);
 int bg_elem_sets_effort(const bg_model *m, int e, int b);
 /* Nonzero when bond b is a port of storage element e in derivative causality. */
 int bg_port_is_derivative(const bg_model *m, int e, int b);
+
+/* Jacobian of the residual by difference quotients over groups of structurally independent
+ * unknowns (jacobian.c). */
+typedef struct bg_jac bg_jac;
+/* Pattern and column groups of the analysed model's residual; NULL when out of memory. */
+bg_jac *bg_jac_create(const bg_model *m);
+/* Frees J (may be NULL). */
+void bg_jac_free(bg_jac *J);
+/* Number of column groups (residual evaluations per Jacobian). */
+int bg_jac_groups(const bg_jac *J);
+/* Fills the column-major n x n matrix A (leading dimension n) with dF/dy + cj dF/dy' at (t, y,
+ * yp), whose residual is r; ewt are IDA's error weights, h its current step. Uses the work
+ * arrays inside J; y and yp are restored. Returns 0 or the failing residual's status. */
+int bg_jac_fill(bg_jac *J, bg_model *m, double t, double cj, double h, double *y, double *yp,
+                const double *r, const double *ewt, double *A);
 
 /* Initial conditions of storage in derivative causality (initial.c). */
 typedef struct bg_ic bg_ic;

@@ -223,6 +223,16 @@ static int resolve(bg_model *m, bg_expr *x, int owner, int oline, char *err, siz
         if (kind == BG_REF_CB) continue;
         int line = owner >= 0 ? m->elems[owner].line : oline;
         const char *who = owner >= 0 ? m->elems[owner].name : "outputs";
+        if (kind == BG_REF_D) {
+            int d = bg_find_discrete(m, nm);
+            if (d < 0)
+                return bg_fail(err, errlen, BG_ERR_INPUT, m, line, who,
+                               "d(%s): no discrete variable of that name (declare it under "
+                               "discrete:)",
+                               nm);
+            bg_expr_set_slot(x, k, m->discs[d].slot);
+            continue;
+        }
         int e = bg_find_elem(m, nm), slot = -1, comp = bg_expr_ref_comp(x, k);
         static const char kc[] = "efqps";
         if (kind == BG_REF_E || kind == BG_REF_F) {
@@ -731,7 +741,10 @@ static void assign_slots(eqbuild *E)
         if (el->type == BG_INT) nint += el->dim;
     }
     E->rate0 = nv;
-    E->nv = nv + nint;
+    nv += nint;
+    for (int k = 0; k < m->ndiscs; k++) /* discrete variables: seeds, derivative 0 */
+        m->discs[k].slot = nv++;
+    E->nv = nv;
 }
 
 /* Step 1b: resolve the references of every expression now that the slots exist. */
@@ -860,6 +873,8 @@ static int name_variables(eqbuild *E)
             }
         }
     }
+    for (int k = 0; k < m->ndiscs; k++)
+        snprintf(m->varname[m->discs[k].slot], sizeof m->varname[0], "d_%s", m->discs[k].name);
     int ii = 0;
     for (int e = 0; e < m->nelems; e++) {
         const bg_elem *el = &m->elems[e];
@@ -1034,6 +1049,22 @@ static int sort_equations(eqbuild *E, char *err, size_t errlen)
     return 0;
 }
 
+int bg_reach(const bg_model *m, int slot, char *reach)
+{
+    int in[MAXIN], through_derivative = 0;
+    memset(reach, 0, (size_t)m->nvars);
+    reach[slot] = 1;
+    for (int i = 0; i < m->neqs; i++) {
+        const bg_eq *q = &m->eqs[i];
+        int n = eq_inputs(m, q, in, MAXIN), r = 0;
+        for (int j = 0; j < n; j++)
+            r |= in[j] >= 0 && reach[in[j]];
+        if (r && q->kind == EQ_DERIV) through_derivative = 1;
+        reach[q->target] |= (char)r;
+    }
+    return through_derivative;
+}
+
 /* Step 5: which slots have a known time derivative (a derivative-causality storage driven by
  * one without is a second derivative: refused), and which break variables are differential
  * (their derivative reaches an EQ_DERIV equation). */
@@ -1048,6 +1079,8 @@ static int mark_derivatives(eqbuild *E, char *err, size_t errlen)
             dvalid[m->state_var[s]] = 1;
         for (int k = 0; k < m->nbreaks; k++)
             dvalid[m->break_var[k]] = 1;
+        for (int k = 0; k < m->ndiscs; k++)
+            dvalid[m->discs[k].slot] = 1;
     }
     for (int i = 0; i < m->neqs && !rc; i++) {
         const bg_eq *q = &m->eqs[i];
@@ -1064,18 +1097,8 @@ static int mark_derivatives(eqbuild *E, char *err, size_t errlen)
         }
         dvalid[q->target] = (char)ok;
     }
-    for (int k = 0; k < m->nbreaks && !rc; k++) {
-        memset(reach, 0, (size_t)nv);
-        reach[m->break_var[k]] = 1;
-        for (int i = 0; i < m->neqs; i++) {
-            const bg_eq *q = &m->eqs[i];
-            int n = eq_inputs(m, q, in, MAXIN), r = 0;
-            for (int j = 0; j < n; j++)
-                r |= in[j] >= 0 && reach[in[j]];
-            if (r && q->kind == EQ_DERIV) m->break_diff[k] = 1;
-            reach[q->target] |= (char)r;
-        }
-    }
+    for (int k = 0; k < m->nbreaks && !rc; k++)
+        m->break_diff[k] = bg_reach(m, m->break_var[k], reach);
     free(dvalid);
     free(reach);
     return rc;

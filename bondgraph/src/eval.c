@@ -25,6 +25,8 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
         v[m->state_var[i]] = (bg_dual){y[i], yp[i]};
     for (int k = 0; k < m->nbreaks; k++)
         v[m->break_var[k]] = (bg_dual){y[m->nstates + k], yp[m->nstates + k]};
+    for (int k = 0; k < m->ndiscs; k++)
+        v[m->discs[k].slot] = (bg_dual){m->discs[k].value, 0};
     for (int i = 0; i < m->neqs; i++) {
         const bg_eq *q = &m->eqs[i];
         const int *s = m->srcs + q->src0;

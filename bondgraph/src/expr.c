@@ -144,7 +144,8 @@ static const struct {
     const char *name;
     int kind;
 } accessors[] = {{"e", BG_REF_E}, {"f", BG_REF_F}, {"q", BG_REF_Q},
-                 {"p", BG_REF_P}, {"s", BG_REF_S}, {"cb", BG_REF_CB}};
+                 {"p", BG_REF_P}, {"s", BG_REF_S}, {"cb", BG_REF_CB},
+                 {"d", BG_REF_D}};
 
 static void add_ref(parser *p, int kind, const char *name, int comp)
 {

@@ -14,7 +14,7 @@
 #include "bondgraph/bg.h"
 
 /* Kinds of model references an expression may hold. */
-enum { BG_REF_E = 0, BG_REF_F, BG_REF_Q, BG_REF_P, BG_REF_S, BG_REF_CB };
+enum { BG_REF_E = 0, BG_REF_F, BG_REF_Q, BG_REF_P, BG_REF_S, BG_REF_CB, BG_REF_D };
 
 typedef struct bg_expr bg_expr;
 

@@ -87,6 +87,32 @@ static int load_parameters(loader *L, yaml_node_t *n)
     return 0;
 }
 
+/* discrete: {name: initial value, ...}: values read as d(name), changed between steps. */
+static int load_discrete(loader *L, yaml_node_t *n)
+{
+    if (n->type != YAML_MAPPING_NODE)
+        return fail(L, n, "discrete", "must be a mapping {name: initial value}%s", NULL);
+    for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
+        yaml_node_t *k = node(L, p->key), *v = node(L, p->value);
+        const char *name = scalar(k), *text = scalar(v);
+        if (!name || !text) return fail(L, k, "discrete", "each entry is name: number%s", NULL);
+        char msg[200];
+        bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg);
+        if (!x || !bg_expr_is_const(x)) {
+            bg_expr_free(x);
+            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(v), "discrete",
+                           "%s: \"%s\" is not a number or an expression of parameters", name,
+                           text);
+        }
+        double val = bg_expr_const_value(x);
+        bg_expr_free(x);
+        L->m->cur_line = line_of(k);
+        int rc = bg_model_add_discrete(L->m, name, val, L->err, L->errlen);
+        if (rc < 0) return rc;
+    }
+    return 0;
+}
+
 /* Text of a signal block written as gain/sum/product. */
 static int sugar(loader *L, yaml_node_t *map, const char *name, const char *kind, char *out,
                  size_t n)
@@ -279,24 +305,27 @@ static int load_doc(loader *L, yaml_node_t *root)
     if (!root || root->type != YAML_MAPPING_NODE)
         return fail(L, root, NULL,
                     "a bond-graph file is a mapping with bondgraph, elements, bonds%s", NULL);
-    static const char *const order[] = {"bondgraph", "parameters", "elements", "bonds", "outputs"};
-    yaml_node_t *sect[5] = {0};
+    static const char *const order[] = {"bondgraph", "parameters", "elements",
+                                        "bonds",     "outputs",    "discrete"};
+    yaml_node_t *sect[6] = {0};
     for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
          p++) {
         yaml_node_t *k = node(L, p->key);
         const char *key = scalar(k);
         int found = -1;
-        for (int i = 0; i < 5 && key; i++)
+        for (int i = 0; i < 6 && key; i++)
             if (!strcmp(key, order[i])) found = i;
         if (found < 0)
             return fail(L, k, NULL,
-                        "unknown key '%s' (bondgraph, parameters, elements, bonds, outputs)",
+                        "unknown key '%s' (bondgraph, parameters, discrete, elements, bonds, "
+                        "outputs)",
                         key ? key : "?");
         sect[found] = node(L, p->value);
     }
     int rc;
     if (sect[0] && scalar(sect[0])) snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
     if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
+    if (sect[5] && (rc = load_discrete(L, sect[5]))) return rc;
     if (!sect[2] || sect[2]->type != YAML_MAPPING_NODE)
         return fail(L, sect[2] ? sect[2] : root, "elements", "elements must be a mapping%s", NULL);
     for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;

@@ -109,6 +109,7 @@ void bg_model_destroy(bg_model *m)
     free(m->outputs);
     free(m->params);
     free(m->cbs);
+    free(m->discs);
     free(m);
 }
 
@@ -252,6 +253,16 @@ static const char *bind_callbacks(const bg_model *m, bg_expr *x)
 }
 
 /* Parse one entry of field (scalar or matrix) of element i; checks what the type allows. */
+/* References to the model's variables, not counting discrete variables d(name) (constant
+ * between events, like a parameter: an Se or Sf may use them). */
+static int model_refs(const bg_expr *x)
+{
+    int n = 0;
+    for (int k = 0; k < bg_expr_nrefs(x); k++)
+        n += bg_expr_ref(x, k, NULL) != BG_REF_D;
+    return n;
+}
+
 static int parse_entry(bg_model *m, int i, const char *field, const char *text, int is_init,
                        bg_expr **out, char *err, size_t errlen)
 {
@@ -269,7 +280,7 @@ static int parse_entry(bg_model *m, int i, const char *field, const char *text, 
         why = "an initial value must be a number or an expression of parameters";
     else if (!is_init && (e->type == BG_TF || e->type == BG_GY) && !bg_expr_is_const(x))
         why = "a TF or GY ratio is constant (use MTF or MGY for a modulated one)";
-    else if (!is_init && (e->type == BG_SE || e->type == BG_SF) && bg_expr_nrefs(x) > 0)
+    else if (!is_init && (e->type == BG_SE || e->type == BG_SF) && model_refs(x) > 0)
         why =
             "an Se or Sf depends on t and parameters only (use MSe or MSf for a modulated source)";
     if (why) {
@@ -478,6 +489,7 @@ int bg_model_add_bond(bg_model *m, const char *from, const char *to, const char 
 int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
 {
     if (!m || !text) return BG_ERR_ARGUMENT;
+    bg_clear_analysis(m); /* the columns change: analyse again */
     char msg[200];
     bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, m, msg, sizeof msg);
     if (!x)
@@ -572,4 +584,36 @@ int bg_model_bond(const bg_model *m, int k, const char **name, const char **from
     if (to) *to = m->elems[b->to].name;
     if (dim) *dim = b->dim;
     return 0;
+}
+
+int bg_model_add_discrete(bg_model *m, const char *name, double value, char *err, size_t errlen)
+{
+    if (!m || !name) return BG_ERR_ARGUMENT;
+    if (!valid_name(name))
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "discrete",
+                       "'%s' is not a name (letters, digits, _)", name);
+    for (int k = 0; k < m->ndiscs; k++)
+        if (!strcmp(m->discs[k].name, name))
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "discrete",
+                           "'%s' is declared twice", name);
+    if (m->ndiscs == m->capdiscs) {
+        int c = m->capdiscs ? 2 * m->capdiscs : 8;
+        bg_discrete *d = realloc(m->discs, sizeof *d * (size_t)c);
+        if (!d) return BG_ERR_NOMEM;
+        m->discs = d;
+        m->capdiscs = c;
+    }
+    bg_discrete *d = &m->discs[m->ndiscs];
+    memset(d, 0, sizeof *d);
+    snprintf(d->name, sizeof d->name, "%s", name);
+    d->initial = d->value = value;
+    d->slot = -1;
+    return m->ndiscs++;
+}
+
+int bg_find_discrete(const bg_model *m, const char *name)
+{
+    for (int k = 0; k < m->ndiscs; k++)
+        if (!strcmp(m->discs[k].name, name)) return k;
+    return -1;
 }

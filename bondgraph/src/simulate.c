@@ -12,6 +12,7 @@
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -26,6 +27,16 @@ struct bg_sim {
     N_Vector y, yp, id;
     SUNMatrix A;
     SUNLinearSolver LS;
+    bg_jac *jac;      /* grouped difference quotients (NULL: IDA's dense DQ) */
+    N_Vector ewt;     /* work: IDA's error weights for the Jacobian increments */
+    int nroots;       /* root functions (bg_sim_set_roots) */
+    bg_root_fn root_fn;
+    void *root_user;
+    int *roots_found; /* nroots entries after BG_ROOT */
+    double *outbuf;   /* output columns for the root functions (no allocation in a step) */
+    long steps_before; /* IDA steps before the last reset (IDAReInit zeroes IDA's count) */
+    long res_before;   /* residual evaluations before the last reset */
+    long jac_res;      /* residual evaluations made by the grouped Jacobian */
 };
 
 /* IDA's error handler: stay quiet (bg_sim reports failures with its own message). */
@@ -40,7 +51,7 @@ static void quiet(int code, const char *module, const char *function, char *msg,
 
 static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *user)
 {
-    bg_model *m = user;
+    bg_model *m = ((bg_sim *)user)->m;
     const double *y = N_VGetArrayPointer(yy), *dy = N_VGetArrayPointer(yp);
     double *r = N_VGetArrayPointer(rr);
     int rc = bg_eval(m, t, y, dy);
@@ -52,10 +63,42 @@ static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *use
     return 0;
 }
 
+/* IDA's Jacobian: grouped difference quotients over the pattern of the sorted equations. */
+static int jacobian(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
+                    void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+{
+    (void)t1;
+    (void)t2;
+    (void)t3;
+    bg_sim *s = user;
+    double h = 0;
+    s->jac_res += bg_jac_groups(s->jac);
+    IDAGetCurrentStep(s->mem, &h);
+    IDAGetErrWeights(s->mem, s->ewt);
+    int rc = bg_jac_fill(s->jac, s->m, t, cj, h, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp),
+                         N_VGetArrayPointer(rr), N_VGetArrayPointer(s->ewt),
+                         SUNDenseMatrix_Data(J));
+    return rc ? (rc > 0 ? 1 : -1) : 0;
+}
+
+/* IDA's root function: the user's functions of the output columns at (t, y, y'). */
+static int roots(realtype t, N_Vector yy, N_Vector yp, realtype *g, void *user)
+{
+    bg_sim *s = user;
+    bg_model *m = s->m;
+    if (bg_eval(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp)) < 0) return -1;
+    bg_outputs_from_vals(m, t, s->outbuf);
+    return s->root_fn(s->root_user, t, s->outbuf, m->noutputs + 2, g) < 0 ? -1 : 0;
+}
+
 void bg_sim_destroy(bg_sim *s)
 {
     if (!s) return;
     IDAFree(&s->mem);
+    bg_jac_free(s->jac);
+    N_VDestroy(s->ewt);
+    free(s->roots_found);
+    free(s->outbuf);
     SUNLinSolFree(s->LS);
     SUNMatDestroy(s->A);
     N_VDestroy(s->y);
@@ -98,11 +141,20 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     }
     s->m = m;
     s->n = m->nstates + m->nbreaks;
+    for (int k = 0; k < m->ndiscs; k++) /* every run starts from the declared values */
+        m->discs[k].value = m->discs[k].initial;
+    s->outbuf = malloc(sizeof(double) * (size_t)(m->noutputs + 2));
+    if (!s->outbuf) {
+        bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
+        free(s);
+        return NULL;
+    }
     s->t_stop = opt->t_end > 0 ? opt->t_end : 0;
     double rtol = opt->rtol > 0 ? opt->rtol : 1e-8, atol = opt->atol > 0 ? opt->atol : 1e-10;
     bg_ic *ic = bg_ic_create(m);
     if (!ic) {
         bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
+        free(s->outbuf);
         free(s);
         return NULL;
     }
@@ -110,6 +162,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         int rc = bg_ic_check(m, ic, NULL, NULL, atol, err, errlen);
         bg_ic_free(ic);
         if (rc) {
+            free(s->outbuf);
             free(s);
             return NULL;
         }
@@ -124,9 +177,19 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     s->y = N_VNew_Serial(n, s->ctx);
     s->yp = N_VNew_Serial(n, s->ctx);
     s->id = N_VNew_Serial(n, s->ctx);
+    s->ewt = N_VNew_Serial(n, s->ctx);
     s->A = SUNDenseMatrix(n, n, s->ctx);
     s->mem = IDACreate(s->ctx);
-    if (!s->y || !s->yp || !s->id || !s->A || !s->mem) {
+    /* grouped difference quotients unless asked for IDA's own, or when nothing is gained (as
+     * many groups as unknowns); out of memory for the pattern also falls back to IDA's */
+    if (opt->jacobian == BG_JAC_COLORED) {
+        s->jac = bg_jac_create(m);
+        if (s->jac && bg_jac_groups(s->jac) >= n) {
+            bg_jac_free(s->jac);
+            s->jac = NULL;
+        }
+    }
+    if (!s->y || !s->yp || !s->id || !s->ewt || !s->A || !s->mem) {
         bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "cannot allocate the IDA solver");
         bg_ic_free(ic);
         bg_sim_destroy(s);
@@ -166,8 +229,9 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     }
     s->LS = SUNLinSol_Dense(s->y, s->A, s->ctx);
     if (!s->LS || IDAInit(s->mem, residual, 0.0, s->y, s->yp) ||
-        IDASStolerances(s->mem, rtol, atol) || IDASetUserData(s->mem, m) ||
-        IDASetLinearSolver(s->mem, s->LS, s->A) || IDASetId(s->mem, s->id) ||
+        IDASStolerances(s->mem, rtol, atol) || IDASetUserData(s->mem, s) ||
+        IDASetLinearSolver(s->mem, s->LS, s->A) || (s->jac && IDASetJacFn(s->mem, jacobian)) ||
+        IDASetId(s->mem, s->id) ||
         IDASetMaxNumSteps(s->mem, 100000) || IDASetErrHandlerFn(s->mem, quiet, NULL) ||
         (opt->max_step > 0 && IDASetMaxStep(s->mem, opt->max_step)) ||
         (s->t_stop > 0 && IDASetStopTime(s->mem, s->t_stop))) {
@@ -210,6 +274,11 @@ int bg_sim_advance(bg_sim *s, double t_out, char *err, size_t errlen)
     }
     double tret = s->t;
     int flag = IDASolve(s->mem, t_out, &tret, s->y, s->yp, IDA_NORMAL);
+    if (flag == IDA_ROOT_RETURN) {
+        IDAGetRootInfo(s->mem, s->roots_found);
+        s->t = tret;
+        return BG_ROOT;
+    }
     if (flag < 0) {
         IDAGetCurrentTime(s->mem, &tret);
         char *name = IDAGetReturnFlagName(flag); /* malloc'ed by SUNDIALS */
@@ -236,9 +305,98 @@ int bg_sim_reset(bg_sim *s, char *err, size_t errlen)
 {
     if (!s) return BG_ERR_ARGUMENT;
     if (s->n == 0) return 0;
+    long n = 0, nre = 0, nrl = 0;
+    IDAGetNumSteps(s->mem, &n);
+    IDAGetNumResEvals(s->mem, &nre);
+    IDAGetNumLinResEvals(s->mem, &nrl);
+    s->steps_before += n;
+    s->res_before += nre + nrl;
     if (IDAReInit(s->mem, s->t, s->y, s->yp))
         return bg_fail(err, errlen, BG_ERR_SOLVER, s->m, 0, NULL, "IDAReInit failed");
     return calc_ic(s, 1e-6 * fmax(1.0, fabs(s->t)), err, errlen);
+}
+
+int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn, void *user,
+                     char *err, size_t errlen)
+{
+    if (!s || nroots < 0 || (nroots > 0 && !fn)) return BG_ERR_ARGUMENT;
+    if (s->n == 0 && nroots > 0)
+        return bg_fail(err, errlen, BG_ERR_ARGUMENT, s->m, 0, NULL,
+                       "root functions need a model with unknowns (this one is evaluated "
+                       "directly)");
+    int *found = nroots ? calloc((size_t)nroots, sizeof(int)) : NULL;
+    if (nroots && !found) return bg_fail(err, errlen, BG_ERR_NOMEM, s->m, 0, NULL, "out of memory");
+    if (s->n && IDARootInit(s->mem, nroots, nroots ? roots : NULL)) {
+        free(found);
+        return bg_fail(err, errlen, BG_ERR_SOLVER, s->m, 0, NULL, "IDARootInit failed");
+    }
+    if (nroots && direction) {
+        int dir[256];
+        if (nroots > 256) {
+            free(found);
+            return bg_fail(err, errlen, BG_ERR_ARGUMENT, s->m, 0, NULL,
+                           "at most 256 root functions with directions");
+        }
+        memcpy(dir, direction, sizeof(int) * (size_t)nroots);
+        IDASetRootDirection(s->mem, dir);
+    }
+    free(s->roots_found);
+    s->roots_found = found;
+    s->nroots = nroots;
+    s->root_fn = fn;
+    s->root_user = user;
+    return 0;
+}
+
+int bg_sim_roots_found(const bg_sim *s, int *found)
+{
+    if (!s || !found) return BG_ERR_ARGUMENT;
+    for (int k = 0; k < s->nroots; k++)
+        found[k] = s->roots_found[k];
+    return 0;
+}
+
+int bg_sim_set_stop_time(bg_sim *s, double t_stop)
+{
+    if (!s || t_stop < 0) return BG_ERR_ARGUMENT;
+    if (s->n == 0) return 0;
+    if (t_stop == 0) /* SUNDIALS 6.4 has no IDAClearStopTime: a stop time out of reach */
+        return IDASetStopTime(s->mem, s->t_stop > 0 ? s->t_stop : 1e300) ? BG_ERR_SOLVER : 0;
+    if (t_stop < s->t) return BG_ERR_ARGUMENT;
+    return IDASetStopTime(s->mem, t_stop) ? BG_ERR_SOLVER : 0;
+}
+
+int bg_sim_set_discrete(bg_sim *s, const char *name, double value)
+{
+    if (!s || !name) return BG_ERR_ARGUMENT;
+    int k = bg_find_discrete(s->m, name);
+    if (k < 0) return BG_ERR_ARGUMENT;
+    s->m->discs[k].value = value;
+    return 0;
+}
+
+double bg_sim_discrete(const bg_sim *s, const char *name)
+{
+    if (!s || !name) return NAN;
+    int k = bg_find_discrete(s->m, name);
+    return k < 0 ? NAN : s->m->discs[k].value;
+}
+
+long bg_sim_residual_evals(const bg_sim *s)
+{
+    if (!s) return 0;
+    long nre = 0, nrl = 0;
+    if (s->mem) {
+        IDAGetNumResEvals(s->mem, &nre);
+        IDAGetNumLinResEvals(s->mem, &nrl);
+    }
+    return s->res_before + nre + nrl + s->jac_res;
+}
+
+int bg_sim_jacobian_groups(const bg_sim *s)
+{
+    if (!s) return 0;
+    return s->jac ? bg_jac_groups(s->jac) : s->n;
 }
 
 double bg_sim_time(const bg_sim *s)
@@ -250,7 +408,7 @@ long bg_sim_steps(const bg_sim *s)
 {
     long n = 0;
     if (s && s->mem) IDAGetNumSteps(s->mem, &n);
-    return n;
+    return s ? s->steps_before + n : 0;
 }
 
 int bg_sim_state(const bg_sim *s, double *y, double *yp)

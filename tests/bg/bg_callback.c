@@ -89,7 +89,7 @@ static void callback_can_stop_the_run(void **state)
     char err[256];
     memset(&r, 0, sizeof r);
     r.m = m;
-    bg_sim_options o = {0.5, 1e-3, 0, 0, 0};
+    bg_sim_options o = {0.5, 1e-3, 0, 0, 0, BG_JAC_COLORED};
     assert_int_equal(bg_simulate(m, &o, bgt_observe, &r, NULL, err, sizeof err), BG_ERR_CALLBACK);
     assert_true(r.n > 0 && r.t[r.n - 1] < 0.25);
     bgt_free(&r);
@@ -171,7 +171,7 @@ static void stepping_with_a_switch(void **state)
     assert_true(bg_model_add_bond(m, "J", "C1", NULL, err, sizeof err) >= 0);
     assert_true(bg_model_add_output(m, "e(C1)", err, sizeof err) >= 0);
     assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
-    bg_sim_options o = {0, 0, 1e-10, 1e-12, 0};
+    bg_sim_options o = {0, 0, 1e-10, 1e-12, 0, BG_JAC_COLORED};
     bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
     assert_non_null(s);
     const double tau = 0.1;

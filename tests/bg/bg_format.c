@@ -304,7 +304,7 @@ static void switched_source_at_a_stop(void **state)
     bg_model *m = bg_model_load(path, err, sizeof err);
     assert_non_null(m);
     assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
-    bg_sim_options o = {0.5, 0.01, 1e-8, 1e-10, 0};
+    bg_sim_options o = {0.5, 0.01, 1e-8, 1e-10, 0, BG_JAC_COLORED};
     bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
     assert_non_null(s);
     double worst = 0, out[3];

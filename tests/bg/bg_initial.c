@@ -61,7 +61,7 @@ static void two_caps_charge_from_q0(void **state)
 static void expect_sim_error(bg_model *m, const char *const *want, int nwant)
 {
     assert_non_null(m);
-    bg_sim_options o = {1, 0.1, 1e-8, 1e-10, 0};
+    bg_sim_options o = {1, 0.1, 1e-8, 1e-10, 0, BG_JAC_COLORED};
     char err[512] = "";
     assert_true(bg_simulate(m, &o, NULL, NULL, NULL, err, sizeof err) < 0);
     printf("-> %s\n", err);

@@ -115,7 +115,7 @@ static inline int bgt_simulate(bg_model *m, bgt_run *r, double t_end, double dt,
     memset(r, 0, sizeof *r);
     r->m = m;
     r->ncols = bg_model_output_count(m);
-    bg_sim_options o = {t_end, dt, rtol, atol, 0};
+    bg_sim_options o = {t_end, dt, rtol, atol, 0, BG_JAC_COLORED};
     char err[512];
     int rc = bg_simulate(m, &o, bgt_observe, r, &r->steps, err, sizeof err);
     if (rc) fprintf(stderr, "bg_simulate: %s\n", err);
