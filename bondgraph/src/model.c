@@ -1,5 +1,6 @@
 /* Building a bond-graph model: parameters, elements, fields, bonds, outputs, callbacks. */
 #include "bondgraph/src/bg_internal.h"
+#include "bondgraph/src/vexpr.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -334,6 +335,17 @@ int bg_model_set_field(bg_model *m, const char *element, const char *field, cons
                        char *err, size_t errlen)
 {
     if (!m || !element || !field || !text) return BG_ERR_ARGUMENT;
+    if (bg_vexpr_is_vector(text)) { /* cross(...), Rzyx(...): a vector or matrix field */
+        char **entries, msg[200];
+        int rows, cols;
+        if (bg_vexpr_expand(text, &entries, &rows, &cols, msg, sizeof msg))
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element,
+                           "%s: bad vector expression \"%s\": %s", field, text, msg);
+        int rc = bg_model_set_matrix(m, element, field, rows, cols, (const char *const *)entries,
+                                     err, errlen);
+        bg_vexpr_free(entries, rows * cols);
+        return rc;
+    }
     int i = bg_find_elem(m, element);
     if (i < 0)
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element, "unknown element");
