@@ -56,7 +56,8 @@ typedef enum bg_type {
     BG_MGY,
     BG_ZERO,
     BG_ONE,
-    BG_INT, /* signal integrator: y' = u, state y */
+    BG_SPLIT, /* one multibond and the bonds of its components (their causalities may differ) */
+    BG_INT,   /* signal integrator: y' = u, state y */
     BG_FUN, /* signal function: y = expression (gain, sum, product are written as one) */
     BG_NTYPES
 } bg_type;

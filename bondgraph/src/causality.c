@@ -72,6 +72,30 @@ static int oneport_rule(const bg_elem *el)
     }
 }
 
+/* A split: the split sets the effort of its multibond (bonds[0]) exactly when it receives the
+ * efforts of all its part bonds. Returns -1 on conflict. */
+static int propagate_split(bg_model *m, int e, int *changed)
+{
+    const bg_elem *el = &m->elems[e];
+    int big = el->bonds[0], parts_set = -1; /* 1: the split sets the parts' efforts */
+    if (m->bonds[big].eset != BG_END_NONE) parts_set = !bg_elem_sets_effort(m, e, big);
+    for (int k = 1; k < el->nbonds; k++) {
+        int b = el->bonds[k];
+        if (m->bonds[b].eset == BG_END_NONE) continue;
+        int s = bg_elem_sets_effort(m, e, b);
+        if (parts_set >= 0 && s != parts_set) return -1;
+        parts_set = s;
+    }
+    if (parts_set < 0) return 0;
+    for (int k = 0; k < el->nbonds; k++) {
+        int b = el->bonds[k];
+        if (m->bonds[b].eset != BG_END_NONE) continue;
+        assign(m, b, e, k == 0 ? !parts_set : parts_set);
+        *changed = 1;
+    }
+    return 0;
+}
+
 /* Apply e's constraint once. Returns -1 on conflict. */
 static int propagate_elem(bg_model *m, int e, int *changed)
 {
@@ -119,6 +143,10 @@ static int propagate_elem(bg_model *m, int e, int *changed)
         if (U == 1 && S) assign_unknown(m, e, 1, changed);
         if (U == 1 && R) assign_unknown(m, e, 0, changed);
         return 0;
+    case BG_SPLIT: /* efforts pass through: the multibond (bonds[0]) one way, its parts the
+                    * other; each part bond is scalar-like, so the components' causalities are
+                    * those of the elements the parts lead to */
+        return propagate_split(m, e, changed);
     default:
         return 0;
     }
@@ -150,6 +178,42 @@ static int try_assign(bg_model *m, int *saved, int b, int e, int sets)
     return 0;
 }
 
+/* A split's multibond is its one bond pointing in (or its one bond pointing out), with the
+ * dimension of all the others together; it is moved to bonds[0], the parts keep their file
+ * order (components in that order). */
+static int check_split(bg_model *m, int e, char *err, size_t errlen)
+{
+    bg_elem *el = &m->elems[e];
+    int nin = 0, in = -1, out = -1;
+    for (int k = 0; k < el->nbonds; k++) {
+        if (m->bonds[el->bonds[k]].to == e) {
+            nin++;
+            in = k;
+        } else {
+            out = k;
+        }
+    }
+    int nb = el->nbonds, big = nin == 1 ? in : nin == nb - 1 ? out : -1;
+    if (nb == 2) /* one in, one out: the larger is the multibond */
+        big = m->bonds[el->bonds[0]].dim >= m->bonds[el->bonds[1]].dim ? 0 : 1;
+    if (nb < 2 || big < 0 || (nb == 2 && nin != 1))
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, el->line, el->name,
+                       "a split has one multibond pointing in and its parts pointing out (or "
+                       "the reverse), at least 2 bonds");
+    int multibond = el->bonds[big];
+    memmove(el->bonds + 1, el->bonds, sizeof(int) * (size_t)big);
+    el->bonds[0] = multibond;
+    int sum = 0;
+    for (int k = 1; k < nb; k++)
+        sum += m->bonds[el->bonds[k]].dim;
+    el->dim = m->bonds[el->bonds[0]].dim;
+    if (sum != el->dim)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, el->line, el->name,
+                       "the parts of a split have %d components, its multibond %s has %d", sum,
+                       m->bonds[el->bonds[0]].name, el->dim);
+    return 0;
+}
+
 static int check_structure(bg_model *m, char *err, size_t errlen)
 {
     for (int e = 0; e < m->nelems; e++) {
@@ -178,6 +242,9 @@ static int check_structure(bg_model *m, char *err, size_t errlen)
         case BG_FUN:
             need = 0;
             break;
+        case BG_SPLIT:
+            if (check_split(m, e, err, errlen)) return BG_ERR_INPUT;
+            continue;
         default:
             break;
         }

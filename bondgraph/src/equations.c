@@ -424,6 +424,22 @@ static void element_equations(builder *B, int e)
         }
         break;
     }
+    case BG_SPLIT: { /* component o + c of the multibond is component c of part k */
+        const bg_bond *big = &m->bonds[el->bonds[0]];
+        int parts_set = !bg_elem_sets_effort(m, e, el->bonds[0]);
+        for (int k = 1, o = 0; k < el->nbonds; o += m->bonds[el->bonds[k]].dim, k++) {
+            const bg_bond *pb = &m->bonds[el->bonds[k]];
+            for (int c = 0; c < pb->dim; c++) {
+                int eb = big->e_var + o + c, fb = big->f_var + o + c;
+                int ep = pb->e_var + c, fp = pb->f_var + c;
+                q = add_eq(B, EQ_COPY, e, parts_set ? ep : eb, NULL);
+                eq_src(B, q, parts_set ? eb : ep, 1);
+                q = add_eq(B, EQ_COPY, e, parts_set ? fb : fp, NULL);
+                eq_src(B, q, parts_set ? fp : fb, 1);
+            }
+        }
+        break;
+    }
     case BG_ZERO:
     case BG_ONE: {
         int zero = el->type == BG_ZERO, s = -1;

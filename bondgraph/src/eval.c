@@ -120,7 +120,7 @@ void bg_outputs_from_vals(bg_model *m, double t, double *out)
                 P += v[b->e_var + c].v * v[b->f_var + c].v * bg_bond_sign(m, el->bonds[0], e);
         }
         if (el->type == BG_ZERO || el->type == BG_ONE || el->type == BG_TF || el->type == BG_GY ||
-            el->type == BG_MTF || el->type == BG_MGY) {
+            el->type == BG_MTF || el->type == BG_MGY || el->type == BG_SPLIT) {
             double sum = 0, big = 0;
             for (int k = 0; k < el->nbonds; k++) {
                 const bg_bond *b = &m->bonds[el->bonds[k]];

@@ -46,6 +46,7 @@ static const struct {
              {"R", BG_R},          {"C", BG_C},
              {"I", BG_I},          {"TF", BG_TF},
              {"GY", BG_GY},        {"MTF", BG_MTF},
+             {"split", BG_SPLIT},
              {"MGY", BG_MGY},      {"0", BG_ZERO},
              {"1", BG_ONE},        {"integrator", BG_INT},
              {"function", BG_FUN}, {"gain", BG_FUN},
@@ -183,7 +184,7 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
         if (!strcmp(types[i].name, type)) ti = (int)i;
     if (ti < 0)
         return fail(L, v, name,
-                    "unknown type '%s' (Se Sf MSe MSf R C I TF GY MTF MGY 0 1 integrator function "
+                    "unknown type '%s' (Se Sf MSe MSf R C I TF GY MTF MGY 0 1 split integrator function "
                     "gain sum product)",
                     type);
     int rc = bg_model_add_element(L->m, name, types[ti].type, L->err, L->errlen);

@@ -9,7 +9,8 @@
 
 static const char *const type_names[BG_NTYPES] = {"Se",  "Sf", "MSe", "MSf",        "R",
                                                   "C",   "I",  "TF",  "GY",         "MTF",
-                                                  "MGY", "0",  "1",   "integrator", "function"};
+                                                  "MGY", "0",  "1",   "split",      "integrator",
+                                                  "function"};
 
 const char *bg_type_name(bg_type t)
 {

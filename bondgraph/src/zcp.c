@@ -32,7 +32,8 @@ typedef struct zctx {
 
 static int is_js(bg_type t)
 {
-    return t == BG_ZERO || t == BG_ONE || t == BG_TF || t == BG_GY || t == BG_MTF || t == BG_MGY;
+    return t == BG_ZERO || t == BG_ONE || t == BG_TF || t == BG_GY || t == BG_MTF || t == BG_MGY ||
+           t == BG_SPLIT;
 }
 
 /* Role of port b of element e: 0 storage in integral causality, 1 in derivative causality,

@@ -215,6 +215,42 @@ static void mass_matrix_in_mixed_causality(void **state)
     bg_model_destroy(m);
 }
 
+/* Components of one body's angular velocity in different causalities (pin_body.yaml): the
+ * pin fixes the rates about x and y (derivative causality, the efforts are the reaction
+ * torques), the drive torque T turns the body about z (integral causality). Euler's equations
+ * with w = (0, 0, w): w = T t / Jzz and reaction torques (Jxz w' - Jyz w^2, Jyz w' + Jxz w^2). */
+static void pin_joint_mixed_components(void **state)
+{
+    (void)state;
+    const double Jxz = 0.02, Jyz = -0.03, Jzz = 0.35, T = 0.7;
+    bgt_power pw;
+    bg_model *m = bgt_load_with_power("pin_body", &pw);
+    assert_non_null(m);
+    bg_summary s;
+    bg_model_summary(m, &s);
+    assert_int_equal(s.states, 1); /* p_z only: the x, y ports are in derivative causality */
+    assert_int_equal(s.derivative_causality, 1);
+    assert_true(bg_model_is_derivative(m, "IG"));
+    bgt_run r;
+    assert_int_equal(bgt_simulate(m, &r, 2.0, 1e-2, 1e-10, 1e-12), 0);
+    double worst = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i], w = T * t / Jzz, dw = T / Jzz;
+        double want[5] = {w, Jxz * dw - Jyz * w * w, Jyz * dw + Jxz * w * w, 0, 0};
+        for (int k = 0; k < 5; k++)
+            worst = fmax(worst, fabs(bgt_at(&r, i, k) - want[k]) / fmax(1, fabs(want[k])));
+    }
+    double imb = bgt_worst_junction_imbalance(m, &r, &pw, 1e-12, NULL);
+    printf("pin joint, mixed components: max relative error %.2e (%ld steps), power %.1e\n",
+           worst, r.steps, imb);
+    /* w grows linearly (exact for BDF), the reactions are exact duals of it: the Newton
+     * tolerance remains (1e-8) */
+    assert_true(worst < 1e-8);
+    assert_true(imb < POWER_BOUND);
+    bgt_free(&r);
+    bg_model_destroy(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -223,6 +259,7 @@ int main(void)
         cmocka_unit_test(orthogonal_mtf_in_the_inverse_causality),
         cmocka_unit_test(geared_inertia_fields),
         cmocka_unit_test(mass_matrix_in_mixed_causality),
+        cmocka_unit_test(pin_joint_mixed_components),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

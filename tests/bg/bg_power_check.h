@@ -67,7 +67,8 @@ static inline double bgt_bond_power(const bgt_run *r, const bgt_power *p, size_t
 
 static inline int bgt_is_junction_structure(bg_type t)
 {
-    return t == BG_ZERO || t == BG_ONE || t == BG_TF || t == BG_GY || t == BG_MTF || t == BG_MGY;
+    return t == BG_ZERO || t == BG_ONE || t == BG_TF || t == BG_GY || t == BG_MTF || t == BG_MGY ||
+           t == BG_SPLIT;
 }
 
 /* Signed power sum of element e at sample i and its scale (the largest |e.f| of one bond):
