@@ -154,8 +154,9 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
  * what the caller set between steps, with no state of its own that assumes time moves on. */
 typedef int (*bg_callback)(void *user, double t, bg_dual *out);
 
-/* Register callback fn under name (for cb(name) in expressions added afterwards). Returns 0
- * or < 0. */
+/* Register callback fn under name, for cb(name) in expressions: before bg_model_analyze (a
+ * file may be loaded first; analysis works without callbacks, a simulation needs every one
+ * and names the missing one). Returns 0 or < 0. */
 int bg_model_set_callback(bg_model *m, const char *name, bg_callback fn, void *user);
 
 /* Declare a discrete variable name with its initial value: expressions read it as d(name)

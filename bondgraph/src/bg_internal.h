@@ -158,6 +158,11 @@ int bg_fail(char *err, size_t errlen, int code, const bg_model *m, int line, con
 int bg_find_elem(const bg_model *m, const char *name);
 /* Index of the bond or -1. */
 int bg_find_bond(const bg_model *m, const char *name);
+/* Index of the callback registered as name, or -1. */
+int bg_find_callback(const bg_model *m, const char *name);
+/* 0 when every cb(name) of the model has a registered callback (after analysis); else
+ * BG_ERR_INPUT with "file:line: element: cb(name): no C callback registered ...". */
+int bg_check_callbacks(const bg_model *m, char *err, size_t errlen);
 /* Index of discrete variable name or -1. */
 int bg_find_discrete(const bg_model *m, const char *name);
 /* Parameter lookup for bg_expr_parse (ctx is the model). */

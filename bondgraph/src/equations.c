@@ -220,7 +220,10 @@ static int resolve(bg_model *m, bg_expr *x, int owner, int oline, char *err, siz
     for (int k = 0; k < bg_expr_nrefs(x); k++) {
         const char *nm;
         int kind = bg_expr_ref(x, k, &nm);
-        if (kind == BG_REF_CB) continue;
+        if (kind == BG_REF_CB) { /* callbacks may be registered after loading a file */
+            bg_expr_set_slot(x, k, bg_find_callback(m, nm));
+            continue;
+        }
         int line = owner >= 0 ? m->elems[owner].line : oline;
         const char *who = owner >= 0 ? m->elems[owner].name : "outputs";
         if (kind == BG_REF_D) {
@@ -1152,4 +1155,38 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen)
     if (!rc) rc = mark_derivatives(&E, err, errlen);
     eqbuild_free(&E);
     return rc;
+}
+
+/* The first cb(name) of x without a registered callback, or NULL. */
+static const char *unbound_callback(const bg_expr *x)
+{
+    for (int k = 0; k < bg_expr_nrefs(x); k++) {
+        const char *nm;
+        if (bg_expr_ref(x, k, &nm) == BG_REF_CB && bg_expr_slot(x, k) < 0) return nm;
+    }
+    return NULL;
+}
+
+int bg_check_callbacks(const bg_model *m, char *err, size_t errlen)
+{
+    for (int e = 0; e < m->nelems; e++) {
+        const bg_elem *el = &m->elems[e];
+        const char *nm = unbound_callback(el->par);
+        for (int k = 0; !nm && k < el->rows * el->cols; k++)
+            nm = unbound_callback(el->mat[k]);
+        if (nm)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, el->line, el->name,
+                           "cb(%s): no C callback registered as '%s' (bg_model_set_callback "
+                           "before bg_model_analyze)",
+                           nm, nm);
+    }
+    for (int o = 0; o < m->noutputs; o++) {
+        const char *nm = unbound_callback(m->outputs[o].x);
+        if (nm)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->outputs[o].line, "outputs",
+                           "cb(%s): no C callback registered as '%s' (bg_model_set_callback "
+                           "before bg_model_analyze)",
+                           nm, nm);
+    }
+    return 0;
 }

@@ -238,22 +238,6 @@ static const char *init_field(bg_type t)
     }
 }
 
-/* Bind the cb(name) references of x to registered callbacks. Returns NULL, or the name of
- * the first callback that is not registered. */
-static const char *bind_callbacks(const bg_model *m, bg_expr *x)
-{
-    for (int k = 0; k < bg_expr_nrefs(x); k++) {
-        const char *nm;
-        if (bg_expr_ref(x, k, &nm) != BG_REF_CB) continue;
-        int found = -1;
-        for (int c = 0; c < m->ncbs; c++)
-            if (!strcmp(m->cbs[c].name, nm)) found = c;
-        if (found < 0) return nm;
-        bg_expr_set_slot(x, k, found);
-    }
-    return NULL;
-}
-
 /* Parse one entry of field (scalar or matrix) of element i; checks what the type allows. */
 /* References to the model's variables, not counting discrete variables d(name) (constant
  * between events, like a parameter: an Se or Sf may use them). */
@@ -288,13 +272,6 @@ static int parse_entry(bg_model *m, int i, const char *field, const char *text, 
     if (why) {
         bg_expr_free(x);
         return bg_fail(err, errlen, BG_ERR_INPUT, m, line, element, "%s: %s", field, why);
-    }
-    const char *missing = bind_callbacks(m, x);
-    if (missing) {
-        int rc = bg_fail(err, errlen, BG_ERR_INPUT, m, line, element,
-                         "%s: no C callback registered as '%s'", field, missing);
-        bg_expr_free(x); /* after the message: missing points into x */
-        return rc;
     }
     *out = x;
     return 0;
@@ -352,7 +329,7 @@ int bg_model_set_field(bg_model *m, const char *element, const char *field, cons
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element, "unknown element");
     int kind = field_kind(m, i, field, err, errlen);
     if (kind < 0) return BG_ERR_INPUT;
-    bg_expr *x;
+    bg_expr *x = NULL;
     int rc = parse_entry(m, i, field, text, kind, &x, err, errlen);
     if (rc) return rc;
     bg_elem *e = &m->elems[i];
@@ -508,13 +485,7 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
     if (!x)
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
                        "bad expression \"%.60s%s\": %s", text, strlen(text) > 60 ? "..." : "", msg);
-    const char *missing = bind_callbacks(m, x);
-    if (missing) {
-        int rc = bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
-                         "no C callback registered as '%s'", missing);
-        bg_expr_free(x); /* after the message: missing points into x */
-        return rc;
-    }
+
     if (grow((void **)&m->outputs, &m->capoutputs, m->noutputs + 1, sizeof *m->outputs)) {
         bg_expr_free(x);
         return BG_ERR_NOMEM;
@@ -628,5 +599,12 @@ int bg_find_discrete(const bg_model *m, const char *name)
 {
     for (int k = 0; k < m->ndiscs; k++)
         if (!strcmp(m->discs[k].name, name)) return k;
+    return -1;
+}
+
+int bg_find_callback(const bg_model *m, const char *name)
+{
+    for (int c = 0; c < m->ncbs; c++)
+        if (!strcmp(m->cbs[c].name, name)) return c;
     return -1;
 }

@@ -134,6 +134,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         bg_fail(err, errlen, BG_ERR_STATE, m, 0, NULL, "simulate needs a successful analyze");
         return NULL;
     }
+    if (bg_check_callbacks(m, err, errlen)) return NULL;
     bg_sim *s = calloc(1, sizeof *s);
     if (!s) {
         bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");

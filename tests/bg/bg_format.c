@@ -169,8 +169,18 @@ static void unknown_callback_and_zero_parameter(void **state)
     (void)state;
     const char t1[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 1}\n  R1: {type: R, r: 1}\n"
                       "bonds:\n  - [U, R1]\noutputs: [\"cb(zz)\"]\n";
-    const char *w1[] = {"unknown_callback.yaml:7:", "outputs", "'zz'"};
-    expect_error("unknown_callback", t1, w1, 3);
+    /* analysis needs no callback (a file is loaded before they are registered); the run
+     * names the missing one */
+    const char *path = write_tmp("unknown_callback", t1);
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {1, 0, 0, 0, 0, BG_JAC_COLORED};
+    assert_null(bg_sim_create(m, &o, err, sizeof err));
+    printf("unknown_callback -> %s\n", err);
+    assert_non_null(strstr(err, "unknown_callback.yaml:7: outputs: cb(zz): no C callback"));
+    bg_model_destroy(m);
     const char t2[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 1}\n  J: {type: \"1\"}\n"
                       "  C1: {type: C, c: 0}\n  R1: {type: R, r: 1}\n"
                       "bonds:\n  - [U, J]\n  - [J, C1]\n  - [J, R1]\n";
