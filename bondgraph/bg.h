@@ -148,6 +148,11 @@ int bg_model_add_bond(bg_model *m, const char *from, const char *to, const char 
  * (analyse again). Returns its index or < 0. */
 int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen);
 
+/* Add an output column called name (letters, digits, _) with the value of expression text.
+ * Returns its index or < 0 with a message. */
+int bg_model_add_named_output(bg_model *m, const char *name, const char *text, char *err,
+                              size_t errlen);
+
 /* A C callback usable in expressions as cb(name): returns the value and its time derivative
  * at time t through *out. Returns 0 ok, > 0 recoverable, < 0 stop. It is called at IDA's
  * trial times (several per step, not in increasing order): it must be a function of t and of

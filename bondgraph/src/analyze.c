@@ -29,7 +29,9 @@ int bg_model_analyze(bg_model *m, char *err, size_t errlen)
         if (!m->vals || !m->colnames) rc = BG_ERR_NOMEM;
         else m->ncolnames = m->noutputs + 2;
         for (int o = 0; o < m->noutputs && !rc; o++)
-            if (!(m->colnames[o] = dupstr(bg_expr_text(m->outputs[o].x)))) rc = BG_ERR_NOMEM;
+            if (!(m->colnames[o] = dupstr(m->outputs[o].name[0] ? m->outputs[o].name
+                                                                : bg_expr_text(m->outputs[o].x))))
+                rc = BG_ERR_NOMEM;
         if (!rc && (!(m->colnames[m->noutputs] = dupstr("E_stored")) ||
                     !(m->colnames[m->noutputs + 1] = dupstr("P_dissipated"))))
             rc = BG_ERR_NOMEM;

@@ -75,6 +75,7 @@ typedef struct bg_zcp {
 
 typedef struct bg_output {
     bg_expr *x;
+    char name[BG_NAME]; /* column name; empty: the expression's text */
     int line; /* source line, 0 through the C API */
 } bg_output;
 

@@ -344,6 +344,18 @@ static int load_doc(loader *L, yaml_node_t *root)
              it < sect[4]->data.sequence.items.top; it++) {
             yaml_node_t *o = node(L, *it);
             L->m->cur_line = line_of(o);
+            if (o->type == YAML_MAPPING_NODE) { /* {column: expression, ...} */
+                for (yaml_node_pair_t *p = o->data.mapping.pairs.start;
+                     p < o->data.mapping.pairs.top; p++) {
+                    const char *name = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                    if (!name || !text)
+                        return fail(L, o, "outputs", "a named output is column: expression%s",
+                                    NULL);
+                    if ((rc = bg_model_add_named_output(L->m, name, text, L->err, L->errlen)) < 0)
+                        return rc;
+                }
+                continue;
+            }
             if (!scalar(o)) return fail(L, o, "outputs", "an output is an expression%s", NULL);
             if ((rc = bg_model_add_output(L->m, scalar(o), L->err, L->errlen)) < 0) return rc;
         }

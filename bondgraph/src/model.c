@@ -491,6 +491,7 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
         return BG_ERR_NOMEM;
     }
     m->outputs[m->noutputs].x = x;
+    m->outputs[m->noutputs].name[0] = 0;
     m->outputs[m->noutputs].line = m->cur_line;
     m->analyzed = 0;
     return m->noutputs++;
@@ -607,4 +608,16 @@ int bg_find_callback(const bg_model *m, const char *name)
     for (int c = 0; c < m->ncbs; c++)
         if (!strcmp(m->cbs[c].name, name)) return c;
     return -1;
+}
+
+int bg_model_add_named_output(bg_model *m, const char *name, const char *text, char *err,
+                              size_t errlen)
+{
+    if (!m || !name || !text) return BG_ERR_ARGUMENT;
+    if (!valid_name(name))
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
+                       "'%s' is not a column name (letters, digits, _)", name);
+    int o = bg_model_add_output(m, text, err, errlen);
+    if (o >= 0) snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s", name);
+    return o;
 }
