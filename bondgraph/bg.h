@@ -346,6 +346,12 @@ int bg_sim_set_stop_time(bg_sim *s, double t_stop);
  * (BG_ERR_ARGUMENT: no such discrete variable). */
 int bg_sim_set_discrete(bg_sim *s, const char *name, double value);
 
+/* Set component comp (0-based) of the state of element (an integrator's output, or the q/p of a
+ * storage element in integral causality) to value, e.g. an integral reset at a mode switch; a
+ * discontinuity: call bg_sim_reset() before advancing. Returns 0 or BG_ERR_ARGUMENT (no such
+ * state). */
+int bg_sim_set_state(bg_sim *s, const char *element, int comp, double value);
+
 /* Current value of discrete variable name (NaN if there is none). */
 double bg_sim_discrete(const bg_sim *s, const char *name);
 

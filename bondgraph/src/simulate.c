@@ -376,6 +376,18 @@ int bg_sim_set_discrete(bg_sim *s, const char *name, double value)
     return 0;
 }
 
+int bg_sim_set_state(bg_sim *s, const char *element, int comp, double value)
+{
+    if (!s || !element || comp < 0 || s->n == 0) return BG_ERR_ARGUMENT;
+    const bg_model *m = s->m;
+    int e = bg_find_elem(m, element);
+    if (e < 0 || m->elems[e].state < 0) return BG_ERR_ARGUMENT;
+    int k = m->elems[e].state + comp;
+    if (k >= m->nstates || m->state_elem[k] != e) return BG_ERR_ARGUMENT;
+    N_VGetArrayPointer(s->y)[k] = value;
+    return 0;
+}
+
 double bg_sim_discrete(const bg_sim *s, const char *name)
 {
     if (!s || !name) return NAN;

@@ -12,3 +12,9 @@ if(TARGET scansim_cli)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/bg_cli.cmake)
   set_tests_properties(bg_cli PROPERTIES TIMEOUT 120)
 endif()
+
+# The servo axis as a bond graph against the servo modules on their rig (another engine).
+if(TARGET scansim_servo_rig)
+  scansim_add_test(NAME bg_servo SOURCES bg_servo.c LIBS scansim_bg scansim_servo_rig)
+  target_include_directories(bg_servo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
