@@ -1,0 +1,471 @@
+# The whole scanner system as one multibond graph (the paper's figures 2, 3, 5, 7 and 8 and its
+# sections III and IV), for the general engine: the aircraft as a free rigid body, the gimbal box
+# turning in azimuth about z_S and the antenna in elevation about y_G (both with offset centres of
+# gravity), the two servo chains with their position and velocity controls, the aircraft's
+# attitude and translation PD controls. Equations and parameters: docs/model.md; the drawing and
+# the analysis (ZCPs, break variables): docs/bondgraph-scanner.md.
+#
+# Formulation. Angular velocities in each body's frame (B, G, A), each body's inertia tensor an I
+# field with the Euler junction structure (an MGY with [p x]/2, rigid_body_mb.yaml). The
+# gimbal's and the antenna's rates are partly fixed by their joints: their fields have one port
+# per component on scalar 1-junctions (W_Gx.., W_Ax..), the 3-D MTFs and MGYs reach them through
+# splits, and only the joint-axis component goes through the 0-junction of the relative angular
+# velocity (theta_21 for azimuth with bond 19, theta_22 for elevation with bond 119). Linear
+# velocities of the three centres of gravity in N (the inertial frame), where weight, drag and
+# the control force act; each body's CG velocity is the pivot's plus the MTF of its skew offset.
+#
+# Inputs (C callbacks, bg_model_set_callback before bg_model_analyze): per servo axis
+# cb(az_theta_d), cb(az_rate_d), cb(az_g) and cb(el_...) (joint-frame demand in rad, rad/s, and
+# the disturbance estimate in rad/s); the flight demand cb(x_d_x) .. cb(x_d_z), cb(v_d_x) ..,
+# cb(a_d_x) .., the attitude demand cb(eta_d_phi), cb(eta_d_theta), cb(eta_d_psi) with
+# cb(eta_d_dot_*) and cb(eta_d_ddot_*); the disturbance force cb(dist_x) .. cb(dist_z) (N).
+# Discrete variables (bg_sim_set_discrete, then bg_sim_reset): az_mode, el_mode (0 position,
+# 1 velocity), az_xb, az_t_sw, el_xb, el_t_sw (the bumpless offset and the switch time),
+# aircraft_control (1 on, 0 off: a torque-free, force-free aircraft).
+# Generated from servo_axis.yaml for the two servo blocks (the same elements with prefixes
+# az_ and el_); edit servo_axis.yaml's laws and both blocks here together.
+bondgraph: scanner
+parameters:
+  deg: "pi/180"
+  g: 9.80665
+  # aircraft (docs/model.md section 2)
+  m_B: 9295
+  Ixx: 12875
+  Iyy: 75674
+  Izz: 85552
+  Jxz: 1331          # integral of x z dm: the tensor's xz entry is -Jxz
+  c_d: 120           # N s/m, R_13
+  # gimbal box
+  m_G: 12
+  cGx: -0.05
+  cGy: 0
+  cGz: 0.04
+  JGxx: 0.25
+  JGyy: 0.30
+  JGzz: 0.35
+  # antenna
+  m_A: 9
+  cAx: 0.06
+  cAy: 0
+  cAz: 0.01
+  JAxx: 0.60
+  JAyy: 0.32
+  JAzz: 0.32
+  # scanner position in B
+  rSx: 5.8
+  rSy: 0
+  rSz: 0.4
+  # aircraft controls (docs/model.md section 5, docs/scene-format.md)
+  attitude_wn: 1.5
+  attitude_zeta: 0.8
+  translation_wn: 0.3
+  translation_zeta: 0.9
+  n_max: 9
+  # initial state: position (m), velocity (m/s) in N, Cardan angles (rad), body rates (rad/s),
+  # joint angles (rad); the joints start at rest relative to the aircraft
+  x0: 0
+  y0: 0
+  z0: 0
+  vx0: 0
+  vy0: 0
+  vz0: 0
+  phi0: 0
+  theta0: 0
+  psi0: 0
+  p0: 0
+  q0: 0
+  r0: 0
+  alpha0: 0
+  epsilon0: 0
+  # azimuth servo (docs/model.md section 4, docs/servo.md)
+  az_K_t: 0.12
+  az_R_dc: 1.2
+  az_L_a: 2.0e-3
+  az_R_cs: 0.05
+  az_G_cs: 20
+  az_K_ea: 5
+  az_T_ea: 5.0e-4
+  az_A_p: 10
+  az_V_bus: 48
+  az_aw_ea: "1/(az_A_p*az_K_ea)"
+  az_J_m: 6.0e-5
+  az_R_vm: 2.0e-5
+  az_k_s: 7.0
+  az_c_s: 1.0e-4
+  az_N_2: 60
+  az_K_p: 110
+  az_K_v: 8
+  az_K_i: 30
+  az_u_i_max: 3
+  az_T_aw: 0.05
+  az_u_max: 10
+  az_travel: "60*deg"
+  az_rate_max: "120*deg"
+  az_rate_ramp: "10*deg"
+  az_slew_max: az_rate_max
+  az_e_int: "0.5*deg"
+  az_K_gp: "-az_K_v"
+  az_K_vv: az_K_v
+  az_K_fv: "az_N_2*az_R_vm*az_G_cs*az_R_cs/az_K_t"
+  az_K_gv: "-(az_K_vv + az_K_fv)"
+  az_T_bump: 0.02
+  # elevation servo (docs/model.md section 4, docs/servo.md)
+  el_K_t: 0.10
+  el_R_dc: 1.4
+  el_L_a: 1.8e-3
+  el_R_cs: 0.05
+  el_G_cs: 20
+  el_K_ea: 5
+  el_T_ea: 5.0e-4
+  el_A_p: 10
+  el_V_bus: 48
+  el_aw_ea: "1/(el_A_p*el_K_ea)"
+  el_J_m: 4.5e-5
+  el_R_vm: 2.0e-5
+  el_k_s: 6.0
+  el_c_s: 1.0e-4
+  el_N_2: 50
+  el_K_p: 700
+  el_K_v: 24
+  el_K_i: 300
+  el_u_i_max: 8
+  el_T_aw: 0.05
+  el_u_max: 10
+  el_travel: "60*deg"
+  el_rate_max: "120*deg"
+  el_rate_ramp: "10*deg"
+  el_slew_max: el_rate_max
+  el_e_int: "0.5*deg"
+  el_K_gp: "-el_K_v"
+  el_K_vv: el_K_v
+  el_K_fv: "el_N_2*el_R_vm*el_G_cs*el_R_cs/el_K_t"
+  el_K_gv: "-(el_K_vv + el_K_fv)"
+  el_T_bump: 0.02
+  # aircraft initial momenta: J_B omega_0 (the tensor with -Jxz), m_B v_0
+  hB1: "Ixx*p0 - Jxz*r0"
+  hB2: "Iyy*q0"
+  hB3: "-Jxz*p0 + Izz*r0"
+  # gimbal and antenna: the joint-axis momentum of each field at rest relative to the aircraft
+  # (omega_G = Rz(alpha0)^T omega_B0, omega_A = Ry(epsilon0)^T omega_G)
+  wG1: "cos(alpha0)*p0 + sin(alpha0)*q0"
+  wG2: "-sin(alpha0)*p0 + cos(alpha0)*q0"
+  wG3: r0
+  hGz: "JGzz*wG3"
+  hAy: "JAyy*wG2"
+discrete: {az_mode: 0, az_xb: 0, az_t_sw: 0, el_mode: 0, el_xb: 0, el_t_sw: 0, aircraft_control: 1}
+elements:
+  # ==== aircraft (figure 2): rotation in B with the Euler junction structure
+  W_B:  {type: "1"}                                        # omega_B = (p, q, r)
+  I_B:  {type: I, i: [[Ixx, 0, "-Jxz"], [0, Iyy, 0], ["-Jxz", 0, Izz]], p0: [hB1, hB2, hB3]}
+  GY_B: {type: MGY, r: "skew(p(I_B)/2)"}                   # omega x (J omega)
+  eta:  {type: integrator, u: "mul(cardan_rates(s(eta)[1], s(eta)[2]), f(W_B))", y0: [phi0, theta0, psi0]}
+  # attitude PD through GY_15..GY_17 (one per Cardan angle) and the transformation tau = W^T Q
+  eta_dot: {type: function, y: "mul(cardan_rates(s(eta)[1], s(eta)[2]), f(W_B))"}
+  SF_15: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_phi) + attitude_wn^2*(cb(eta_d_phi) - s(eta)[1]) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_phi) - s(eta_dot)[1]))"}
+  SF_16: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_theta) + attitude_wn^2*(cb(eta_d_theta) - s(eta)[2]) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_theta) - s(eta_dot)[2]))"}
+  SF_16b: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_psi) + attitude_wn^2*atan2(sin(cb(eta_d_psi) - s(eta)[3]), cos(cb(eta_d_psi) - s(eta)[3])) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_psi) - s(eta_dot)[3]))"}
+  # Q_phi = I_xx (...) and so on; the ratios are negative because the torque enters W_B
+  # through btau, a bond pointing out of it (port 1 of MTF_22 takes the body rates)
+  GY_15: {type: GY, r: "-Ixx"}
+  GY_16: {type: GY, r: "-Iyy"}
+  GY_17: {type: GY, r: "-Izz"}
+  S_Q:  {type: split}                                      # (Q_phi, Q_theta, Q_psi)
+  MTF_22: {type: MTF, m: "cardan_rates(s(eta)[1], s(eta)[2])"}   # eta' = W omega, tau = W^T Q
+  # ---- translation in N: I_9 the aircraft mass on the 1-junction I_27 of its CG velocity
+  I_27: {type: "1"}
+  I_9:  {type: I, i: [[m_B, 0, 0], [0, m_B, 0], [0, 0, m_B]], p0: ["m_B*vx0", "m_B*vy0", "m_B*vz0"]}
+  SE_7: {type: MSe, e: ["cb(dist_x)", "cb(dist_y)", "m_B*g + cb(dist_z)"]}   # weight and disturbance
+  R_13: {type: R, r: [[c_d, 0, 0], [0, c_d, 0], [0, 0, c_d]]}               # drag
+  pos:  {type: integrator, u: ["f(I_27)[1]", "f(I_27)[2]", "f(I_27)[3]"], y0: [x0, y0, z0]}
+  # translational PD through SF_17 and GY_18 (ratio m_B): the commanded acceleration, holding
+  # the weight, its magnitude limited to n_max g
+  a_c:  {type: function, y: ["cb(a_d_x) + translation_wn^2*(cb(x_d_x) - s(pos)[1]) + 2*translation_zeta*translation_wn*(cb(v_d_x) - f(I_27)[1])", "cb(a_d_y) + translation_wn^2*(cb(x_d_y) - s(pos)[2]) + 2*translation_zeta*translation_wn*(cb(v_d_y) - f(I_27)[2])", "cb(a_d_z) + translation_wn^2*(cb(x_d_z) - s(pos)[3]) + 2*translation_zeta*translation_wn*(cb(v_d_z) - f(I_27)[3]) - g"]}
+  a_n:  {type: function, y: "sqrt(s(a_c)[1]^2 + s(a_c)[2]^2 + s(a_c)[3]^2)"}
+  SF_17: {type: MSf, f: ["d(aircraft_control)*s(a_c)[1]*min(1, n_max*g/max(s(a_n), 1e-9))", "d(aircraft_control)*s(a_c)[2]*min(1, n_max*g/max(s(a_n), 1e-9))", "d(aircraft_control)*s(a_c)[3]*min(1, n_max*g/max(s(a_n), 1e-9))"]}
+  GY_18: {type: GY, r: [[m_B, 0, 0], [0, m_B, 0], [0, 0, m_B]]}
+  # ---- the scanner pivot: v_S = v_B + R_NB (omega_B x r_S), forces of both bodies summed
+  MTF_19: {type: MTF, m: "mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), T(skew([rSx, rSy, rSz])))"}
+  Z_S:  {type: "0"}
+  V_S:  {type: "1"}
+  # ==== gimbal box (figure 2): omega_G = Rz(alpha)^T omega_B + alpha' z_G
+  alpha: {type: integrator, u: "f(b19)", y0: alpha0}
+  MTF_18: {type: MTF, m: "T(Rz(s(alpha)))", orthogonal: true}
+  S_18: {type: split}                                      # (x, y) to the field, z to theta_21
+  theta_21: {type: "0"}                                    # relative rate about z_S: bond 19
+  W_Gx: {type: "1"}
+  W_Gy: {type: "1"}
+  W_Gz: {type: "1"}
+  I_G:  {type: I, i: [[JGxx, 0, 0], [0, JGyy, 0], [0, 0, JGzz]], p0: [0, 0, hGz]}
+  S_G1: {type: split}
+  S_G2: {type: split}
+  S_G3: {type: split}
+  S_G4: {type: split}
+  GY_G: {type: MGY, r: "skew(p(I_G)/2)"}
+  # CG offset c_G: v_G = v_S + R_NG (omega_G x c_G), R_NG = R_NB Rz(alpha)
+  MTF_23: {type: MTF, m: "mul(mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), Rz(s(alpha))), T(skew([cGx, cGy, cGz])))"}
+  Z_G:  {type: "0"}
+  V_G:  {type: "1"}
+  M_G:  {type: I, i: [[m_G, 0, 0], [0, m_G, 0], [0, 0, m_G]]}
+  SE_G: {type: Se, e: [0, 0, "m_G*g"]}
+  # ==== antenna (figure 2): omega_A = Ry(epsilon)^T omega_G + epsilon' y_A
+  epsilon: {type: integrator, u: "f(b119)", y0: epsilon0}
+  MTF_20: {type: MTF, m: "T(Ry(s(epsilon)))", orthogonal: true}
+  S_20: {type: split}
+  theta_22: {type: "0"}                                    # relative rate about y_G: bond 119
+  W_Ax: {type: "1"}
+  W_Ay: {type: "1"}
+  W_Az: {type: "1"}
+  I_A:  {type: I, i: [[JAxx, 0, 0], [0, JAyy, 0], [0, 0, JAzz]], p0: [0, hAy, 0]}
+  S_A1: {type: split}
+  S_A2: {type: split}
+  S_A3: {type: split}
+  GY_A: {type: MGY, r: "skew(p(I_A)/2)"}
+  MTF_25: {type: MTF, m: "mul(mul(mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), Rz(s(alpha))), Ry(s(epsilon))), T(skew([cAx, cAy, cAz])))"}
+  Z_A:  {type: "0"}
+  V_A:  {type: "1"}
+  M_A:  {type: I, i: [[m_A, 0, 0], [0, m_A, 0], [0, 0, m_A]]}
+  SE_A: {type: Se, e: [0, 0, "m_A*g"]}
+  # ==== azimuth servo (prefix az_): the elements of servo_axis.yaml, the load being the gimbal box
+  # ---- measurements and demands
+  az_rate_m: {type: function, y: "f(az_J_m)/az_N_2"}
+  az_th_d: {type: function, y: "min(max(cb(az_theta_d), -az_travel), az_travel)"}
+  az_dth: {type: function, y: "s(az_th_d) - s(alpha)"}
+  # ---- position control (figure 6): P with the virtual rate limit, rate term, integral,
+  # disturbance feedforward
+  az_u_p: {type: function, y: "min(max(az_K_p*s(az_dth), -az_K_v*az_slew_max), az_K_v*az_slew_max)"}
+  az_u_mp: {type: function, y: "s(az_u_p) + az_K_v*(cb(az_rate_d) - s(az_rate_m)) + s(az_u_i) + az_K_gp*cb(az_g)"}
+  # ---- velocity control (figure 4): rate demand limited by the ramped theta_limit
+  az_lim: {type: function, y: "if(cb(az_rate_d) == 0, az_rate_max, az_rate_max*min(1, max(0, (az_travel - if(cb(az_rate_d) > 0, s(alpha), -s(alpha)))/az_rate_ramp)))"}
+  az_w_d: {type: function, y: "min(max(cb(az_rate_d), -s(az_lim)), s(az_lim))"}
+  az_u_vm: {type: function, y: "az_K_vv*(s(az_w_d) - s(az_rate_m)) + az_K_fv*s(az_w_d) + az_K_gv*cb(az_g)"}
+  # ---- the command SE_3: the active law plus the bumpless offset, clamped
+  az_x_b: {type: function, y: "d(az_xb)*exp(-(t - d(az_t_sw))/az_T_bump)"}
+  az_u_raw: {type: function, y: "if(d(az_mode) == 0, s(az_u_mp), s(az_u_vm)) + s(az_x_b)"}
+  az_u: {type: function, y: "min(max(s(az_u_raw), -az_u_max), az_u_max)"}
+  # ---- the position integral: conditional gain w(dth), back-calculation that only unwinds,
+  # held at +-u_i_max (docs/servo.md, srv_position_integrator_rate)
+  az_ae: {type: function, y: "abs(s(az_dth))"}
+  az_slew_a: {type: function, y: "s(az_ae)*abs(az_K_p)/(az_K_v*az_slew_max)"}
+  az_w_i: {type: function, y: "if(s(az_ae) > az_e_int, (2 - az_e_int/s(az_ae))*az_e_int/s(az_ae), 1)*if(s(az_slew_a) >= 1, 0, if(s(az_slew_a) > 0.5, 1 - (2*s(az_slew_a) - 1)^2*(3 - 2*(2*s(az_slew_a) - 1)), 1))"}
+  az_aw: {type: function, y: "(s(az_u) - s(az_u_raw))/az_T_aw"}
+  az_fade: {type: function, y: "min(max(if(s(az_aw) < 0, s(az_u_i), -s(az_u_i))/0.1, 0), 1)"}
+  az_r_i: {type: function, y: "az_K_i*s(az_dth)*s(az_w_i) + s(az_fade)*s(az_aw)"}
+  az_u_i: {type: integrator, u: "if(d(az_mode) == 0, if(s(az_u_i) >= az_u_i_max, min(s(az_r_i), 0), if(s(az_u_i) <= -az_u_i_max, max(s(az_r_i), 0), s(az_r_i))), 0)", y0: 0}
+  # ---- current amplifier (figures 9-11): current sensor, PI error amplifier, power stage
+  az_v_cs: {type: function, y: "az_G_cs*az_R_cs*f(az_J_e)"}
+  az_e_ea: {type: function, y: "s(az_u) - s(az_v_cs)"}
+  az_x_ea: {type: integrator, u: "s(az_e_ea) + az_aw_ea*(e(az_SE_1) - az_A_p*s(az_v_e))", y0: 0}
+  az_v_e: {type: function, y: "az_K_ea*(s(az_e_ea) + s(az_x_ea)/az_T_ea)"}
+  # the power stage (the paper's TF_1, ratio A_p) drawn from the bus: its clamped output is a
+  # modulated effort source on the winding (a signal limit, as in servo/src)
+  az_SE_1: {type: MSe, e: "min(max(az_A_p*s(az_v_e), -az_V_bus), az_V_bus)"}
+  # ---- power: winding, motor GY_2, rotor J_m with R_6, gearbox C_1 (and its damping), TF_4
+  az_J_e: {type: "1"}
+  az_R_dc: {type: R, r: az_R_dc}
+  az_R_cs: {type: R, r: az_R_cs}
+  az_L_a: {type: I, i: az_L_a, p0: 0}
+  az_GY_2: {type: GY, r: az_K_t}
+  az_J_w: {type: "1"}
+  az_J_m: {type: I, i: az_J_m, p0: 0}
+  az_R_6: {type: R, r: az_R_vm}
+  az_Z_s: {type: "0"}
+  az_J_d: {type: "1"}
+  az_C_1: {type: C, c: "1/az_k_s", q0: 0}
+  az_R_s: {type: R, r: az_c_s}
+  az_TF_4: {type: TF, m: "1/az_N_2"}
+  # ==== elevation servo (prefix el_): the elements of servo_axis.yaml, the load being the antenna
+  # ---- measurements and demands
+  el_rate_m: {type: function, y: "f(el_J_m)/el_N_2"}
+  el_th_d: {type: function, y: "min(max(cb(el_theta_d), -el_travel), el_travel)"}
+  el_dth: {type: function, y: "s(el_th_d) - s(epsilon)"}
+  # ---- position control (figure 6): P with the virtual rate limit, rate term, integral,
+  # disturbance feedforward
+  el_u_p: {type: function, y: "min(max(el_K_p*s(el_dth), -el_K_v*el_slew_max), el_K_v*el_slew_max)"}
+  el_u_mp: {type: function, y: "s(el_u_p) + el_K_v*(cb(el_rate_d) - s(el_rate_m)) + s(el_u_i) + el_K_gp*cb(el_g)"}
+  # ---- velocity control (figure 4): rate demand limited by the ramped theta_limit
+  el_lim: {type: function, y: "if(cb(el_rate_d) == 0, el_rate_max, el_rate_max*min(1, max(0, (el_travel - if(cb(el_rate_d) > 0, s(epsilon), -s(epsilon)))/el_rate_ramp)))"}
+  el_w_d: {type: function, y: "min(max(cb(el_rate_d), -s(el_lim)), s(el_lim))"}
+  el_u_vm: {type: function, y: "el_K_vv*(s(el_w_d) - s(el_rate_m)) + el_K_fv*s(el_w_d) + el_K_gv*cb(el_g)"}
+  # ---- the command SE_3: the active law plus the bumpless offset, clamped
+  el_x_b: {type: function, y: "d(el_xb)*exp(-(t - d(el_t_sw))/el_T_bump)"}
+  el_u_raw: {type: function, y: "if(d(el_mode) == 0, s(el_u_mp), s(el_u_vm)) + s(el_x_b)"}
+  el_u: {type: function, y: "min(max(s(el_u_raw), -el_u_max), el_u_max)"}
+  # ---- the position integral: conditional gain w(dth), back-calculation that only unwinds,
+  # held at +-u_i_max (docs/servo.md, srv_position_integrator_rate)
+  el_ae: {type: function, y: "abs(s(el_dth))"}
+  el_slew_a: {type: function, y: "s(el_ae)*abs(el_K_p)/(el_K_v*el_slew_max)"}
+  el_w_i: {type: function, y: "if(s(el_ae) > el_e_int, (2 - el_e_int/s(el_ae))*el_e_int/s(el_ae), 1)*if(s(el_slew_a) >= 1, 0, if(s(el_slew_a) > 0.5, 1 - (2*s(el_slew_a) - 1)^2*(3 - 2*(2*s(el_slew_a) - 1)), 1))"}
+  el_aw: {type: function, y: "(s(el_u) - s(el_u_raw))/el_T_aw"}
+  el_fade: {type: function, y: "min(max(if(s(el_aw) < 0, s(el_u_i), -s(el_u_i))/0.1, 0), 1)"}
+  el_r_i: {type: function, y: "el_K_i*s(el_dth)*s(el_w_i) + s(el_fade)*s(el_aw)"}
+  el_u_i: {type: integrator, u: "if(d(el_mode) == 0, if(s(el_u_i) >= el_u_i_max, min(s(el_r_i), 0), if(s(el_u_i) <= -el_u_i_max, max(s(el_r_i), 0), s(el_r_i))), 0)", y0: 0}
+  # ---- current amplifier (figures 9-11): current sensor, PI error amplifier, power stage
+  el_v_cs: {type: function, y: "el_G_cs*el_R_cs*f(el_J_e)"}
+  el_e_ea: {type: function, y: "s(el_u) - s(el_v_cs)"}
+  el_x_ea: {type: integrator, u: "s(el_e_ea) + el_aw_ea*(e(el_SE_1) - el_A_p*s(el_v_e))", y0: 0}
+  el_v_e: {type: function, y: "el_K_ea*(s(el_e_ea) + s(el_x_ea)/el_T_ea)"}
+  # the power stage (the paper's TF_1, ratio A_p) drawn from the bus: its clamped output is a
+  # modulated effort source on the winding (a signal limit, as in servo/src)
+  el_SE_1: {type: MSe, e: "min(max(el_A_p*s(el_v_e), -el_V_bus), el_V_bus)"}
+  # ---- power: winding, motor GY_2, rotor J_m with R_6, gearbox C_1 (and its damping), TF_4
+  el_J_e: {type: "1"}
+  el_R_dc: {type: R, r: el_R_dc}
+  el_R_cs: {type: R, r: el_R_cs}
+  el_L_a: {type: I, i: el_L_a, p0: 0}
+  el_GY_2: {type: GY, r: el_K_t}
+  el_J_w: {type: "1"}
+  el_J_m: {type: I, i: el_J_m, p0: 0}
+  el_R_6: {type: R, r: el_R_vm}
+  el_Z_s: {type: "0"}
+  el_J_d: {type: "1"}
+  el_C_1: {type: C, c: "1/el_k_s", q0: 0}
+  el_R_s: {type: R, r: el_c_s}
+  el_TF_4: {type: TF, m: "1/el_N_2"}
+bonds:
+  # aircraft rotation
+  - {from: W_B, to: I_B, dim: 3}
+  - {from: W_B, to: GY_B, dim: 3, name: gB1}
+  - {from: GY_B, to: W_B, dim: 3, name: gB2}
+  # attitude control: three flow sources, GY_15..17, a split, the Cardan MTF
+  - {from: W_B, to: MTF_22, dim: 3, name: btau}
+  - {from: MTF_22, to: S_Q, dim: 3, name: bQ}
+  - [S_Q, GY_15]
+  - [S_Q, GY_16]
+  - [S_Q, GY_17]
+  - [GY_15, SF_15]
+  - [GY_16, SF_16]
+  - [GY_17, SF_16b]
+  # aircraft translation
+  - {from: I_27, to: I_9, dim: 3}
+  - {from: SE_7, to: I_27, dim: 3, name: bSE7}
+  - {from: I_27, to: R_13, dim: 3, name: bR13}
+  - {from: SF_17, to: GY_18, dim: 3, name: bSF17}
+  - {from: GY_18, to: I_27, dim: 3, name: bGY18}
+  # the pivot
+  - {from: W_B, to: MTF_19, dim: 3, name: brS}
+  - {from: MTF_19, to: Z_S, dim: 3, name: brS2}
+  - {from: I_27, to: Z_S, dim: 3, name: bvB}
+  - {from: Z_S, to: V_S, dim: 3, name: bvS}
+  # gimbal rotation: omega_B through MTF_18, (x, y) straight to the field's junctions, z
+  # through theta_21 where bond 19 brings the azimuth torque
+  - {from: W_B, to: MTF_18, dim: 3, name: b18a}
+  - {from: MTF_18, to: S_18, dim: 3, name: b18b}
+  - {from: S_18, to: W_Gx, name: bGx}
+  - {from: S_18, to: W_Gy, name: bGy}
+  - {from: S_18, to: theta_21, name: bGz}
+  - {from: theta_21, to: W_Gz, name: b21}
+  - {from: W_Gx, to: I_G, name: iGx}
+  - {from: W_Gy, to: I_G, name: iGy}
+  - {from: W_Gz, to: I_G, name: iGz}
+  # the gimbal's Euler junction structure
+  - [W_Gx, S_G1]
+  - [W_Gy, S_G1]
+  - [W_Gz, S_G1]
+  - {from: S_G1, to: GY_G, dim: 3, name: gG1}
+  - {from: GY_G, to: S_G2, dim: 3, name: gG2}
+  - [S_G2, W_Gx]
+  - [S_G2, W_Gy]
+  - [S_G2, W_Gz]
+  # omega_G to the gimbal CG (MTF_23) and to the antenna (MTF_20)
+  - [W_Gx, S_G3]
+  - [W_Gy, S_G3]
+  - [W_Gz, S_G3]
+  - {from: S_G3, to: MTF_23, dim: 3, name: bcG}
+  - {from: MTF_23, to: Z_G, dim: 3, name: bcG2}
+  - {from: V_S, to: Z_G, dim: 3, name: bvSG}
+  - {from: Z_G, to: V_G, dim: 3, name: bvG}
+  - {from: V_G, to: M_G, dim: 3}
+  - {from: SE_G, to: V_G, dim: 3, name: bgG}
+  - [W_Gx, S_G4]
+  - [W_Gy, S_G4]
+  - [W_Gz, S_G4]
+  - {from: S_G4, to: MTF_20, dim: 3, name: b20a}
+  - {from: MTF_20, to: S_20, dim: 3, name: b20b}
+  # antenna rotation: (x, z) straight to the field, y through theta_22 with bond 119
+  - {from: S_20, to: W_Ax, name: bAx}
+  - {from: S_20, to: theta_22, name: bAy}
+  - {from: S_20, to: W_Az, name: bAz}
+  - {from: theta_22, to: W_Ay, name: b22}
+  - {from: W_Ax, to: I_A, name: iAx}
+  - {from: W_Ay, to: I_A, name: iAy}
+  - {from: W_Az, to: I_A, name: iAz}
+  - [W_Ax, S_A1]
+  - [W_Ay, S_A1]
+  - [W_Az, S_A1]
+  - {from: S_A1, to: GY_A, dim: 3, name: gA1}
+  - {from: GY_A, to: S_A2, dim: 3, name: gA2}
+  - [S_A2, W_Ax]
+  - [S_A2, W_Ay]
+  - [S_A2, W_Az]
+  - [W_Ax, S_A3]
+  - [W_Ay, S_A3]
+  - [W_Az, S_A3]
+  - {from: S_A3, to: MTF_25, dim: 3, name: bcA}
+  - {from: MTF_25, to: Z_A, dim: 3, name: bcA2}
+  - {from: V_S, to: Z_A, dim: 3, name: bvSA}
+  - {from: Z_A, to: V_A, dim: 3, name: bvA}
+  - {from: V_A, to: M_A, dim: 3}
+  - {from: SE_A, to: V_A, dim: 3, name: bgA}
+  - [az_SE_1, az_J_e]
+  - [az_J_e, az_R_dc]
+  - [az_J_e, az_R_cs]
+  - [az_J_e, az_L_a]
+  - [az_J_e, az_GY_2]
+  - [az_GY_2, az_J_w]
+  - [az_J_w, az_J_m]
+  - [az_J_w, az_R_6]
+  - [az_J_w, az_Z_s]
+  - [az_Z_s, az_J_d]
+  - [az_J_d, az_C_1]
+  - [az_J_d, az_R_s]
+  - [az_Z_s, az_TF_4]
+  - {from: az_TF_4, to: theta_21, name: b19}   # the servo torque (bond 19 of the paper)
+  - [el_SE_1, el_J_e]
+  - [el_J_e, el_R_dc]
+  - [el_J_e, el_R_cs]
+  - [el_J_e, el_L_a]
+  - [el_J_e, el_GY_2]
+  - [el_GY_2, el_J_w]
+  - [el_J_w, el_J_m]
+  - [el_J_w, el_R_6]
+  - [el_J_w, el_Z_s]
+  - [el_Z_s, el_J_d]
+  - [el_J_d, el_C_1]
+  - [el_J_d, el_R_s]
+  - [el_Z_s, el_TF_4]
+  - {from: el_TF_4, to: theta_22, name: b119}   # the servo torque (bond 119 of the paper)
+outputs:
+  - {x: "s(pos)[1]"}
+  - {y: "s(pos)[2]"}
+  - {z: "s(pos)[3]"}
+  - {vx: "f(I_27)[1]"}
+  - {vy: "f(I_27)[2]"}
+  - {vz: "f(I_27)[3]"}
+  - {psi: "s(eta)[3]"}
+  - {theta: "s(eta)[2]"}
+  - {phi: "s(eta)[1]"}
+  - {p: "f(W_B)[1]"}
+  - {q: "f(W_B)[2]"}
+  - {r: "f(W_B)[3]"}
+  - {alpha: "s(alpha)"}
+  - {epsilon: "s(epsilon)"}
+  - {alpha_dot: "f(b19)"}
+  - {epsilon_dot: "f(b119)"}
+  - {i_az: "f(az_J_e)"}
+  - {i_el: "f(el_J_e)"}
+  - {u_az: "s(az_u)"}
+  - {u_el: "s(el_u)"}
+  - {v_m_az: "e(az_SE_1)"}
+  - {v_m_el: "e(el_SE_1)"}
+  - {tau_az: "e(b19)"}
+  - {tau_el: "e(b119)"}
+  - {omega_m_az: "f(az_J_m)"}
+  - {omega_m_el: "f(el_J_m)"}
+  - {u_i_az: "s(az_u_i)"}
+  - {u_i_el: "s(el_u_i)"}
+  - {wGx: "f(W_Gx)"}
+  - {wGy: "f(W_Gy)"}
+  - {wGz: "f(W_Gz)"}
+  - {wAx: "f(W_Ax)"}
+  - {wAy: "f(W_Ay)"}
+  - {wAz: "f(W_Az)"}
