@@ -145,13 +145,15 @@ parameters:
   hB1: "Ixx*p0 - Jxz*r0"
   hB2: "Iyy*q0"
   hB3: "-Jxz*p0 + Izz*r0"
-  # gimbal and antenna: the joint-axis momentum of each field at rest relative to the aircraft
-  # (omega_G = Rz(alpha0)^T omega_B0, omega_A = Ry(epsilon0)^T omega_G)
+  # gimbal and antenna at rest relative to the aircraft: omega_G = Rz(alpha0)^T omega_B0,
+  # omega_A = Ry(epsilon0)^T omega_G (the components in derivative causality are checked
+  # against these, the joint-axis ones start from them)
   wG1: "cos(alpha0)*p0 + sin(alpha0)*q0"
   wG2: "-sin(alpha0)*p0 + cos(alpha0)*q0"
   wG3: r0
-  hGz: "JGzz*wG3"
-  hAy: "JAyy*wG2"
+  wA1: "cos(epsilon0)*wG1 - sin(epsilon0)*wG3"
+  wA2: wG2
+  wA3: "sin(epsilon0)*wG1 + cos(epsilon0)*wG3"
 discrete: {az_mode: 0, az_xb: 0, az_t_sw: 0, el_mode: 0, el_xb: 0, el_t_sw: 0, aircraft_control: 1}
 elements:
   # ==== aircraft (figure 2): rotation in B with the Euler junction structure
@@ -195,7 +197,7 @@ elements:
   W_Gx: {type: "1"}
   W_Gy: {type: "1"}
   W_Gz: {type: "1"}
-  I_G:  {type: I, i: [[JGxx, 0, 0], [0, JGyy, 0], [0, 0, JGzz]], p0: [0, 0, hGz]}
+  I_G:  {type: I, i: [[JGxx, 0, 0], [0, JGyy, 0], [0, 0, JGzz]], p0: ["JGxx*wG1", "JGyy*wG2", "JGzz*wG3"]}
   S_G1: {type: split}
   S_G2: {type: split}
   S_G3: {type: split}
@@ -215,7 +217,7 @@ elements:
   W_Ax: {type: "1"}
   W_Ay: {type: "1"}
   W_Az: {type: "1"}
-  I_A:  {type: I, i: [[JAxx, 0, 0], [0, JAyy, 0], [0, 0, JAzz]], p0: [0, hAy, 0]}
+  I_A:  {type: I, i: [[JAxx, 0, 0], [0, JAyy, 0], [0, 0, JAzz]], p0: ["JAxx*wA1", "JAyy*wA2", "JAzz*wA3"]}
   S_A1: {type: split}
   S_A2: {type: split}
   S_A3: {type: split}
@@ -469,3 +471,11 @@ outputs:
   - {wAx: "f(W_Ax)"}
   - {wAy: "f(W_Ay)"}
   - {wAz: "f(W_Az)"}
+  - {vGx: "f(V_G)[1]"}
+  - {vGy: "f(V_G)[2]"}
+  - {vGz: "f(V_G)[3]"}
+  - {vAx: "f(V_A)[1]"}
+  - {vAy: "f(V_A)[2]"}
+  - {vAz: "f(V_A)[3]"}
+  - {P_in_az: "e(az_SE_1)*f(az_J_e)"}
+  - {P_in_el: "e(el_SE_1)*f(el_J_e)"}

@@ -18,3 +18,10 @@ if(TARGET scansim_servo_rig)
   scansim_add_test(NAME bg_servo SOURCES bg_servo.c LIBS scansim_bg scansim_servo_rig)
   target_include_directories(bg_servo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+
+# The whole scanner as a bond graph: analysis, a torque-free tumble, a servo step against the rig.
+if(TARGET scansim_servo_rig)
+  scansim_add_test(NAME bg_scanner SOURCES bg_scanner.c LIBS scansim_bg scansim_servo_rig
+    TIMEOUT 300)
+  target_include_directories(bg_scanner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
