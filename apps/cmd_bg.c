@@ -16,7 +16,7 @@ static void usage(FILE *to)
     fprintf(to,
             "usage: scansim bg analyze FILE [--json]\n"
             "       scansim bg equations FILE\n"
-            "       scansim bg dot FILE            (render with: dot -Tpng -o bg.png)\n"
+            "       scansim bg dot FILE [--power]  (render with: dot -Tpng -o bg.png)\n"
             "       scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
             "simulate writes DIR/bg.csv (t, the outputs, E_stored, P_dissipated) and DIR/bg.png;\n"
             "DIR defaults to out/bg. Every command takes --set NAME=VALUE (repeatable) to\n"
@@ -41,9 +41,10 @@ static const struct {
      "owns each, then the differential equations d/dt x = rate and the algebraic constraints\n"
      "0 = z - z* of the break variables.\n"},
     {"dot",
-     "usage: scansim bg dot FILE [--set NAME=VALUE ...]\n"
+     "usage: scansim bg dot FILE [--power] [--set NAME=VALUE ...]\n"
      "Writes to stdout a Graphviz drawing of FILE: elements, bonds as half-arrows with their\n"
-     "causal strokes, bonds on zero-order causal paths highlighted. Render it with\n"
+     "causal strokes, bonds on zero-order causal paths highlighted, signal blocks and\n"
+     "modulations dashed (--power: without them). Render it with\n"
      "  scansim bg dot FILE | dot -Tpng -o graph.png\n"},
     {"simulate",
      "usage: scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
@@ -295,11 +296,13 @@ int cmd_bg(int argc, char **argv)
     }
     const char *path = argv[2];
     if (!strcmp(sub, "simulate")) return simulate(path, argc - 3, argv + 3);
-    int json = 0;
+    int json = 0, power_only = 0;
     overrides set = {0};
     for (int i = 3; i < argc; i++) {
         if (!strcmp(argv[i], "--json") && !strcmp(sub, "analyze")) {
             json = 1;
+        } else if (!strcmp(argv[i], "--power") && !strcmp(sub, "dot")) {
+            power_only = 1;
         } else if (!strcmp(argv[i], "--set") && i + 1 < argc) {
             if (add_override(&set, argv[++i])) return 2;
         } else {
@@ -316,7 +319,9 @@ int cmd_bg(int argc, char **argv)
     if (!m) return 2;
     int rc = !strcmp(sub, "analyze")     ? bg_model_write_analysis(m, stdout, json)
              : !strcmp(sub, "equations") ? bg_model_write_equations(m, stdout)
-                                         : bg_model_write_dot(m, stdout);
+                                         : bg_model_write_dot_options(m, stdout,
+                                                                     power_only ? BG_DOT_POWER_ONLY
+                                                                                : 0);
     bg_model_destroy(m);
     return rc ? 1 : 0;
 }

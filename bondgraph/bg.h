@@ -236,6 +236,14 @@ int bg_model_write_equations(const bg_model *m, FILE *out);
 /* Graphviz DOT of the graph: half-arrows, causal strokes, ZCP bonds highlighted. */
 int bg_model_write_dot(const bg_model *m, FILE *out);
 
+/* Options of bg_model_write_dot_options. */
+enum {
+    BG_DOT_POWER_ONLY = 1 /* leave out the signal blocks and the modulation edges */
+};
+
+/* bg_model_write_dot with flags (BG_DOT_*). Returns 0 or < 0. */
+int bg_model_write_dot_options(const bg_model *m, FILE *out, int flags);
+
 /* ---- simulation -------------------------------------------------------------------- */
 
 /* Jacobian of the DAE for IDA's Newton iteration. */

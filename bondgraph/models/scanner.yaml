@@ -22,8 +22,8 @@
 # Discrete variables (bg_sim_set_discrete, then bg_sim_reset): az_mode, el_mode (0 position,
 # 1 velocity), az_xb, az_t_sw, el_xb, el_t_sw (the bumpless offset and the switch time),
 # aircraft_control (1 on, 0 off: a torque-free, force-free aircraft).
-# Generated from servo_axis.yaml for the two servo blocks (the same elements with prefixes
-# az_ and el_); edit servo_axis.yaml's laws and both blocks here together.
+# Written by gen_scanner.py from servo_axis.yaml for the two servo blocks (the same elements with
+# prefixes az_ and el_): edit servo_axis.yaml or gen_scanner.py and run it, not this file.
 bondgraph: scanner
 parameters:
   deg: "pi/180"
@@ -479,3 +479,11 @@ outputs:
   - {vAz: "f(V_A)[3]"}
   - {P_in_az: "e(az_SE_1)*f(az_J_e)"}
   - {P_in_el: "e(el_SE_1)*f(el_J_e)"}
+  - {az_u_mp: "s(az_u_mp)"}
+  - {az_u_vm: "s(az_u_vm)"}
+  - {az_u_i: "s(az_u_i)"}
+  - {az_rate_lim: "s(az_lim)"}
+  - {el_u_mp: "s(el_u_mp)"}
+  - {el_u_vm: "s(el_u_vm)"}
+  - {el_u_i: "s(el_u_i)"}
+  - {el_rate_lim: "s(el_lim)"}

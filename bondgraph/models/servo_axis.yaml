@@ -126,3 +126,6 @@ outputs:
   - {omega_m: "f(J_m)"}
   - {delta: "q(C_1)"}
   - {u_i: "s(u_i)"}
+  - {u_mp: "s(u_mp)"}
+  - {u_vm: "s(u_vm)"}
+  - {rate_lim: "s(lim)"}

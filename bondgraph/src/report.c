@@ -271,6 +271,11 @@ int bg_model_write_equations(const bg_model *m, FILE *out)
 
 int bg_model_write_dot(const bg_model *m, FILE *out)
 {
+    return bg_model_write_dot_options(m, out, 0);
+}
+
+int bg_model_write_dot_options(const bg_model *m, FILE *out, int flags)
+{
     if (!m || !out) return BG_ERR_ARGUMENT;
     if (!m->analyzed) return BG_ERR_STATE;
     fprintf(out,
@@ -301,7 +306,8 @@ int bg_model_write_dot(const bg_model *m, FILE *out)
                 : bd->dim > 1 ? ", penwidth=3" /* a multibond: a heavy line */
                               : "");
     }
-    for (int e = 0; e < m->nelems; e++) { /* signals: blocks and modulations, dashed */
+    for (int e = 0; e < m->nelems && !(flags & BG_DOT_POWER_ONLY); e++) {
+        /* signals: blocks and modulations, dashed */
         const bg_elem *el = &m->elems[e];
         if (el->type >= BG_INT)
             fprintf(out, "  \"%s\" [shape=box, label=\"%s:%s\"];\n", el->name,

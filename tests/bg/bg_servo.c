@@ -179,12 +179,151 @@ static void azimuth_velocity_mode(void **state)
     assert_true(w[3] < 1e-5);
 }
 
+/* The mode switch with hysteresis, driven the way a simulation drives it (root functions,
+ * discrete variables, an integral reset, bg_sim_reset), against the rig's own switching
+ * (auto_switch, CVODE root finding on srv_axis_switch_functions): a 40 deg, 1 Hz scan asks
+ * for 251 deg/s, above the 120 deg/s limit, so the axis goes into velocity mode and back
+ * twice a period. Switch times and angles are compared. */
+#define SCAN_A (40 * DEG)
+#define SCAN_W (2 * M_PI)
+static int scan_demand(double t, double *theta_d, double *rate_d, double *u_ext, void *user)
+{
+    (void)user;
+    *theta_d = SCAN_A * sin(SCAN_W * t);
+    *rate_d = SCAN_A * SCAN_W * cos(SCAN_W * t);
+    *u_ext = 0;
+    return 0;
+}
+static int cb_scan_theta(void *user, double t, bg_dual *out)
+{
+    (void)user;
+    *out = (bg_dual){SCAN_A * sin(SCAN_W * t), SCAN_A * SCAN_W * cos(SCAN_W * t)};
+    return 0;
+}
+static int cb_scan_rate(void *user, double t, bg_dual *out)
+{
+    (void)user;
+    *out = (bg_dual){SCAN_A * SCAN_W * cos(SCAN_W * t), -SCAN_A * SCAN_W * SCAN_W * sin(SCAN_W * t)};
+    return 0;
+}
+
+typedef struct switch_log {
+    double t[32];
+    int n, mode;
+    double hyst;
+} switch_log;
+
+static int rig_switches(const srv_rig_sample *s, void *user)
+{
+    switch_log *l = user;
+    if (s->event == 2 && l->n < 32) l->t[l->n++] = s->t;
+    return 0;
+}
+
+/* g = |rate_d| - theta_limit - hyst in position mode, + hyst in velocity mode (srv_axis.c);
+ * columns: 0 theta_L, 11 rate_lim. */
+static int switch_function(void *user, double t, const double *out, int n, double *g)
+{
+    (void)n;
+    const switch_log *l = user;
+    double excess = fabs(SCAN_A * SCAN_W * cos(SCAN_W * t)) - out[11];
+    g[0] = l->mode == 0 ? excess - l->hyst : excess + l->hyst;
+    return 0;
+}
+
+/* The switch: u stays where it was (bumpless offset x_b), the integral starts from 0 in
+ * position mode (srv_axis_switch); then the root function of the new mode. Columns: 2 u,
+ * 8 u_i, 9 u_mp, 10 u_vm. */
+static void switch_mode(bg_sim *s, switch_log *l, const int *up, const int *down)
+{
+    char err[512];
+    double out[16];
+    assert_int_equal(bg_sim_outputs(s, out), 0);
+    int to = l->mode == 0 ? 1 : 0;
+    double u_before = out[2], law_after = to == 0 ? out[9] - out[8] : out[10];
+    assert_int_equal(bg_sim_set_discrete(s, "mode", to), 0);
+    assert_int_equal(bg_sim_set_discrete(s, "xb", u_before - law_after), 0);
+    assert_int_equal(bg_sim_set_discrete(s, "t_sw", bg_sim_time(s)), 0);
+    if (to == 0) assert_int_equal(bg_sim_set_state(s, "u_i", 0, 0.0), 0);
+    l->mode = to;
+    if (l->n < 32) l->t[l->n++] = bg_sim_time(s);
+    assert_int_equal(
+        bg_sim_set_roots(s, 1, to == 0 ? up : down, switch_function, l, err, sizeof err), 0);
+    assert_int_equal(bg_sim_reset(s, err, sizeof err), 0);
+    assert_int_equal(bg_sim_outputs(s, out), 0);
+    assert_true(fabs(out[2] - u_before) < 1e-9); /* no jump in u */
+}
+
+static void mode_switch_against_the_rig(void **state)
+{
+    (void)state;
+    srv_params p;
+    srv_params_default_azimuth(&p);
+    srv_rig_config cfg = {0};
+    cfg.p = &p;
+    cfg.J_L = srv_load_inertia_azimuth();
+    cfg.t_end = 1.5;
+    cfg.dt_out = 1e-3;
+    cfg.rtol = 1e-10;
+    cfg.atol = 1e-12;
+    cfg.demand = scan_demand;
+    cfg.auto_switch = 1;
+    static switch_log rig;
+    memset(&rig, 0, sizeof rig);
+    char err[512];
+    assert_int_equal(srv_rig_run(&cfg, rig_switches, &rig, NULL, err, sizeof err), 0);
+
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bondgraph/models/servo_axis.yaml", SCANSIM_SOURCE_DIR);
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_set_callback(m, "theta_d", cb_scan_theta, NULL), 0);
+    assert_int_equal(bg_model_set_callback(m, "rate_d", cb_scan_rate, NULL), 0);
+    assert_int_equal(bg_model_set_callback(m, "g", cb_zero, NULL), 0);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {1.5, 1e-3, 1e-10, 1e-12, 0, BG_JAC_COLORED};
+    bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+    assert_non_null(s);
+    static switch_log bg;
+    memset(&bg, 0, sizeof bg);
+    bg.hyst = p.hyst;
+    const int up[1] = {+1}, down[1] = {-1};
+    assert_int_equal(bg_sim_set_roots(s, 1, up, switch_function, &bg, err, sizeof err), 0);
+    double out[16], g0;
+    /* as the rig does, the wanted mode is checked at the start too (a root at t0 is not one
+     * IDA reports): the scan starts at its full rate */
+    assert_int_equal(bg_sim_outputs(s, out), 0);
+    switch_function(&bg, 0, out, 12, &g0);
+    if (g0 > 0) switch_mode(s, &bg, up, down);
+    while (bg_sim_time(s) < 1.5) {
+        int rc = bg_sim_advance(s, 1.5, err, sizeof err);
+        assert_true(rc == 0 || rc == BG_ROOT);
+        if (rc != BG_ROOT) break;
+        switch_mode(s, &bg, up, down);
+    }
+    double worst = 0;
+    printf("mode switches: rig %d, bond graph %d:", rig.n, bg.n);
+    for (int k = 0; k < bg.n && k < rig.n; k++) {
+        printf(" %.6f/%.6f", rig.t[k], bg.t[k]);
+        worst = fmax(worst, fabs(rig.t[k] - bg.t[k]));
+    }
+    printf(" s; largest difference %.2e s\n", worst);
+    /* both locate a root of the same switch function at rtol 1e-10: the times agree to far
+     * below the 1 ms that issue 10 asks of scenes with events (bound 1e-6 s) */
+    assert_true(rig.n >= 4);
+    assert_int_equal(bg.n, rig.n);
+    assert_true(worst < 1e-6);
+    bg_sim_destroy(s);
+    bg_model_destroy(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(azimuth_step),
         cmocka_unit_test(elevation_step),
         cmocka_unit_test(azimuth_velocity_mode),
+        cmocka_unit_test(mode_switch_against_the_rig),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
