@@ -11,6 +11,7 @@
 
 #include "bondgraph/bg.h"
 #include "bg_ladder.h" /* tests/bg */
+#include "bg_scanner_inputs.h"
 
 static double now(void)
 {
@@ -100,6 +101,34 @@ static void bench_model(bg_model *m, const char *label, double T)
            rc ? "  (simulation failed)" : "");
 }
 
+static int constant(void *user, double t, bg_dual *out)
+{
+    (void)t;
+    *out = (bg_dual){*(const double *)user, 0};
+    return 0;
+}
+
+/* A model with C inputs: every callback of names[] a constant, the first (a position demand)
+ * 5 deg, the others 0: a 5 deg azimuth step. */
+static void bench_with_inputs(const char *file, const char *const *names, int n, double T)
+{
+    static double values[64];
+    char path[1024], err[1024];
+    snprintf(path, sizeof path, "%s/bondgraph/models/%s", SCANSIM_SOURCE_DIR, file);
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    for (int k = 0; m && k < n && k < 64; k++) {
+        values[k] = k == 0 ? 5 * 3.14159265358979323846 / 180 : 0;
+        bg_model_set_callback(m, names[k], constant, &values[k]);
+    }
+    if (!m || bg_model_analyze(m, err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        bg_model_destroy(m);
+        return;
+    }
+    bench_model(m, file, T);
+    bg_model_destroy(m);
+}
+
 int main(int argc, char **argv)
 {
     static const char *const models[] = {
@@ -129,5 +158,14 @@ int main(int argc, char **argv)
         if (m) bench_model(m, label, 0.05);
         bg_model_destroy(m);
     }
+    /* the servo axis and the whole scanner, a 5 deg azimuth step for 0.5 s */
+    static const char *const servo_inputs[] = {"theta_d", "rate_d", "g"};
+    bench_with_inputs("servo_axis.yaml", servo_inputs, 3, 0.5);
+    const char *scanner_inputs[BGT_SCANNER_NINPUTS + 1];
+    scanner_inputs[0] = "az_theta_d";
+    int n = 1;
+    for (size_t k = 0; k < BGT_SCANNER_NINPUTS; k++)
+        if (strcmp(bgt_scanner_inputs[k], "az_theta_d")) scanner_inputs[n++] = bgt_scanner_inputs[k];
+    bench_with_inputs("scanner.yaml", scanner_inputs, n, 0.5);
     return 0;
 }

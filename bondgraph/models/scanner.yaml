@@ -160,9 +160,14 @@ elements:
   W_B:  {type: "1"}                                        # omega_B = (p, q, r)
   I_B:  {type: I, i: [[Ixx, 0, "-Jxz"], [0, Iyy, 0], ["-Jxz", 0, Izz]], p0: [hB1, hB2, hB3]}
   GY_B: {type: MGY, r: "skew(p(I_B)/2)"}                   # omega x (J omega)
-  eta:  {type: integrator, u: "mul(cardan_rates(s(eta)[1], s(eta)[2]), f(W_B))", y0: [phi0, theta0, psi0]}
+  eta:  {type: integrator, u: "mul(mat3(s(W)), f(W_B))", y0: [phi0, theta0, psi0]}
+  # the frame changes, each computed once as a 9-entry signal (row-major) and reused
+  W:    {type: function, y: "cardan_rates(s(eta)[1], s(eta)[2])"}   # eta' = W omega_B
+  R_NB: {type: function, y: "Rzyx(s(eta)[3], s(eta)[2], s(eta)[1])"}
+  R_NG: {type: function, y: "mul(mat3(s(R_NB)), Rz(s(alpha)))"}
+  R_NA: {type: function, y: "mul(mat3(s(R_NG)), Ry(s(epsilon)))"}
   # attitude PD through GY_15..GY_17 (one per Cardan angle) and the transformation tau = W^T Q
-  eta_dot: {type: function, y: "mul(cardan_rates(s(eta)[1], s(eta)[2]), f(W_B))"}
+  eta_dot: {type: function, y: "mul(mat3(s(W)), f(W_B))"}
   SF_15: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_phi) + attitude_wn^2*(cb(eta_d_phi) - s(eta)[1]) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_phi) - s(eta_dot)[1]))"}
   SF_16: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_theta) + attitude_wn^2*(cb(eta_d_theta) - s(eta)[2]) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_theta) - s(eta_dot)[2]))"}
   SF_16b: {type: MSf, f: "d(aircraft_control)*(cb(eta_d_ddot_psi) + attitude_wn^2*atan2(sin(cb(eta_d_psi) - s(eta)[3]), cos(cb(eta_d_psi) - s(eta)[3])) + 2*attitude_zeta*attitude_wn*(cb(eta_d_dot_psi) - s(eta_dot)[3]))"}
@@ -172,7 +177,7 @@ elements:
   GY_16: {type: GY, r: "-Iyy"}
   GY_17: {type: GY, r: "-Izz"}
   S_Q:  {type: split}                                      # (Q_phi, Q_theta, Q_psi)
-  MTF_22: {type: MTF, m: "cardan_rates(s(eta)[1], s(eta)[2])"}   # eta' = W omega, tau = W^T Q
+  MTF_22: {type: MTF, m: "mat3(s(W))"}                      # eta' = W omega, tau = W^T Q
   # ---- translation in N: I_9 the aircraft mass on the 1-junction I_27 of its CG velocity
   I_27: {type: "1"}
   I_9:  {type: I, i: [[m_B, 0, 0], [0, m_B, 0], [0, 0, m_B]], p0: ["m_B*vx0", "m_B*vy0", "m_B*vz0"]}
@@ -186,7 +191,7 @@ elements:
   SF_17: {type: MSf, f: ["d(aircraft_control)*s(a_c)[1]*min(1, n_max*g/max(s(a_n), 1e-9))", "d(aircraft_control)*s(a_c)[2]*min(1, n_max*g/max(s(a_n), 1e-9))", "d(aircraft_control)*s(a_c)[3]*min(1, n_max*g/max(s(a_n), 1e-9))"]}
   GY_18: {type: GY, r: [[m_B, 0, 0], [0, m_B, 0], [0, 0, m_B]]}
   # ---- the scanner pivot: v_S = v_B + R_NB (omega_B x r_S), forces of both bodies summed
-  MTF_19: {type: MTF, m: "mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), T(skew([rSx, rSy, rSz])))"}
+  MTF_19: {type: MTF, m: "mul(mat3(s(R_NB)), T(skew([rSx, rSy, rSz])))"}
   Z_S:  {type: "0"}
   V_S:  {type: "1"}
   # ==== gimbal box (figure 2): omega_G = Rz(alpha)^T omega_B + alpha' z_G
@@ -204,7 +209,7 @@ elements:
   S_G4: {type: split}
   GY_G: {type: MGY, r: "skew(p(I_G)/2)"}
   # CG offset c_G: v_G = v_S + R_NG (omega_G x c_G), R_NG = R_NB Rz(alpha)
-  MTF_23: {type: MTF, m: "mul(mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), Rz(s(alpha))), T(skew([cGx, cGy, cGz])))"}
+  MTF_23: {type: MTF, m: "mul(mat3(s(R_NG)), T(skew([cGx, cGy, cGz])))"}
   Z_G:  {type: "0"}
   V_G:  {type: "1"}
   M_G:  {type: I, i: [[m_G, 0, 0], [0, m_G, 0], [0, 0, m_G]]}
@@ -222,7 +227,7 @@ elements:
   S_A2: {type: split}
   S_A3: {type: split}
   GY_A: {type: MGY, r: "skew(p(I_A)/2)"}
-  MTF_25: {type: MTF, m: "mul(mul(mul(Rzyx(s(eta)[3], s(eta)[2], s(eta)[1]), Rz(s(alpha))), Ry(s(epsilon))), T(skew([cAx, cAy, cAz])))"}
+  MTF_25: {type: MTF, m: "mul(mat3(s(R_NA)), T(skew([cAx, cAy, cAz])))"}
   Z_A:  {type: "0"}
   V_A:  {type: "1"}
   M_A:  {type: I, i: [[m_A, 0, 0], [0, m_A, 0], [0, 0, m_A]]}

@@ -319,6 +319,11 @@ int bg_model_set_field(bg_model *m, const char *element, const char *field, cons
         if (bg_vexpr_expand(text, &entries, &rows, &cols, msg, sizeof msg))
             return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element,
                            "%s: bad vector expression \"%s\": %s", field, text, msg);
+        int e = bg_find_elem(m, element);
+        if (e >= 0 && (m->elems[e].type == BG_FUN || m->elems[e].type == BG_INT) && cols > 1) {
+            rows *= cols; /* a signal block holds a matrix as its entries, row-major */
+            cols = 1;
+        }
         int rc = bg_model_set_matrix(m, element, field, rows, cols, (const char *const *)entries,
                                      err, errlen);
         bg_vexpr_free(entries, rows * cols);

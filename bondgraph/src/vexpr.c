@@ -120,8 +120,9 @@ static int split_args(const char *s, size_t n, const char **at, size_t *len, int
     return depth ? -1 : k;
 }
 
-static const char *const vfuncs[] = {"cross", "skew", "Rx",  "Ry",  "Rz",  "Rzyx",
-                                      "T",     "mul",  "dot", "add", "sub", "cardan_rates"};
+static const char *const vfuncs[] = {"cross", "skew", "Rx",  "Ry",  "Rz",           "Rzyx",
+                                      "T",     "mul",  "dot", "add", "sub", "cardan_rates",
+                                      "mat3"};
 
 /* If [s, s+n) is "name(args)" with a vector function name, its index and the args range. */
 static int vcall(const char *s, size_t n, const char **args, size_t *alen)
@@ -246,7 +247,7 @@ static void apply(vctx *c, int f, const char *args, size_t alen, vval *out)
 {
     const char *at[4];
     size_t len[4];
-    static const int nargs[] = {2, 1, 1, 1, 1, 3, 1, 2, 2, 2, 2, 2};
+    static const int nargs[] = {2, 1, 1, 1, 1, 3, 1, 2, 2, 2, 2, 2, 1};
     int n = split_args(args, alen, at, len, 4);
     if (n != nargs[f]) {
         vfail(c, "%s takes %d argument%s", vfuncs[f], nargs[f], nargs[f] == 1 ? "" : "s");
@@ -369,6 +370,14 @@ static void apply(vctx *c, int f, const char *args, size_t alen, vval *out)
         }
         free(ph);
         free(th);
+        break;
+    }
+    case 12: { /* mat3(v): a 9-component signal read as a 3 x 3 matrix, row-major */
+        int whole = 0;
+        out->rows = out->cols = 3;
+        for (int k = 0; k < 9; k++)
+            out->e[k] = component(at[0], len[0], k, &whole);
+        if (!whole) vfail(c, "mat3 takes a whole 9-component variable, as mat3(s(R))");
         break;
     }
     default:

@@ -1,6 +1,7 @@
 /* Vector and matrix functions in expressions, expanded into scalar entry texts (vexpr.c):
  * cross(a, b), dot(a, b), skew(a), Rx(x), Ry(x), Rz(x), Rzyx(psi, theta, phi), T(M),
- * mul(A, B), add(A, B), sub(A, B), cardan_rates(phi, theta); lists [a, b, c], [[..], ..]. */
+ * mul(A, B), add(A, B), sub(A, B), cardan_rates(phi, theta), mat3(s(R)) (a 9-component
+ * signal as a 3 x 3 matrix); lists [a, b, c], [[..], ..]. */
 #ifndef SCANSIM_BONDGRAPH_VEXPR_H
 #define SCANSIM_BONDGRAPH_VEXPR_H
 

@@ -20,20 +20,15 @@
 
 #include <math.h>
 
+#include "bg_scanner_inputs.h"
 #include "bg_test_util.h"
 #include "servo/rig/srv_rig.h"
 #include "servo/srv_params.h"
 
 #define DEG (M_PI / 180.0)
 
-static const char *const inputs[] = {
-    "a_d_x",         "a_d_y",          "a_d_z",          "az_g",          "az_rate_d",
-    "az_theta_d",    "dist_x",         "dist_y",         "dist_z",        "el_g",
-    "el_rate_d",     "el_theta_d",     "eta_d_ddot_phi", "eta_d_ddot_psi", "eta_d_ddot_theta",
-    "eta_d_dot_phi", "eta_d_dot_psi",  "eta_d_dot_theta", "eta_d_phi",    "eta_d_psi",
-    "eta_d_theta",   "v_d_x",          "v_d_y",          "v_d_z",         "x_d_x",
-    "x_d_y",         "x_d_z"};
-#define NIN (sizeof inputs / sizeof inputs[0])
+#define NIN BGT_SCANNER_NINPUTS
+#define inputs bgt_scanner_inputs
 
 static int constant(void *user, double t, bg_dual *out)
 {
