@@ -21,9 +21,8 @@
 #include <math.h>
 
 #include "bg_scanner_inputs.h"
+#include "bg_rig.h"
 #include "bg_test_util.h"
-#include "servo/rig/srv_rig.h"
-#include "servo/srv_params.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -304,15 +303,7 @@ static void azimuth_step_against_the_rig(void **state)
 {
     (void)state;
     srv_params p;
-    srv_params_default_azimuth(&p);
-    srv_rig_config cfg = {0};
-    cfg.p = &p;
-    cfg.J_L = srv_load_inertia_azimuth();
-    cfg.t_end = 0.5;
-    cfg.dt_out = 1e-3;
-    cfg.rtol = 1e-10;
-    cfg.atol = 1e-12;
-    cfg.demand = rig_demand;
+    srv_rig_config cfg = bgt_rig_config(&p, 0, 0.5, rig_demand, NULL);
     static rig_trace rig;
     char err[1024];
     assert_int_equal(srv_rig_run(&cfg, rig_observe, &rig, NULL, err, sizeof err), 0);

@@ -16,9 +16,8 @@
 
 #include <math.h>
 
+#include "bg_rig.h"
 #include "bg_test_util.h"
-#include "servo/rig/srv_rig.h"
-#include "servo/srv_params.h"
 
 #define DEG (M_PI / 180.0)
 #define T_END 0.5
@@ -79,21 +78,9 @@ static int cb_zero(void *user, double t, bg_dual *out)
 static void compare(int elevation, int velocity, demand d, double worst[4])
 {
     srv_params p;
-    if (elevation)
-        srv_params_default_elevation(&p);
-    else
-        srv_params_default_azimuth(&p);
-    double J_L = elevation ? srv_load_inertia_elevation() : srv_load_inertia_azimuth();
-    srv_rig_config cfg = {0};
-    cfg.p = &p;
-    cfg.J_L = J_L;
+    srv_rig_config cfg = bgt_rig_config(&p, elevation, T_END, rig_demand, &d);
     cfg.mode0 = velocity ? SRV_MODE_VELOCITY : SRV_MODE_POSITION;
-    cfg.t_end = T_END;
-    cfg.dt_out = 1e-3;
-    cfg.rtol = 1e-10;
-    cfg.atol = 1e-12;
-    cfg.demand = rig_demand;
-    cfg.user = &d;
+    double J_L = cfg.J_L;
     static rig_trace rig;
     memset(&rig, 0, sizeof rig);
     char err[512];
@@ -142,19 +129,24 @@ static void compare(int elevation, int velocity, demand d, double worst[4])
     bg_model_destroy(m);
 }
 
+/* measured (rtol 1e-10 on both): 1e-10 deg, 4e-9 A, 4e-9 V, 3e-8 V (azimuth), 8e-10 deg, 3e-8 A,
+ * 3e-8 V, 7e-8 V (elevation). Bounds 1e-7 deg, 1e-6 A, 1e-6 V, 1e-5 V: over 100 times those,
+ * and far below any modelling difference (a missing c_s, one clamp or one sign changes the
+ * current by amperes and the angle by tenths of a degree) */
+static void assert_agree(const double w[4])
+{
+    assert_true(w[0] < 1e-7 * DEG);
+    assert_true(w[1] < 1e-6);
+    assert_true(w[2] < 1e-6);
+    assert_true(w[3] < 1e-5);
+}
+
 static void azimuth_step(void **state)
 {
     (void)state;
     double w[4];
     compare(0, 0, (demand){5 * DEG, 0}, w);
-    /* measured (rtol 1e-10 on both): 1e-10 deg, 4e-9 A, 4e-9 V, 3e-8 V (azimuth), 8e-10 deg,
-     * 3e-8 A, 3e-8 V, 7e-8 V (elevation). Bounds 1e-7 deg, 1e-6 A, 1e-6 V, 1e-5 V: over 100
-     * times those, and far below any modelling difference (a missing c_s, one clamp or one
-     * sign changes the current by amperes and the angle by tenths of a degree) */
-    assert_true(w[0] < 1e-7 * DEG);
-    assert_true(w[1] < 1e-6);
-    assert_true(w[2] < 1e-6);
-    assert_true(w[3] < 1e-5);
+    assert_agree(w);
 }
 
 static void elevation_step(void **state)
@@ -162,10 +154,7 @@ static void elevation_step(void **state)
     (void)state;
     double w[4];
     compare(1, 0, (demand){5 * DEG, 0}, w);
-    assert_true(w[0] < 1e-7 * DEG);
-    assert_true(w[1] < 1e-6);
-    assert_true(w[2] < 1e-6);
-    assert_true(w[3] < 1e-5);
+    assert_agree(w);
 }
 
 static void azimuth_velocity_mode(void **state)
@@ -173,10 +162,7 @@ static void azimuth_velocity_mode(void **state)
     (void)state;
     double w[4];
     compare(0, 1, (demand){0, 30 * DEG}, w);
-    assert_true(w[0] < 1e-7 * DEG);
-    assert_true(w[1] < 1e-6);
-    assert_true(w[2] < 1e-6);
-    assert_true(w[3] < 1e-5);
+    assert_agree(w);
 }
 
 /* The mode switch with hysteresis, driven the way a simulation drives it (root functions,
@@ -258,15 +244,7 @@ static void mode_switch_against_the_rig(void **state)
 {
     (void)state;
     srv_params p;
-    srv_params_default_azimuth(&p);
-    srv_rig_config cfg = {0};
-    cfg.p = &p;
-    cfg.J_L = srv_load_inertia_azimuth();
-    cfg.t_end = 1.5;
-    cfg.dt_out = 1e-3;
-    cfg.rtol = 1e-10;
-    cfg.atol = 1e-12;
-    cfg.demand = scan_demand;
+    srv_rig_config cfg = bgt_rig_config(&p, 0, 1.5, scan_demand, NULL);
     cfg.auto_switch = 1;
     static switch_log rig;
     memset(&rig, 0, sizeof rig);

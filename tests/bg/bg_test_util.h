@@ -36,26 +36,35 @@ static inline bg_model *bgt_load(const char *name)
     return m;
 }
 
-/* Load bondgraph/models/<name>.yaml with the first occurrence of from replaced by to (a
- * variant with other parameters), written to the build tree; NULL on failure. */
-static inline bg_model *bgt_load_variant(const char *name, const char *from, const char *to)
+/* Write bondgraph/models/<name>.yaml with the first occurrence of from replaced by to (a variant
+ * with other parameters) into the build tree; its path in out. Returns 0 or < 0. */
+static inline int bgt_write_variant(const char *name, const char *from, const char *to, char *out,
+                                    size_t outlen)
 {
-    char path[1024], out[1024], err[512], text[16384];
+    char path[1024], text[16384];
     snprintf(path, sizeof path, "%s/bondgraph/models/%s.yaml", SCANSIM_SOURCE_DIR, name);
     FILE *f = fopen(path, "r");
-    if (!f) return NULL;
+    if (!f) return BG_ERR_IO;
     size_t n = fread(text, 1, sizeof text - 1, f);
     fclose(f);
     text[n] = 0;
     char *at = strstr(text, from);
-    if (!at) return NULL;
-    snprintf(out, sizeof out, "%s/tests/%s_variant.yaml", SCANSIM_BINARY_DIR, name);
+    if (!at) return BG_ERR_ARGUMENT;
+    snprintf(out, outlen, "%s/tests/%s_variant.yaml", SCANSIM_BINARY_DIR, name);
     f = fopen(out, "w");
-    if (!f) return NULL;
+    if (!f) return BG_ERR_IO;
     fwrite(text, 1, (size_t)(at - text), f);
     fputs(to, f);
     fputs(at + strlen(from), f);
     fclose(f);
+    return 0;
+}
+
+/* The variant above loaded and analysed; NULL (and a printed message) on failure. */
+static inline bg_model *bgt_load_variant(const char *name, const char *from, const char *to)
+{
+    char out[1024], err[512] = "";
+    if (bgt_write_variant(name, from, to, out, sizeof out)) return NULL;
     bg_model *m = bg_model_load(out, err, sizeof err);
     if (m && bg_model_analyze(m, err, sizeof err)) {
         bg_model_destroy(m);
@@ -65,30 +74,16 @@ static inline bg_model *bgt_load_variant(const char *name, const char *from, con
     return m;
 }
 
-/* The message of loading and analysing bondgraph/models/<name>.yaml with the first occurrence
- * of from replaced by to, into err: returns the failing status (0 if the variant loads and
- * analyses). */
+/* The message of loading and analysing the variant into err: returns the failing status (0 if
+ * the variant loads and analyses). */
 static inline int bgt_variant_error(const char *name, const char *from, const char *to, char *err,
                                     size_t errlen)
 {
-    char path[1024], out[1024], text[16384];
-    snprintf(path, sizeof path, "%s/bondgraph/models/%s.yaml", SCANSIM_SOURCE_DIR, name);
-    FILE *f = fopen(path, "r");
-    if (!f) return BG_ERR_IO;
-    size_t n = fread(text, 1, sizeof text - 1, f);
-    fclose(f);
-    text[n] = 0;
-    char *at = strstr(text, from);
-    if (!at) return BG_ERR_ARGUMENT;
-    snprintf(out, sizeof out, "%s/tests/%s_variant.yaml", SCANSIM_BINARY_DIR, name);
-    f = fopen(out, "w");
-    if (!f) return BG_ERR_IO;
-    fwrite(text, 1, (size_t)(at - text), f);
-    fputs(to, f);
-    fputs(at + strlen(from), f);
-    fclose(f);
+    char out[1024];
+    int rc = bgt_write_variant(name, from, to, out, sizeof out);
+    if (rc) return rc;
     bg_model *m = bg_model_load(out, err, errlen);
-    int rc = m ? bg_model_analyze(m, err, errlen) : BG_ERR_INPUT;
+    rc = m ? bg_model_analyze(m, err, errlen) : BG_ERR_INPUT;
     bg_model_destroy(m);
     return rc;
 }
