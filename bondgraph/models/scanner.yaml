@@ -22,8 +22,8 @@
 # Discrete variables (bg_sim_set_discrete, then bg_sim_reset): az_mode, el_mode (0 position,
 # 1 velocity), az_xb, az_t_sw, el_xb, el_t_sw (the bumpless offset and the switch time),
 # aircraft_control (1 on, 0 off: a torque-free, force-free aircraft).
-# Written by gen_scanner.py from servo_axis.yaml for the two servo blocks (the same elements with
-# prefixes az_ and el_): edit servo_axis.yaml or gen_scanner.py and run it, not this file.
+# The two servo axes are servo_axis.yaml, included twice (prefixes az_ and el_; the elevation
+# axis with its own parameters): their parameters are az_K_t, el_K_p, ...
 bondgraph: scanner
 parameters:
   deg: "pi/180"
@@ -77,70 +77,6 @@ parameters:
   r0: 0
   alpha0: 0
   epsilon0: 0
-  # azimuth servo (docs/model.md section 4, docs/servo.md)
-  az_K_t: 0.12
-  az_R_dc: 1.2
-  az_L_a: 2.0e-3
-  az_R_cs: 0.05
-  az_G_cs: 20
-  az_K_ea: 5
-  az_T_ea: 5.0e-4
-  az_A_p: 10
-  az_V_bus: 48
-  az_aw_ea: "1/(az_A_p*az_K_ea)"
-  az_J_m: 6.0e-5
-  az_R_vm: 2.0e-5
-  az_k_s: 7.0
-  az_c_s: 1.0e-4
-  az_N_2: 60
-  az_K_p: 110
-  az_K_v: 8
-  az_K_i: 30
-  az_u_i_max: 3
-  az_T_aw: 0.05
-  az_u_max: 10
-  az_travel: "60*deg"
-  az_rate_max: "120*deg"
-  az_rate_ramp: "10*deg"
-  az_slew_max: az_rate_max
-  az_e_int: "0.5*deg"
-  az_K_gp: "-az_K_v"
-  az_K_vv: az_K_v
-  az_K_fv: "az_N_2*az_R_vm*az_G_cs*az_R_cs/az_K_t"
-  az_K_gv: "-(az_K_vv + az_K_fv)"
-  az_T_bump: 0.02
-  # elevation servo (docs/model.md section 4, docs/servo.md)
-  el_K_t: 0.10
-  el_R_dc: 1.4
-  el_L_a: 1.8e-3
-  el_R_cs: 0.05
-  el_G_cs: 20
-  el_K_ea: 5
-  el_T_ea: 5.0e-4
-  el_A_p: 10
-  el_V_bus: 48
-  el_aw_ea: "1/(el_A_p*el_K_ea)"
-  el_J_m: 4.5e-5
-  el_R_vm: 2.0e-5
-  el_k_s: 6.0
-  el_c_s: 1.0e-4
-  el_N_2: 50
-  el_K_p: 700
-  el_K_v: 24
-  el_K_i: 300
-  el_u_i_max: 8
-  el_T_aw: 0.05
-  el_u_max: 10
-  el_travel: "60*deg"
-  el_rate_max: "120*deg"
-  el_rate_ramp: "10*deg"
-  el_slew_max: el_rate_max
-  el_e_int: "0.5*deg"
-  el_K_gp: "-el_K_v"
-  el_K_vv: el_K_v
-  el_K_fv: "el_N_2*el_R_vm*el_G_cs*el_R_cs/el_K_t"
-  el_K_gv: "-(el_K_vv + el_K_fv)"
-  el_T_bump: 0.02
   # aircraft initial momenta: J_B omega_0 (the tensor with -Jxz), m_B v_0
   hB1: "Ixx*p0 - Jxz*r0"
   hB2: "Iyy*q0"
@@ -154,7 +90,7 @@ parameters:
   wA1: "cos(epsilon0)*wG1 - sin(epsilon0)*wG3"
   wA2: wG2
   wA3: "sin(epsilon0)*wG1 + cos(epsilon0)*wG3"
-discrete: {az_mode: 0, az_xb: 0, az_t_sw: 0, el_mode: 0, el_xb: 0, el_t_sw: 0, aircraft_control: 1}
+discrete: {aircraft_control: 1}   # each servo axis brings its own: az_mode, az_xb, az_t_sw, el_...
 elements:
   # ==== aircraft (figure 2): rotation in B with the Euler junction structure
   W_B:  {type: "1"}                                        # omega_B = (p, q, r)
@@ -232,102 +168,6 @@ elements:
   V_A:  {type: "1"}
   M_A:  {type: I, i: [[m_A, 0, 0], [0, m_A, 0], [0, 0, m_A]]}
   SE_A: {type: Se, e: [0, 0, "m_A*g"]}
-  # ==== azimuth servo (prefix az_): the elements of servo_axis.yaml, the load being the gimbal box
-  # ---- measurements and demands
-  az_rate_m: {type: function, y: "f(az_J_m)/az_N_2"}
-  az_th_d: {type: function, y: "min(max(cb(az_theta_d), -az_travel), az_travel)"}
-  az_dth: {type: function, y: "s(az_th_d) - s(alpha)"}
-  # ---- position control (figure 6): P with the virtual rate limit, rate term, integral,
-  # disturbance feedforward
-  az_u_p: {type: function, y: "min(max(az_K_p*s(az_dth), -az_K_v*az_slew_max), az_K_v*az_slew_max)"}
-  az_u_mp: {type: function, y: "s(az_u_p) + az_K_v*(cb(az_rate_d) - s(az_rate_m)) + s(az_u_i) + az_K_gp*cb(az_g)"}
-  # ---- velocity control (figure 4): rate demand limited by the ramped theta_limit
-  az_lim: {type: function, y: "if(cb(az_rate_d) == 0, az_rate_max, az_rate_max*min(1, max(0, (az_travel - if(cb(az_rate_d) > 0, s(alpha), -s(alpha)))/az_rate_ramp)))"}
-  az_w_d: {type: function, y: "min(max(cb(az_rate_d), -s(az_lim)), s(az_lim))"}
-  az_u_vm: {type: function, y: "az_K_vv*(s(az_w_d) - s(az_rate_m)) + az_K_fv*s(az_w_d) + az_K_gv*cb(az_g)"}
-  # ---- the command SE_3: the active law plus the bumpless offset, clamped
-  az_x_b: {type: function, y: "d(az_xb)*exp(-(t - d(az_t_sw))/az_T_bump)"}
-  az_u_raw: {type: function, y: "if(d(az_mode) == 0, s(az_u_mp), s(az_u_vm)) + s(az_x_b)"}
-  az_u: {type: function, y: "min(max(s(az_u_raw), -az_u_max), az_u_max)"}
-  # ---- the position integral: conditional gain w(dth), back-calculation that only unwinds,
-  # held at +-u_i_max (docs/servo.md, srv_position_integrator_rate)
-  az_ae: {type: function, y: "abs(s(az_dth))"}
-  az_slew_a: {type: function, y: "s(az_ae)*abs(az_K_p)/(az_K_v*az_slew_max)"}
-  az_w_i: {type: function, y: "if(s(az_ae) > az_e_int, (2 - az_e_int/s(az_ae))*az_e_int/s(az_ae), 1)*if(s(az_slew_a) >= 1, 0, if(s(az_slew_a) > 0.5, 1 - (2*s(az_slew_a) - 1)^2*(3 - 2*(2*s(az_slew_a) - 1)), 1))"}
-  az_aw: {type: function, y: "(s(az_u) - s(az_u_raw))/az_T_aw"}
-  az_fade: {type: function, y: "min(max(if(s(az_aw) < 0, s(az_u_i), -s(az_u_i))/0.1, 0), 1)"}
-  az_r_i: {type: function, y: "az_K_i*s(az_dth)*s(az_w_i) + s(az_fade)*s(az_aw)"}
-  az_u_i: {type: integrator, u: "if(d(az_mode) == 0, if(s(az_u_i) >= az_u_i_max, min(s(az_r_i), 0), if(s(az_u_i) <= -az_u_i_max, max(s(az_r_i), 0), s(az_r_i))), 0)", y0: 0}
-  # ---- current amplifier (figures 9-11): current sensor, PI error amplifier, power stage
-  az_v_cs: {type: function, y: "az_G_cs*az_R_cs*f(az_J_e)"}
-  az_e_ea: {type: function, y: "s(az_u) - s(az_v_cs)"}
-  az_x_ea: {type: integrator, u: "s(az_e_ea) + az_aw_ea*(e(az_SE_1) - az_A_p*s(az_v_e))", y0: 0}
-  az_v_e: {type: function, y: "az_K_ea*(s(az_e_ea) + s(az_x_ea)/az_T_ea)"}
-  # the power stage (the paper's TF_1, ratio A_p) drawn from the bus: its clamped output is a
-  # modulated effort source on the winding (a signal limit, as in servo/src)
-  az_SE_1: {type: MSe, e: "min(max(az_A_p*s(az_v_e), -az_V_bus), az_V_bus)"}
-  # ---- power: winding, motor GY_2, rotor J_m with R_6, gearbox C_1 (and its damping), TF_4
-  az_J_e: {type: "1"}
-  az_R_dc: {type: R, r: az_R_dc}
-  az_R_cs: {type: R, r: az_R_cs}
-  az_L_a: {type: I, i: az_L_a, p0: 0}
-  az_GY_2: {type: GY, r: az_K_t}
-  az_J_w: {type: "1"}
-  az_J_m: {type: I, i: az_J_m, p0: 0}
-  az_R_6: {type: R, r: az_R_vm}
-  az_Z_s: {type: "0"}
-  az_J_d: {type: "1"}
-  az_C_1: {type: C, c: "1/az_k_s", q0: 0}
-  az_R_s: {type: R, r: az_c_s}
-  az_TF_4: {type: TF, m: "1/az_N_2"}
-  # ==== elevation servo (prefix el_): the elements of servo_axis.yaml, the load being the antenna
-  # ---- measurements and demands
-  el_rate_m: {type: function, y: "f(el_J_m)/el_N_2"}
-  el_th_d: {type: function, y: "min(max(cb(el_theta_d), -el_travel), el_travel)"}
-  el_dth: {type: function, y: "s(el_th_d) - s(epsilon)"}
-  # ---- position control (figure 6): P with the virtual rate limit, rate term, integral,
-  # disturbance feedforward
-  el_u_p: {type: function, y: "min(max(el_K_p*s(el_dth), -el_K_v*el_slew_max), el_K_v*el_slew_max)"}
-  el_u_mp: {type: function, y: "s(el_u_p) + el_K_v*(cb(el_rate_d) - s(el_rate_m)) + s(el_u_i) + el_K_gp*cb(el_g)"}
-  # ---- velocity control (figure 4): rate demand limited by the ramped theta_limit
-  el_lim: {type: function, y: "if(cb(el_rate_d) == 0, el_rate_max, el_rate_max*min(1, max(0, (el_travel - if(cb(el_rate_d) > 0, s(epsilon), -s(epsilon)))/el_rate_ramp)))"}
-  el_w_d: {type: function, y: "min(max(cb(el_rate_d), -s(el_lim)), s(el_lim))"}
-  el_u_vm: {type: function, y: "el_K_vv*(s(el_w_d) - s(el_rate_m)) + el_K_fv*s(el_w_d) + el_K_gv*cb(el_g)"}
-  # ---- the command SE_3: the active law plus the bumpless offset, clamped
-  el_x_b: {type: function, y: "d(el_xb)*exp(-(t - d(el_t_sw))/el_T_bump)"}
-  el_u_raw: {type: function, y: "if(d(el_mode) == 0, s(el_u_mp), s(el_u_vm)) + s(el_x_b)"}
-  el_u: {type: function, y: "min(max(s(el_u_raw), -el_u_max), el_u_max)"}
-  # ---- the position integral: conditional gain w(dth), back-calculation that only unwinds,
-  # held at +-u_i_max (docs/servo.md, srv_position_integrator_rate)
-  el_ae: {type: function, y: "abs(s(el_dth))"}
-  el_slew_a: {type: function, y: "s(el_ae)*abs(el_K_p)/(el_K_v*el_slew_max)"}
-  el_w_i: {type: function, y: "if(s(el_ae) > el_e_int, (2 - el_e_int/s(el_ae))*el_e_int/s(el_ae), 1)*if(s(el_slew_a) >= 1, 0, if(s(el_slew_a) > 0.5, 1 - (2*s(el_slew_a) - 1)^2*(3 - 2*(2*s(el_slew_a) - 1)), 1))"}
-  el_aw: {type: function, y: "(s(el_u) - s(el_u_raw))/el_T_aw"}
-  el_fade: {type: function, y: "min(max(if(s(el_aw) < 0, s(el_u_i), -s(el_u_i))/0.1, 0), 1)"}
-  el_r_i: {type: function, y: "el_K_i*s(el_dth)*s(el_w_i) + s(el_fade)*s(el_aw)"}
-  el_u_i: {type: integrator, u: "if(d(el_mode) == 0, if(s(el_u_i) >= el_u_i_max, min(s(el_r_i), 0), if(s(el_u_i) <= -el_u_i_max, max(s(el_r_i), 0), s(el_r_i))), 0)", y0: 0}
-  # ---- current amplifier (figures 9-11): current sensor, PI error amplifier, power stage
-  el_v_cs: {type: function, y: "el_G_cs*el_R_cs*f(el_J_e)"}
-  el_e_ea: {type: function, y: "s(el_u) - s(el_v_cs)"}
-  el_x_ea: {type: integrator, u: "s(el_e_ea) + el_aw_ea*(e(el_SE_1) - el_A_p*s(el_v_e))", y0: 0}
-  el_v_e: {type: function, y: "el_K_ea*(s(el_e_ea) + s(el_x_ea)/el_T_ea)"}
-  # the power stage (the paper's TF_1, ratio A_p) drawn from the bus: its clamped output is a
-  # modulated effort source on the winding (a signal limit, as in servo/src)
-  el_SE_1: {type: MSe, e: "min(max(el_A_p*s(el_v_e), -el_V_bus), el_V_bus)"}
-  # ---- power: winding, motor GY_2, rotor J_m with R_6, gearbox C_1 (and its damping), TF_4
-  el_J_e: {type: "1"}
-  el_R_dc: {type: R, r: el_R_dc}
-  el_R_cs: {type: R, r: el_R_cs}
-  el_L_a: {type: I, i: el_L_a, p0: 0}
-  el_GY_2: {type: GY, r: el_K_t}
-  el_J_w: {type: "1"}
-  el_J_m: {type: I, i: el_J_m, p0: 0}
-  el_R_6: {type: R, r: el_R_vm}
-  el_Z_s: {type: "0"}
-  el_J_d: {type: "1"}
-  el_C_1: {type: C, c: "1/el_k_s", q0: 0}
-  el_R_s: {type: R, r: el_c_s}
-  el_TF_4: {type: TF, m: "1/el_N_2"}
 bonds:
   # aircraft rotation
   - {from: W_B, to: I_B, dim: 3}
@@ -413,34 +253,18 @@ bonds:
   - {from: Z_A, to: V_A, dim: 3, name: bvA}
   - {from: V_A, to: M_A, dim: 3}
   - {from: SE_A, to: V_A, dim: 3, name: bgA}
-  - [az_SE_1, az_J_e]
-  - [az_J_e, az_R_dc]
-  - [az_J_e, az_R_cs]
-  - [az_J_e, az_L_a]
-  - [az_J_e, az_GY_2]
-  - [az_GY_2, az_J_w]
-  - [az_J_w, az_J_m]
-  - [az_J_w, az_R_6]
-  - [az_J_w, az_Z_s]
-  - [az_Z_s, az_J_d]
-  - [az_J_d, az_C_1]
-  - [az_J_d, az_R_s]
-  - [az_Z_s, az_TF_4]
-  - {from: az_TF_4, to: theta_21, name: b19}   # the servo torque (bond 19 of the paper)
-  - [el_SE_1, el_J_e]
-  - [el_J_e, el_R_dc]
-  - [el_J_e, el_R_cs]
-  - [el_J_e, el_L_a]
-  - [el_J_e, el_GY_2]
-  - [el_GY_2, el_J_w]
-  - [el_J_w, el_J_m]
-  - [el_J_w, el_R_6]
-  - [el_J_w, el_Z_s]
-  - [el_Z_s, el_J_d]
-  - [el_J_d, el_C_1]
-  - [el_J_d, el_R_s]
-  - [el_Z_s, el_TF_4]
-  - {from: el_TF_4, to: theta_22, name: b119}   # the servo torque (bond 119 of the paper)
+# ==== the two servo axes (paper IV, figure 8): servo_axis.yaml's elements under a prefix, its
+# load (W_L, I_L) left out and its bond 19 joined to the joint's 0-junction, its resolver angle
+# theta_L replaced by the joint angle
+include:
+  - file: servo_axis.yaml
+    prefix: az_
+    replace: {theta_L: alpha, W_L: theta_21, I_L: ~, b19: b19}
+  - file: servo_axis.yaml
+    prefix: el_
+    parameters: {K_t: 0.10, R_dc: 1.4, L_a: 1.8e-3, J_m: 4.5e-5, k_s: 6.0, N_2: 50, K_p: 700,
+                 K_v: 24, K_i: 300, u_i_max: 8}
+    replace: {theta_L: epsilon, W_L: theta_22, I_L: ~, b19: b119}
 outputs:
   - {x: "s(pos)[1]"}
   - {y: "s(pos)[2]"}

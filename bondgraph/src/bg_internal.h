@@ -98,8 +98,18 @@ typedef struct bg_discrete {
     int slot;       /* its variable slot (analysis) */
 } bg_discrete;
 
+/* While an included file is read: its names get a prefix, or are replaced by names of the
+ * including file (to[k] NULL: the element is left out, with its bonds). */
+typedef struct bg_scope {
+    int active;
+    char prefix[BG_NAME];
+    const char *const *from, *const *to;
+    int n;
+} bg_scope;
+
 struct bg_model {
     char name[BG_NAME];
+    bg_scope scope;
     char file[256];
     int cur_line; /* line of the item being loaded (0 through the C API) */
     bg_param *params;
@@ -159,6 +169,11 @@ int bg_fail(char *err, size_t errlen, int code, const bg_model *m, int line, con
 int bg_find_elem(const bg_model *m, const char *name);
 /* Index of the bond or -1. */
 int bg_find_bond(const bg_model *m, const char *name);
+/* The model's name for name read in an included file (replaced or prefixed; name itself outside
+ * an include), written into buf; NULL when the include leaves that element out. */
+const char *bg_scoped_name(const bg_model *m, const char *name, char *buf, size_t n);
+/* Nonzero when an include's replace map names name (left out or stood in for). */
+int bg_scope_replaced(const bg_model *m, const char *name);
 /* Index of the callback registered as name, or -1. */
 int bg_find_callback(const bg_model *m, const char *name);
 /* 0 when every cb(name) of the model has a registered callback (after analysis); else

@@ -459,6 +459,12 @@ int bg_expr_ref(const bg_expr *x, int k, const char **name)
     return x->refs[k].kind;
 }
 
+void bg_expr_rename_ref(bg_expr *x, int k, const char *name)
+{
+    if (x && k >= 0 && k < x->nrefs)
+        snprintf(x->refs[k].name, sizeof x->refs[k].name, "%s", name);
+}
+
 void bg_expr_set_slot(bg_expr *x, int k, int slot)
 {
     if (x && k >= 0 && k < x->nrefs) x->refs[k].slot = slot;

@@ -48,6 +48,8 @@ int bg_expr_ref(const bg_expr *x, int k, const char **name);
 int bg_expr_ref_comp(const bg_expr *x, int k);
 /* Set the variable slot that reference k reads (for BG_REF_CB: the callback index). */
 void bg_expr_set_slot(bg_expr *x, int k, int slot);
+/* Rename reference k (an include's names become the model's). */
+void bg_expr_rename_ref(bg_expr *x, int k, const char *name);
 /* The slot of reference k (-1 until set). */
 int bg_expr_slot(const bg_expr *x, int k);
 

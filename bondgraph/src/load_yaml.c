@@ -16,6 +16,15 @@ typedef struct loader {
     const double *values;
     int n;
     int *used; /* which overrides matched a parameter of the file */
+    /* inside an include: its own parameter values by the included file's names */
+    const char *const *inc_names;
+    const double *inc_values;
+    int inc_n;
+    int *inc_used;
+    int is_include, include_outputs;
+    int nbond; /* bonds read so far in this file (names of unnamed bonds in an include) */
+    int phase; /* of an include: 1 its parameters, discrete variables and elements, 2 its bonds
+                * and outputs (0: a whole file) */
 } loader;
 
 static int line_of(const yaml_node_t *n)
@@ -77,13 +86,21 @@ static int load_parameters(loader *L, yaml_node_t *n)
         }
         double val = bg_expr_const_value(x);
         bg_expr_free(x);
+        for (int o = 0; o < L->inc_n; o++) /* the include's value replaces the file's */
+            if (!strcmp(L->inc_names[o], name)) {
+                val = L->inc_values[o];
+                L->inc_used[o] = 1;
+            }
+        char buf[2 * BG_NAME];
+        const char *full = bg_scoped_name(L->m, name, buf, sizeof buf);
+        if (!full) return fail(L, k, "parameters", "'%s' is replaced by the include", name);
         for (int o = 0; o < L->n; o++) /* an override replaces the file's value */
-            if (!strcmp(L->names[o], name)) {
+            if (!strcmp(L->names[o], full)) {
                 val = L->values[o];
                 L->used[o] = 1;
             }
-        if (bg_model_set_parameter(L->m, name, val))
-            return fail(L, k, "parameters", "bad parameter name '%s'", name);
+        if (bg_model_set_parameter(L->m, full, val))
+            return fail(L, k, "parameters", "bad parameter name '%s'", full);
     }
     return 0;
 }
@@ -108,7 +125,10 @@ static int load_discrete(loader *L, yaml_node_t *n)
         double val = bg_expr_const_value(x);
         bg_expr_free(x);
         L->m->cur_line = line_of(k);
-        int rc = bg_model_add_discrete(L->m, name, val, L->err, L->errlen);
+        char buf[2 * BG_NAME];
+        if (bg_scope_replaced(L->m, name)) continue; /* the including file's stands in */
+        const char *full = bg_scoped_name(L->m, name, buf, sizeof buf);
+        int rc = bg_model_add_discrete(L->m, full, val, L->err, L->errlen);
         if (rc < 0) return rc;
     }
     return 0;
@@ -160,6 +180,9 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
 {
     const char *name = scalar(k);
     if (!name) return fail(L, k, NULL, "an element name must be a scalar%s", NULL);
+    char buf[2 * BG_NAME];
+    if (bg_scope_replaced(L->m, name)) return 0; /* left out, or the including file's stands in */
+    name = bg_scoped_name(L->m, name, buf, sizeof buf);
     L->m->cur_line = line_of(k);
     if (v->type != YAML_MAPPING_NODE)
         return fail(L, v, name, "an element is a mapping {type: ..., ...}%s", NULL);
@@ -290,6 +313,19 @@ static int load_bond(loader *L, yaml_node_t *b)
         }
     }
     if (!from || !to) return fail(L, b, "bonds", "a bond needs from and to%s", NULL);
+    char fb[2 * BG_NAME], tb[2 * BG_NAME], nb[2 * BG_NAME], auto_name[32];
+    L->nbond++;
+    if (L->m->scope.active) {
+        from = bg_scoped_name(L->m, from, fb, sizeof fb);
+        to = bg_scoped_name(L->m, to, tb, sizeof tb);
+        if (!from || !to) return 0; /* to an element the include leaves out */
+        if (!name) { /* the included file's own b<k>, prefixed */
+            snprintf(auto_name, sizeof auto_name, "b%d", L->nbond);
+            name = auto_name;
+        }
+        name = bg_scoped_name(L->m, name, nb, sizeof nb);
+        if (!name) return fail(L, b, "bonds", "a bond cannot be left out by name%s", NULL);
+    }
     int rc = bg_model_add_bond(L->m, from, to, name, L->err, L->errlen);
     if (rc < 0) return rc;
     if (dim) {
@@ -301,43 +337,205 @@ static int load_bond(loader *L, yaml_node_t *b)
     return 0;
 }
 
+static int load_doc(loader *L, yaml_node_t *root);
+
+/* Null in YAML: ~, null or nothing. */
+static int is_null(const yaml_node_t *n)
+{
+    const char *s = scalar(n);
+    return s && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+           (!s[0] || !strcmp(s, "~") || !strcmp(s, "null"));
+}
+
+#define MAXINC 64
+
+/* One include entry: {file: F, prefix: P, parameters: {name: value}, replace: {name: name or ~},
+ * outputs: true|false}. The included file's parameters, discrete variables, elements and bonds
+ * join the model with the prefix; replace maps its names to the including file's (~ leaves an
+ * element out, with its bonds); parameters override its values (expressions of the including
+ * file's parameters). */
+static int load_include(loader *L, yaml_node_t *e, int phase)
+{
+    if (e->type != YAML_MAPPING_NODE)
+        return fail(L, e, "include", "an include is {file: , prefix: , parameters: , replace: }%s",
+                    NULL);
+    const char *file = NULL, *prefix = "";
+    yaml_node_t *pars = NULL, *repl = NULL;
+    int outputs = 0;
+    for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top; p++) {
+        const char *key = scalar(node(L, p->key));
+        yaml_node_t *v = node(L, p->value);
+        if (!key) return fail(L, e, "include", "keys are scalars%s", NULL);
+        if (!strcmp(key, "file"))
+            file = scalar(v);
+        else if (!strcmp(key, "prefix"))
+            prefix = scalar(v) ? scalar(v) : "";
+        else if (!strcmp(key, "parameters"))
+            pars = v;
+        else if (!strcmp(key, "replace"))
+            repl = v;
+        else if (!strcmp(key, "outputs"))
+            outputs = scalar(v) && !strcmp(scalar(v), "true");
+        else
+            return fail(L, v, "include",
+                        "unknown field '%s' (file, prefix, parameters, replace, outputs)", key);
+    }
+    if (!file) return fail(L, e, "include", "an include needs its file%s", NULL);
+    if (strlen(prefix) >= BG_NAME / 2) return fail(L, e, "include", "prefix too long%s", NULL);
+    /* its parameter values, in the including file's terms */
+    const char *inames[MAXINC], *from[MAXINC], *to[MAXINC];
+    double ivalues[MAXINC];
+    int ni = 0, nr = 0, iused[MAXINC] = {0};
+    if (pars && pars->type == YAML_MAPPING_NODE)
+        for (yaml_node_pair_t *p = pars->data.mapping.pairs.start;
+             p < pars->data.mapping.pairs.top && ni < MAXINC; p++) {
+            yaml_node_t *v = node(L, p->value);
+            const char *name = scalar(node(L, p->key)), *text = scalar(v);
+            char msg[200];
+            bg_expr *x = text ? bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg)
+                              : NULL;
+            if (!name || !x || !bg_expr_is_const(x)) {
+                bg_expr_free(x);
+                return fail(L, v, "include", "parameters: %s is not a number or an expression of "
+                            "parameters", name ? name : "?");
+            }
+            inames[ni] = name;
+            ivalues[ni++] = bg_expr_const_value(x);
+            bg_expr_free(x);
+        }
+    else if (pars)
+        return fail(L, pars, "include", "parameters: a mapping {name: value}%s", NULL);
+    if (repl && repl->type == YAML_MAPPING_NODE)
+        for (yaml_node_pair_t *p = repl->data.mapping.pairs.start;
+             p < repl->data.mapping.pairs.top && nr < MAXINC; p++) {
+            yaml_node_t *v = node(L, p->value);
+            from[nr] = scalar(node(L, p->key));
+            to[nr] = is_null(v) ? NULL : scalar(v);
+            if (!from[nr] || (!to[nr] && !is_null(v)))
+                return fail(L, v, "include", "replace: name: name (or ~ to leave it out)%s", NULL);
+            nr++;
+        }
+    else if (repl)
+        return fail(L, repl, "include", "replace: a mapping {name: name or ~}%s", NULL);
+    /* the file, next to the including one */
+    char path[sizeof L->m->file];
+    const char *slash = strrchr(L->m->file, '/');
+    int w = (file[0] == '/' || !slash)
+                ? snprintf(path, sizeof path, "%s", file)
+                : snprintf(path, sizeof path, "%.*s/%s", (int)(slash - L->m->file), L->m->file,
+                           file);
+    if (w < 0 || (size_t)w >= sizeof path)
+        return fail(L, e, "include", "the path of %s is too long", file);
+    FILE *f = fopen(path, "rb");
+    if (!f) return fail(L, e, "include", "cannot open %s", path);
+    yaml_parser_t parser;
+    yaml_document_t doc;
+    if (!yaml_parser_initialize(&parser)) {
+        fclose(f);
+        return BG_ERR_NOMEM;
+    }
+    yaml_parser_set_input_file(&parser, f);
+    char outer_file[sizeof L->m->file];
+    memcpy(outer_file, L->m->file, sizeof outer_file);
+    int rc;
+    if (!yaml_parser_load(&parser, &doc)) {
+        memcpy(L->m->file, path, sizeof path);
+        rc = bg_fail(L->err, L->errlen, BG_ERR_PARSE, L->m, (int)parser.problem_mark.line + 1,
+                     NULL, "YAML syntax: %s", parser.problem ? parser.problem : "error");
+        memcpy(L->m->file, outer_file, sizeof outer_file);
+        yaml_parser_delete(&parser);
+        fclose(f);
+        return rc;
+    }
+    loader I = *L;
+    I.doc = &doc;
+    I.inc_names = inames;
+    I.inc_values = ivalues;
+    I.inc_n = ni;
+    I.inc_used = iused;
+    I.is_include = 1;
+    I.include_outputs = outputs;
+    I.nbond = 0;
+    I.phase = phase;
+    bg_scope *sc = &L->m->scope;
+    sc->active = 1;
+    snprintf(sc->prefix, sizeof sc->prefix, "%s", prefix);
+    sc->from = from;
+    sc->to = to;
+    sc->n = nr;
+    memcpy(L->m->file, path, sizeof path); /* its errors name its own file */
+    rc = load_doc(&I, yaml_document_get_root_node(&doc));
+    memset(sc, 0, sizeof *sc);
+    memcpy(L->m->file, outer_file, sizeof outer_file);
+    yaml_document_delete(&doc);
+    yaml_parser_delete(&parser);
+    fclose(f);
+    for (int o = 0; o < ni && !rc && phase == 1; o++)
+        if (!iused[o])
+            rc = fail(L, pars, "include", "parameters: %s is not a parameter of the included file",
+                      inames[o]);
+    return rc;
+}
+
+static int load_includes(loader *L, yaml_node_t *n, int phase)
+{
+    if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "include", "include is a list%s", NULL);
+    for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+         it++) {
+        int rc = load_include(L, node(L, *it), phase);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
 static int load_doc(loader *L, yaml_node_t *root)
 {
     if (!root || root->type != YAML_MAPPING_NODE)
         return fail(L, root, NULL,
                     "a bond-graph file is a mapping with bondgraph, elements, bonds%s", NULL);
-    static const char *const order[] = {"bondgraph", "parameters", "elements",
-                                        "bonds",     "outputs",    "discrete"};
-    yaml_node_t *sect[6] = {0};
+    static const char *const order[] = {"bondgraph", "parameters", "elements", "bonds",
+                                        "outputs",   "discrete",   "include"};
+    yaml_node_t *sect[7] = {0};
     for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
          p++) {
         yaml_node_t *k = node(L, p->key);
         const char *key = scalar(k);
         int found = -1;
-        for (int i = 0; i < 6 && key; i++)
+        for (int i = 0; i < 7 && key; i++)
             if (!strcmp(key, order[i])) found = i;
         if (found < 0)
             return fail(L, k, NULL,
-                        "unknown key '%s' (bondgraph, parameters, discrete, elements, bonds, "
-                        "outputs)",
+                        "unknown key '%s' (bondgraph, parameters, discrete, elements, include, "
+                        "bonds, outputs)",
                         key ? key : "?");
+        if (found == 6 && L->is_include)
+            return fail(L, k, NULL, "an included file cannot include others%s", NULL);
         sect[found] = node(L, p->value);
     }
     int rc;
-    if (sect[0] && scalar(sect[0])) snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
-    if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
-    if (sect[5] && (rc = load_discrete(L, sect[5]))) return rc;
-    if (!sect[2] || sect[2]->type != YAML_MAPPING_NODE)
-        return fail(L, sect[2] ? sect[2] : root, "elements", "elements must be a mapping%s", NULL);
-    for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;
-         p < sect[2]->data.mapping.pairs.top; p++)
-        if ((rc = load_element(L, node(L, p->key), node(L, p->value)))) return rc;
+    if (sect[0] && scalar(sect[0]) && !L->is_include)
+        snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
+    if (L->phase != 2) {
+        if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
+        if (sect[5] && (rc = load_discrete(L, sect[5]))) return rc;
+        if (!sect[2] || sect[2]->type != YAML_MAPPING_NODE)
+            return fail(L, sect[2] ? sect[2] : root, "elements", "elements must be a mapping%s",
+                        NULL);
+        for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;
+             p < sect[2]->data.mapping.pairs.top; p++)
+            if ((rc = load_element(L, node(L, p->key), node(L, p->value)))) return rc;
+        /* the included elements exist before any bond is read, their bonds come after this
+         * file's (so that its unnamed bonds keep their numbers b1, b2, ...) */
+        if (sect[6] && (rc = load_includes(L, sect[6], 1))) return rc;
+    }
+    if (L->phase == 1) return 0;
     if (!sect[3] || sect[3]->type != YAML_SEQUENCE_NODE)
         return fail(L, sect[3] ? sect[3] : root, "bonds", "bonds must be a list%s", NULL);
     for (yaml_node_item_t *it = sect[3]->data.sequence.items.start;
          it < sect[3]->data.sequence.items.top; it++)
         if ((rc = load_bond(L, node(L, *it)))) return rc;
-    if (sect[4]) {
+    if (sect[6] && (rc = load_includes(L, sect[6], 2))) return rc;
+    if (sect[4] && (!L->is_include || L->include_outputs)) {
         if (sect[4]->type != YAML_SEQUENCE_NODE)
             return fail(L, sect[4], "outputs", "outputs must be a list%s", NULL);
         for (yaml_node_item_t *it = sect[4]->data.sequence.items.start;
@@ -402,7 +600,7 @@ bg_model *bg_model_load_with(const char *path, const char *const *names, const d
     }
     int used[64] = {0};
     if (n > 64) n = 64;
-    loader L = {m, &doc, err, errlen, names, values, n, used};
+    loader L = {m, &doc, err, errlen, names, values, n, used, NULL, NULL, 0, NULL, 0, 0, 0, 0};
     rc = load_doc(&L, yaml_document_get_root_node(&doc));
     for (int o = 0; o < n && !rc; o++)
         if (!used[o])

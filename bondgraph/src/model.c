@@ -115,9 +115,49 @@ void bg_model_destroy(bg_model *m)
     free(m);
 }
 
+const char *bg_scoped_name(const bg_model *m, const char *name, char *buf, size_t n)
+{
+    if (!m->scope.active) return name;
+    for (int k = 0; k < m->scope.n; k++)
+        if (!strcmp(m->scope.from[k], name)) return m->scope.to[k];
+    snprintf(buf, n, "%s%s", m->scope.prefix, name);
+    return buf;
+}
+
+int bg_scope_replaced(const bg_model *m, const char *name)
+{
+    for (int k = 0; m->scope.active && k < m->scope.n; k++)
+        if (!strcmp(m->scope.from[k], name)) return 1;
+    return 0;
+}
+
+/* Inside an include, the references of x are renamed to the model's names. Returns 0 or
+ * BG_ERR_INPUT (a reference to an element the include leaves out). */
+static int scope_expr(bg_model *m, bg_expr *x, const char *who, char *err, size_t errlen)
+{
+    if (!m->scope.active) return 0;
+    for (int k = 0; k < bg_expr_nrefs(x); k++) {
+        const char *nm;
+        bg_expr_ref(x, k, &nm);
+        char buf[2 * BG_NAME];
+        const char *to = bg_scoped_name(m, nm, buf, sizeof buf);
+        if (!to)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who,
+                           "refers to %s, which the include leaves out", nm);
+        if (strlen(to) >= BG_NAME)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who,
+                           "%s: name too long with the include's prefix", nm);
+        bg_expr_rename_ref(x, k, to);
+    }
+    return 0;
+}
+
 int bg_param_lookup_model(void *ctx, const char *name, double *value)
 {
     const bg_model *m = ctx;
+    char buf[2 * BG_NAME];
+    if (m->scope.active) name = bg_scoped_name(m, name, buf, sizeof buf); /* its own only */
+    if (!name) return 0;
     for (int i = 0; i < m->nparams; i++)
         if (!strcmp(m->params[i].name, name)) {
             *value = m->params[i].value;
@@ -261,6 +301,11 @@ static int parse_entry(bg_model *m, int i, const char *field, const char *text, 
         return bg_fail(err, errlen, BG_ERR_INPUT, m, line, element,
                        "%s: bad expression \"%.60s%s\": %s", field, text,
                        strlen(text) > 60 ? "..." : "", msg);
+    int src = scope_expr(m, x, element, err, errlen);
+    if (src) {
+        bg_expr_free(x);
+        return src;
+    }
     const char *why = NULL;
     if (is_init && !bg_expr_is_const(x))
         why = "an initial value must be a number or an expression of parameters";
@@ -490,6 +535,10 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
     if (!x)
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
                        "bad expression \"%.60s%s\": %s", text, strlen(text) > 60 ? "..." : "", msg);
+    if (scope_expr(m, x, "outputs", err, errlen)) {
+        bg_expr_free(x);
+        return BG_ERR_INPUT;
+    }
 
     if (grow((void **)&m->outputs, &m->capoutputs, m->noutputs + 1, sizeof *m->outputs)) {
         bg_expr_free(x);
@@ -497,6 +546,9 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
     }
     m->outputs[m->noutputs].x = x;
     m->outputs[m->noutputs].name[0] = 0;
+    if (m->scope.active) /* an included file's column: its text under the prefix */
+        snprintf(m->outputs[m->noutputs].name, sizeof m->outputs[0].name, "%.31s%.32s",
+                 m->scope.prefix, text);
     m->outputs[m->noutputs].line = m->cur_line;
     m->analyzed = 0;
     return m->noutputs++;
@@ -623,6 +675,8 @@ int bg_model_add_named_output(bg_model *m, const char *name, const char *text, c
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
                        "'%s' is not a column name (letters, digits, _)", name);
     int o = bg_model_add_output(m, text, err, errlen);
-    if (o >= 0) snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s", name);
+    if (o >= 0)
+        snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s%s",
+                 m->scope.active ? m->scope.prefix : "", name);
     return o;
 }

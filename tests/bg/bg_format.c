@@ -332,6 +332,71 @@ static void switched_source_at_a_stop(void **state)
     bg_model_destroy(m);
 }
 
+/* include: the same cell twice under two prefixes, with its own parameter values, its source
+ * left out and its junction bonded by the including file: two RC charges from one 10 V source,
+ * e_C = V0 (1 - exp(-t/(R C))) with R = 100 and 300 ohm, C = 1 mF (rtol 1e-10: 1e-7 V). Errors
+ * name the right file and line. */
+static void include_twice_with_prefixes(void **state)
+{
+    (void)state;
+    write_tmp("rc_cell", "bondgraph: rc_cell\n"
+                         "parameters: {V0: 10, R: 100, C: 1.0e-3}\n"
+                         "elements:\n"
+                         "  U: {type: Se, e: V0}\n"
+                         "  J: {type: \"1\"}\n"
+                         "  R1: {type: R, r: R}\n"
+                         "  C1: {type: C, c: C, q0: 0}\n"
+                         "bonds: [[U, J], [J, R1], [J, C1]]\n"
+                         "outputs: [e(C1)]\n");
+    const char *path = write_tmp("two_cells", "bondgraph: two_cells\n"
+                                              "parameters: {V: 10}\n"
+                                              "elements:\n"
+                                              "  S: {type: Se, e: V}\n"
+                                              "  N: {type: \"0\"}\n"
+                                              "include:\n"
+                                              "  - {file: rc_cell.yaml, prefix: a_, replace: {U: ~}}\n"
+                                              "  - {file: rc_cell.yaml, prefix: b_, replace: {U: ~},\n"
+                                              "     parameters: {R: 3*100}, outputs: true}\n"
+                                              "bonds: [[S, N], [N, a_J], [N, b_J]]\n"
+                                              "outputs: [e(a_C1)]\n");
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    if (!m) fprintf(stderr, "%s\n", err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    assert_string_equal(bg_model_output_name(m, 0), "b_e(C1)"); /* b_'s own, under its prefix */
+    assert_string_equal(bg_model_output_name(m, 1), "e(a_C1)");
+    bgt_run r;
+    assert_int_equal(bgt_simulate(m, &r, 1.0, 0.01, 1e-10, 1e-12), 0);
+    double worst = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        worst = fmax(worst, fabs(bgt_at(&r, i, 1) - 10 * (1 - exp(-t / 0.1))));
+        worst = fmax(worst, fabs(bgt_at(&r, i, 0) - 10 * (1 - exp(-t / 0.3))));
+    }
+    printf("two included RC cells: max error %.2e V\n", worst);
+    assert_true(worst < 1e-7);
+    bgt_free(&r);
+    bg_model_destroy(m);
+    /* errors: a missing file (the including file's line), a parameter the file lacks, a bad
+     * expression inside the included file (its own file and line) */
+    const char *w1[] = {"inc_missing.yaml:5: include: cannot open", "nothing.yaml"};
+    expect_error("inc_missing", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                                "  - {file: nothing.yaml, prefix: a_}\nbonds: [[S, S]]\n",
+                 w1, 2);
+    const char *w2[] = {"inc_param.yaml:5: include: parameters: Q is not a parameter"};
+    expect_error("inc_param", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                              "  - {file: rc_cell.yaml, prefix: a_, parameters: {Q: 1}}\n"
+                              "bonds: [[S, a_J]]\n",
+                 w2, 1);
+    write_tmp("bad_cell", "bondgraph: bad_cell\nelements:\n  J: {type: \"1\"}\n"
+                          "  R1: {type: R, r: \"2*zz\"}\nbonds: [[J, R1]]\n");
+    const char *w3[] = {"bad_cell.yaml:4: a_R1: r: bad expression", "zz"};
+    expect_error("inc_bad", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                            "  - {file: bad_cell.yaml, prefix: a_}\nbonds: [[S, a_J]]\n",
+                 w3, 2);
+}
+
 /* Nesting deeper than 256 levels fails with file:line: element (it crashed the recursive
  * descent with 200000 levels); 250 levels still parse and give the right value. */
 static void deep_nesting(void **state)
@@ -463,6 +528,7 @@ int main(void)
         cmocka_unit_test(dual_numbers_give_exact_derivatives),
         cmocka_unit_test(comparisons_step_and_if),
         cmocka_unit_test(switched_source_at_a_stop),
+        cmocka_unit_test(include_twice_with_prefixes),
         cmocka_unit_test(deep_nesting),
         cmocka_unit_test(outward_bond_warned),
         cmocka_unit_test(reserved_parameter_names),
