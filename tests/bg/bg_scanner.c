@@ -293,24 +293,27 @@ static int rig_observe(const srv_rig_sample *s, void *user)
 static int rig_demand(double t, double *theta_d, double *rate_d, double *u_ext, void *user)
 {
     (void)t;
-    (void)user;
-    *theta_d = 5 * DEG;
+    *theta_d = *(const double *)user;
     *rate_d = *u_ext = 0;
     return 0;
 }
 
-static void azimuth_step_against_the_rig(void **state)
+/* A step of one axis with the aircraft held (mass and inertia 1e12, no gravity, controls
+ * off) against the rig on that axis's rigid load: azimuth J_L = JGzz + m_G (cGx^2 + cGy^2) +
+ * JAzz + m_A (cAx^2 + cAy^2) at epsilon = 0, elevation JAyy + m_A (cAx^2 + cAz^2), the other
+ * axis held by its own servo. */
+static void step_against_the_rig(int elevation, double angle)
 {
-    (void)state;
     srv_params p;
-    srv_rig_config cfg = bgt_rig_config(&p, 0, 0.5, rig_demand, NULL);
+    srv_rig_config cfg = bgt_rig_config(&p, elevation, 0.5, rig_demand, &angle);
     static rig_trace rig;
+    memset(&rig, 0, sizeof rig);
     char err[1024];
     assert_int_equal(srv_rig_run(&cfg, rig_observe, &rig, NULL, err, sizeof err), 0);
 
     static double values[NIN];
     for (size_t k = 0; k < NIN; k++)
-        if (!strcmp(inputs[k], "az_theta_d")) values[k] = 5 * DEG;
+        values[k] = !strcmp(inputs[k], elevation ? "el_theta_d" : "az_theta_d") ? angle : 0;
     const char *names[] = {"m_B", "Ixx", "Iyy", "Izz", "Jxz", "g"};
     const double vals[] = {1e12, 1e12, 1e12, 1e12, 0, 0};
     bg_model *m = load_scanner(names, vals, 6, values);
@@ -319,23 +322,36 @@ static void azimuth_step_against_the_rig(void **state)
     assert_non_null(s);
     assert_int_equal(bg_sim_set_discrete(s, "aircraft_control", 0), 0);
     assert_int_equal(bg_sim_reset(s, err, sizeof err), 0);
-    double out[256], worst = 0, eps = 0;
-    int ca = col(m, "alpha"), ce = col(m, "epsilon");
+    double out[256], worst = 0, other = 0;
+    int ca = col(m, elevation ? "epsilon" : "alpha"), ce = col(m, elevation ? "alpha" : "epsilon");
     for (int k = 0; k <= 500; k++) {
         if (k) assert_int_equal(bg_sim_advance(s, k * 1e-3, err, sizeof err), 0);
         assert_int_equal(bg_sim_outputs(s, out), 0);
         worst = fmax(worst, fabs(out[ca] - rig.th[k]));
-        eps = fmax(eps, fabs(out[ce]));
+        other = fmax(other, fabs(out[ce]));
     }
-    printf("azimuth 5 deg step, aircraft held: max |alpha - rig| = %.2e deg, |epsilon| <= %.2e "
-           "deg, alpha(0.5 s) = %.4f deg (%ld steps)\n",
-           worst / DEG, eps / DEG, out[ca] / DEG, bg_sim_steps(s));
-    /* the rig's load is the rigid 0.7324 kg m^2; here the antenna is held in elevation by its
-     * own servo (it moves by |epsilon| above, which changes the azimuth inertia by about
-     * 2 m_A c_Ax c_Az epsilon), and the aircraft is 1e12: bound 1e-4 deg on the 5 deg step */
+    printf("%s %.0f deg step, aircraft held: max |angle - rig| = %.2e deg, the other axis within "
+           "%.2e deg, angle(0.5 s) = %.4f deg (%ld steps)\n",
+           elevation ? "elevation" : "azimuth", angle / DEG, worst / DEG, other / DEG,
+           out[ca] / DEG, bg_sim_steps(s));
+    /* the rig's load is rigid; here the other axis moves by the printed amount under the
+     * coupling (its offset CG), which changes the load by about 2 m_A c_Ax c_Az times that
+     * angle, and the aircraft is 1e12: bound 1e-4 deg on the step */
     assert_true(worst < 1e-4 * DEG);
     bg_sim_destroy(s);
     bg_model_destroy(m);
+}
+
+static void azimuth_step_against_the_rig(void **state)
+{
+    (void)state;
+    step_against_the_rig(0, 5 * DEG);
+}
+
+static void elevation_step_against_the_rig(void **state)
+{
+    (void)state;
+    step_against_the_rig(1, 5 * DEG);
 }
 
 int main(void)
@@ -344,6 +360,7 @@ int main(void)
         cmocka_unit_test(analysis_counts),
         cmocka_unit_test(torque_free_tumble),
         cmocka_unit_test(azimuth_step_against_the_rig),
+        cmocka_unit_test(elevation_step_against_the_rig),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
