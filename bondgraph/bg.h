@@ -100,7 +100,7 @@ void bg_model_destroy(bg_model *m);
  * (may be NULL). */
 bg_model *bg_model_load(const char *path, char *err, size_t errlen);
 
-/* Load a YAML bond graph with n (<= 64) parameters overridden: names[k] takes values[k]
+/* Load a YAML bond graph with n parameters overridden: names[k] takes values[k]
  * instead of the file's value (later parameters and expressions use the new value). A name
  * the file does not define is an error. Returns NULL on failure with a message in err. */
 bg_model *bg_model_load_with(const char *path, const char *const *names, const double *values,

@@ -598,14 +598,15 @@ bg_model *bg_model_load_with(const char *path, const char *const *names, const d
         bg_model_destroy(m);
         return NULL;
     }
-    int used[64] = {0};
-    if (n > 64) n = 64;
+    int *used = calloc((size_t)n + 1, sizeof(int)); /* which overrides the file has */
     loader L = {m, &doc, err, errlen, names, values, n, used, NULL, NULL, 0, NULL, 0, 0, 0, 0};
-    rc = load_doc(&L, yaml_document_get_root_node(&doc));
+    rc = used ? load_doc(&L, yaml_document_get_root_node(&doc))
+              : bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
     for (int o = 0; o < n && !rc; o++)
         if (!used[o])
             rc = bg_fail(err, errlen, BG_ERR_INPUT, m, 0, "parameters",
                          "no parameter '%s' in the file to override", names[o]);
+    free(used);
     m->cur_line = 0;
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);

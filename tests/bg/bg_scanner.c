@@ -104,6 +104,60 @@ static void analysis_counts(void **state)
     bg_model_destroy(m);
 }
 
+/* A scene passes all its values by name: more than 64 overrides (every servo parameter of
+ * both axes and the bodies', at their defaults) load, and the 66th is still checked: a
+ * misspelt last name is refused by name (bg_model_load_with cut the list at 64 silently). */
+static void many_overrides_by_name(void **state)
+{
+    (void)state;
+    static const char *const servo[] = {"K_t", "R_dc", "L_a", "R_cs", "G_cs", "K_ea", "T_ea",
+                                        "A_p", "V_bus", "J_m", "R_vm", "k_s", "c_s", "N_2",
+                                        "K_p", "K_v", "K_i", "u_i_max", "T_aw", "u_max"};
+    static const double az[] = {0.12, 1.2, 2.0e-3, 0.05, 20, 5, 5e-4, 10, 48, 6.0e-5,
+                                2.0e-5, 7.0, 1.0e-4, 60, 110, 8, 30, 3, 0.05, 10};
+    static const double el[] = {0.10, 1.4, 1.8e-3, 0.05, 20, 5, 5e-4, 10, 48, 4.5e-5,
+                                2.0e-5, 6.0, 1.0e-4, 50, 700, 24, 300, 8, 0.05, 10};
+    static const char *const body[] = {"m_B", "Ixx", "Iyy", "Izz", "Jxz", "m_G", "cGx", "cGz",
+                                       "JGxx", "JGyy", "JGzz", "m_A", "cAx", "cAz", "JAxx",
+                                       "JAyy", "JAzz", "rSx", "rSz", "c_d", "g", "n_max",
+                                       "attitude_wn", "attitude_zeta", "translation_wn",
+                                       "translation_zeta"};
+    static const double bv[] = {9295, 12875, 75674, 85552, 1331, 12, -0.05, 0.04, 0.25, 0.30,
+                                0.35, 9, 0.06, 0.01, 0.60, 0.32, 0.32, 5.8, 0.4, 120,
+                                9.80665, 9, 1.5, 0.8, 0.3, 0.9};
+    static char names[80][32];
+    const char *np[80];
+    double vals[80];
+    int n = 0;
+    for (int k = 0; k < 20; k++) {
+        snprintf(names[n], 32, "az_%s", servo[k]);
+        vals[n++] = az[k];
+        snprintf(names[n], 32, "el_%s", servo[k]);
+        vals[n++] = el[k];
+    }
+    for (int k = 0; k < 26; k++) {
+        snprintf(names[n], 32, "%s", body[k]);
+        vals[n++] = bv[k];
+    }
+    for (int k = 0; k < n; k++)
+        np[k] = names[k];
+    assert_true(n > 64);
+    static double values[NIN];
+    bg_model *m = load_scanner(np, vals, n, values);
+    bg_summary s;
+    assert_int_equal(bg_model_summary(m, &s), 0);
+    assert_int_equal(s.states, 26);
+    assert_int_equal(s.zcps, 18);
+    bg_model_destroy(m);
+    /* the last of them misspelt: refused by its name */
+    snprintf(names[n - 1], 32, "translation_zet");
+    char path[1024], err[512];
+    snprintf(path, sizeof path, "%s/bondgraph/models/scanner.yaml", SCANSIM_SOURCE_DIR);
+    assert_null(bg_model_load_with(path, np, vals, n, err, sizeof err));
+    printf("%d overrides; misspelt: %s\n", n, err);
+    assert_non_null(strstr(err, "no parameter 'translation_zet'"));
+}
+
 static void rot(int axis, double a, double R[3][3])
 {
     double c = cos(a), s = sin(a);
@@ -358,6 +412,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(analysis_counts),
+        cmocka_unit_test(many_overrides_by_name),
         cmocka_unit_test(torque_free_tumble),
         cmocka_unit_test(azimuth_step_against_the_rig),
         cmocka_unit_test(elevation_step_against_the_rig),
