@@ -376,22 +376,28 @@ static void step_against_the_rig(int elevation, double angle)
     assert_non_null(s);
     assert_int_equal(bg_sim_set_discrete(s, "aircraft_control", 0), 0);
     assert_int_equal(bg_sim_reset(s, err, sizeof err), 0);
-    double out[256], worst = 0, other = 0;
+    double out[256], worst = 0, other = 0, peak = 0, settle = 0;
     int ca = col(m, elevation ? "epsilon" : "alpha"), ce = col(m, elevation ? "alpha" : "epsilon");
     for (int k = 0; k <= 500; k++) {
         if (k) assert_int_equal(bg_sim_advance(s, k * 1e-3, err, sizeof err), 0);
         assert_int_equal(bg_sim_outputs(s, out), 0);
         worst = fmax(worst, fabs(out[ca] - rig.th[k]));
         other = fmax(other, fabs(out[ce]));
+        peak = fmax(peak, out[ca]);
+        if (fabs(out[ca] - angle) > 0.02 * angle) settle = k * 1e-3; /* last time outside 2 % */
     }
     printf("%s %.0f deg step, aircraft held: max |angle - rig| = %.2e deg, the other axis within "
-           "%.2e deg, angle(0.5 s) = %.4f deg (%ld steps)\n",
+           "%.2e deg; overshoot %.2f %%, 2 %% settling %.3f s (%ld steps)\n",
            elevation ? "elevation" : "azimuth", angle / DEG, worst / DEG, other / DEG,
-           out[ca] / DEG, bg_sim_steps(s));
+           100 * (peak / angle - 1), settle + 1e-3, bg_sim_steps(s));
     /* the rig's load is rigid; here the other axis moves by the printed amount under the
      * coupling (its offset CG), which changes the load by about 2 m_A c_Ax c_Az times that
      * angle, and the aircraft is 1e12: bound 1e-4 deg on the step */
     assert_true(worst < 1e-4 * DEG);
+    /* docs/model.md section 5: overshoot <= 10 %, 2 % settling <= 0.25 s (docs/servo.md
+     * measures 0.72 % and 0.210 s az, 0.45 % and 0.126 s el on the rig; here at 1 ms) */
+    assert_true(peak / angle - 1 <= 0.10);
+    assert_true(settle + 1e-3 <= 0.25);
     bg_sim_destroy(s);
     bg_model_destroy(m);
 }
