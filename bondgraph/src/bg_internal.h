@@ -102,9 +102,12 @@ typedef struct bg_discrete {
  * including file (to[k] NULL: the element is left out, with its bonds). */
 typedef struct bg_scope {
     int active;
-    char prefix[BG_NAME];
+    char prefix[BG_NAME];      /* of this file */
+    char full_prefix[BG_NAME]; /* of this file and those including it, outermost first */
     const char *const *from, *const *to;
     int n;
+    int depth;                     /* 1 for a file included by the one loaded */
+    const struct bg_scope *parent; /* the including file's scope, when it is included too */
 } bg_scope;
 
 struct bg_model {

@@ -457,15 +457,19 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
     I.include_outputs = outputs;
     I.nbond = 0;
     I.phase = phase;
-    bg_scope *sc = &L->m->scope;
+    bg_scope *sc = &L->m->scope, outer = *sc; /* an include inside an include: nested */
     sc->active = 1;
     snprintf(sc->prefix, sizeof sc->prefix, "%s", prefix);
+    snprintf(sc->full_prefix, sizeof sc->full_prefix, "%.31s%.31s",
+             outer.active ? outer.full_prefix : "", prefix);
     sc->from = from;
     sc->to = to;
     sc->n = nr;
+    sc->depth = outer.depth + 1;
+    sc->parent = outer.active ? &outer : NULL;
     memcpy(L->m->file, path, sizeof path); /* its errors name its own file */
     rc = load_doc(&I, yaml_document_get_root_node(&doc));
-    memset(sc, 0, sizeof *sc);
+    *sc = outer;
     memcpy(L->m->file, outer_file, sizeof outer_file);
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);
@@ -508,8 +512,9 @@ static int load_doc(loader *L, yaml_node_t *root)
                         "unknown key '%s' (bondgraph, parameters, discrete, elements, include, "
                         "bonds, outputs)",
                         key ? key : "?");
-        if (found == 6 && L->is_include)
-            return fail(L, k, NULL, "an included file cannot include others%s", NULL);
+        if (found == 6 && L->m->scope.depth >= 4)
+            return fail(L, k, NULL, "includes nested more than 4 deep (a file including "
+                                    "itself?)%s", NULL);
         sect[found] = node(L, p->value);
     }
     int rc;

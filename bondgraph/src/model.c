@@ -115,20 +115,52 @@ void bg_model_destroy(bg_model *m)
     free(m);
 }
 
+/* A name of the file of scope s in the model's terms: replaced (a name of the including file)
+ * or prefixed, then through the including file's own scope; NULL when left out. */
+static const char *scope_name(const bg_scope *s, const char *name, char *buf, size_t n)
+{
+    if (!s || !s->active || !name) return name;
+    const char *mid = NULL;
+    char tmp[2 * BG_NAME];
+    int replaced = 0;
+    for (int k = 0; k < s->n && !replaced; k++)
+        if (!strcmp(s->from[k], name)) {
+            mid = s->to[k];
+            replaced = 1;
+        }
+    if (!replaced) {
+        snprintf(tmp, sizeof tmp, "%.63s%.63s", s->prefix, name);
+        mid = tmp;
+    }
+    if (!mid) return NULL;
+    if (!s->parent) {
+        if (mid != buf) snprintf(buf, n, "%s", mid);
+        return buf;
+    }
+    char up[2 * BG_NAME];
+    snprintf(up, sizeof up, "%s", mid);
+    return scope_name(s->parent, up, buf, n);
+}
+
 const char *bg_scoped_name(const bg_model *m, const char *name, char *buf, size_t n)
 {
-    if (!m->scope.active) return name;
-    for (int k = 0; k < m->scope.n; k++)
-        if (!strcmp(m->scope.from[k], name)) return m->scope.to[k];
-    snprintf(buf, n, "%s%s", m->scope.prefix, name);
-    return buf;
+    return m->scope.active ? scope_name(&m->scope, name, buf, n) : name;
+}
+
+/* Nonzero when the file of scope s, or one including it, replaces name. */
+static int scope_replaced(const bg_scope *s, const char *name)
+{
+    if (!s || !s->active) return 0;
+    for (int k = 0; k < s->n; k++)
+        if (!strcmp(s->from[k], name)) return 1;
+    char mid[2 * BG_NAME];
+    snprintf(mid, sizeof mid, "%.63s%.63s", s->prefix, name);
+    return scope_replaced(s->parent, mid);
 }
 
 int bg_scope_replaced(const bg_model *m, const char *name)
 {
-    for (int k = 0; m->scope.active && k < m->scope.n; k++)
-        if (!strcmp(m->scope.from[k], name)) return 1;
-    return 0;
+    return scope_replaced(&m->scope, name);
 }
 
 /* Inside an include, the references of x are renamed to the model's names. Returns 0 or
@@ -548,7 +580,7 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
     m->outputs[m->noutputs].name[0] = 0;
     if (m->scope.active) /* an included file's column: its text under the prefix */
         snprintf(m->outputs[m->noutputs].name, sizeof m->outputs[0].name, "%.31s%.32s",
-                 m->scope.prefix, text);
+                 m->scope.full_prefix, text);
     m->outputs[m->noutputs].line = m->cur_line;
     m->analyzed = 0;
     return m->noutputs++;
@@ -677,6 +709,6 @@ int bg_model_add_named_output(bg_model *m, const char *name, const char *text, c
     int o = bg_model_add_output(m, text, err, errlen);
     if (o >= 0)
         snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s%s",
-                 m->scope.active ? m->scope.prefix : "", name);
+                 m->scope.active ? m->scope.full_prefix : "", name);
     return o;
 }

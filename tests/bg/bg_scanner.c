@@ -47,11 +47,12 @@ static const char net_power[] =
     "e(el_R_cs)*f(el_R_cs) - e(el_R_6)*f(el_R_6) - e(el_R_s)*f(el_R_s) - e(R_13)[1]*f(R_13)[1] - "
     "e(R_13)[2]*f(R_13)[2] - e(R_13)[3]*f(R_13)[3]";
 static int with_energy_integral;
+static const char *scanner_file = "scanner.yaml";
 
 static bg_model *load_scanner(const char *const *names, const double *vals, int n, double *values)
 {
     char path[1024], err[1024];
-    snprintf(path, sizeof path, "%s/bondgraph/models/scanner.yaml", SCANSIM_SOURCE_DIR);
+    snprintf(path, sizeof path, "%s/bondgraph/models/%s", SCANSIM_SOURCE_DIR, scanner_file);
     bg_model *m = bg_model_load_with(path, names, vals, n, err, sizeof err);
     if (!m) fprintf(stderr, "%s\n", err);
     assert_non_null(m);
@@ -101,6 +102,19 @@ static void analysis_counts(void **state)
     assert_int_equal(s.break_variables, 0);
     assert_int_equal(s.differential, 26);
     assert_int_equal(s.algebraic, 0);
+    bg_model_destroy(m);
+    /* the welded variant (scanner.yaml included, the aircraft's fields replaced by zero flow
+     * sources): the ZCPs between the scanner's own bodies remain, 6 of them */
+    scanner_file = "scanner_fixed.yaml";
+    m = load_scanner(NULL, NULL, 0, values);
+    scanner_file = "scanner.yaml";
+    assert_int_equal(bg_model_summary(m, &s), 0);
+    printf("scanner_fixed: %d states, %d in derivative causality, %d ZCPs, DAE %d + %d\n",
+           s.states, s.derivative_causality, s.zcps, s.differential, s.algebraic);
+    assert_int_equal(s.states, 20);
+    assert_int_equal(s.derivative_causality, 4);
+    assert_int_equal(s.zcps, 6);
+    assert_int_equal(s.break_variables, 0);
     bg_model_destroy(m);
 }
 
@@ -356,7 +370,7 @@ static int rig_demand(double t, double *theta_d, double *rate_d, double *u_ext, 
  * off) against the rig on that axis's rigid load: azimuth J_L = JGzz + m_G (cGx^2 + cGy^2) +
  * JAzz + m_A (cAx^2 + cAy^2) at epsilon = 0, elevation JAyy + m_A (cAx^2 + cAz^2), the other
  * axis held by its own servo. */
-static void step_against_the_rig(int elevation, double angle)
+static void step_against_the_rig(int elevation, double angle, int welded)
 {
     srv_params p;
     srv_rig_config cfg = bgt_rig_config(&p, elevation, 0.5, rig_demand, &angle);
@@ -370,7 +384,11 @@ static void step_against_the_rig(int elevation, double angle)
         values[k] = !strcmp(inputs[k], elevation ? "el_theta_d" : "az_theta_d") ? angle : 0;
     const char *names[] = {"m_B", "Ixx", "Iyy", "Izz", "Jxz", "g"};
     const double vals[] = {1e12, 1e12, 1e12, 1e12, 0, 0};
-    bg_model *m = load_scanner(names, vals, 6, values);
+    scanner_file = welded ? "scanner_fixed.yaml" : "scanner.yaml";
+    /* welded: only g = 0 (the rig has no gravity load on the antenna's offset CG) */
+    bg_model *m = welded ? load_scanner(names + 5, vals + 5, 1, values)
+                         : load_scanner(names, vals, 6, values);
+    scanner_file = "scanner.yaml";
     bg_sim_options o = {0.5, 1e-3, 1e-10, 1e-12, 0, BG_JAC_COLORED};
     bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
     assert_non_null(s);
@@ -386,9 +404,10 @@ static void step_against_the_rig(int elevation, double angle)
         peak = fmax(peak, out[ca]);
         if (fabs(out[ca] - angle) > 0.02 * angle) settle = k * 1e-3; /* last time outside 2 % */
     }
-    printf("%s %.0f deg step, aircraft held: max |angle - rig| = %.2e deg, the other axis within "
+    printf("%s %.0f deg step, aircraft %s: max |angle - rig| = %.2e deg, the other axis within "
            "%.2e deg; overshoot %.2f %%, 2 %% settling %.3f s (%ld steps)\n",
-           elevation ? "elevation" : "azimuth", angle / DEG, worst / DEG, other / DEG,
+           elevation ? "elevation" : "azimuth", angle / DEG,
+           welded ? "welded (scanner_fixed.yaml)" : "held (1e12)", worst / DEG, other / DEG,
            100 * (peak / angle - 1), settle + 1e-3, bg_sim_steps(s));
     /* the rig's load is rigid; here the other axis moves by the printed amount under the
      * coupling (its offset CG), which changes the load by about 2 m_A c_Ax c_Az times that
@@ -405,13 +424,15 @@ static void step_against_the_rig(int elevation, double angle)
 static void azimuth_step_against_the_rig(void **state)
 {
     (void)state;
-    step_against_the_rig(0, 5 * DEG);
+    step_against_the_rig(0, 5 * DEG, 0);
+    step_against_the_rig(0, 5 * DEG, 1);
 }
 
 static void elevation_step_against_the_rig(void **state)
 {
     (void)state;
-    step_against_the_rig(1, 5 * DEG);
+    step_against_the_rig(1, 5 * DEG, 0);
+    step_against_the_rig(1, 5 * DEG, 1);
 }
 
 int main(void)
