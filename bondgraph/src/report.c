@@ -94,7 +94,16 @@ int bg_model_write_analysis(const bg_model *m, FILE *out, int json)
             fprintf(out, " (not free initial values: they set the start of the loop's break "
                          "variables, or must equal the value the model fixes at t = 0; checked "
                          "when the simulation starts)");
-        fprintf(out, "\nzero-order causal paths (%d%s):\n", m->nzcps,
+        fprintf(out, "\nzero-order causal paths (%d", m->nzcps);
+        int by_class[5] = {0}, sep = 0;
+        for (int k = 0; k < m->nzcps; k++)
+            if (m->zcps[k].cls >= 1 && m->zcps[k].cls <= 4) by_class[m->zcps[k].cls]++;
+        for (int c = 1; c <= 4; c++)
+            if (by_class[c]) {
+                fprintf(out, "%s class %d: %d", sep ? "," : ";", c, by_class[c]);
+                sep = 1;
+            }
+        fprintf(out, "%s):\n",
                 m->zcp_truncated ? ", enumeration stopped at a bound: more exist" : "");
         for (int k = 0; k < m->nzcps; k++) {
             const bg_zcp *z = &m->zcps[k];
