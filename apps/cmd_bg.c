@@ -48,12 +48,13 @@ static const struct {
      "  scansim bg dot FILE | dot -Tpng -o graph.png\n"},
     {"simulate",
      "usage: scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
-     "                           [--set NAME=VALUE ...]\n"
+     "                           [--set NAME=VALUE ...] [--input NAME=VALUE ...]\n"
      "Solves the bond graph's DAE with SUNDIALS IDA from t = 0 to T seconds (consistent initial\n"
      "values by IDACalcIC). Writes DIR/bg.csv (column t, one column per output named as in the\n"
      "file, E_stored in J and P_dissipated in W, one row every D seconds, default T/1000) and\n"
      "DIR/bg.png (the outputs over time). DIR defaults to out/bg; R and A default to 1e-8 and\n"
-     "1e-10.\n"},
+     "1e-10. --input holds the C callback cb(NAME) of the file at VALUE (a model's inputs,\n"
+     "e.g. --input theta_d=0.0873 for servo_axis.yaml).\n"},
 };
 
 /* Prints the help of subcommand sub to stdout and returns 1, or returns 0 if there is none. */
@@ -84,18 +85,18 @@ typedef struct overrides {
     int n;
 } overrides;
 
-/* Parse "NAME=VALUE" into o. Returns 0 or -1 (message printed). */
-static int add_override(overrides *o, const char *arg)
+/* Parse "NAME=VALUE" (of option opt) into o. Returns 0 or -1 (message printed). */
+static int add_pair(overrides *o, const char *opt, const char *arg)
 {
     const char *eq = strchr(arg, '=');
     char *end;
     if (!eq || eq == arg || (size_t)(eq - arg) >= sizeof o->buf[0] || o->n >= MAXSET) {
-        fprintf(stderr, "scansim bg: --set NAME=VALUE (got '%s')\n", arg);
+        fprintf(stderr, "scansim bg: %s NAME=VALUE (got '%s')\n", opt, arg);
         return -1;
     }
     double v = strtod(eq + 1, &end);
     if (end == eq + 1 || *end) {
-        fprintf(stderr, "scansim bg: --set %s: not a number\n", arg);
+        fprintf(stderr, "scansim bg: %s %s: not a number\n", opt, arg);
         return -1;
     }
     memcpy(o->buf[o->n], arg, (size_t)(eq - arg));
@@ -105,7 +106,20 @@ static int add_override(overrides *o, const char *arg)
     return 0;
 }
 
-static bg_model *load(const char *path, const overrides *o)
+static int add_override(overrides *o, const char *arg)
+{
+    return add_pair(o, "--set", arg);
+}
+
+/* A model input held constant (--input): value, derivative 0. */
+static int constant_input(void *user, double t, bg_dual *out)
+{
+    (void)t;
+    *out = (bg_dual){*(const double *)user, 0};
+    return 0;
+}
+
+static bg_model *load(const char *path, const overrides *o, const overrides *inputs)
 {
     char err[512];
     bg_model *m = bg_model_load_with(path, o->names, o->values, o->n, err, sizeof err);
@@ -113,6 +127,13 @@ static bg_model *load(const char *path, const overrides *o)
         fprintf(stderr, "scansim bg: %s\n", err);
         return NULL;
     }
+    for (int k = 0; inputs && k < inputs->n; k++)
+        if (bg_model_set_callback(m, inputs->names[k], constant_input,
+                                  (void *)&inputs->values[k])) {
+            fprintf(stderr, "scansim bg: --input %s: not a name\n", inputs->names[k]);
+            bg_model_destroy(m);
+            return NULL;
+        }
     if (bg_model_analyze(m, err, sizeof err)) {
         fprintf(stderr, "scansim bg: %s\n", err);
         bg_model_destroy(m);
@@ -168,7 +189,7 @@ static int make_dir(const char *dir)
 static int simulate(const char *path, int argc, char **argv)
 {
     bg_sim_options opt = {0};
-    overrides set = {0};
+    overrides set = {0}, inputs = {0};
     const char *dir = "out/bg";
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
@@ -178,8 +199,8 @@ static int simulate(const char *path, int argc, char **argv)
         }
         char *end;
         double v = 0;
-        if (!strcmp(a, "--set")) {
-            if (add_override(&set, argv[i + 1])) return 2;
+        if (!strcmp(a, "--set") || !strcmp(a, "--input")) {
+            if (add_pair(a[2] == 's' ? &set : &inputs, a, argv[i + 1])) return 2;
             i++;
             continue;
         }
@@ -210,7 +231,7 @@ static int simulate(const char *path, int argc, char **argv)
         fprintf(stderr, "scansim bg simulate: --until T (s, > 0) is required\n");
         return 2;
     }
-    bg_model *m = load(path, &set);
+    bg_model *m = load(path, &set, &inputs);
     if (!m) return 2;
     int n = bg_model_output_count(m);
     const char **names = malloc(sizeof(char *) * (size_t)(n + 1));
@@ -315,7 +336,7 @@ int cmd_bg(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    bg_model *m = load(path, &set);
+    bg_model *m = load(path, &set, NULL);
     if (!m) return 2;
     int rc = !strcmp(sub, "analyze")     ? bg_model_write_analysis(m, stdout, json)
              : !strcmp(sub, "equations") ? bg_model_write_equations(m, stdout)

@@ -118,3 +118,16 @@ string(FIND "${out}" "shape=box" at)
 expect("bg dot --power should leave the signal blocks out" at EQUAL -1)
 string(FIND "${out}" "TF_4" at)
 expect("bg dot --power lost the power elements" NOT at EQUAL -1)
+
+# a model with C inputs: --input holds cb(NAME) at a value (servo_axis.yaml, a 5 deg step);
+# without it the run names the missing callback with file:line
+run(${SCANSIM} bg simulate ${SRC}/bondgraph/models/servo_axis.yaml --until 0.3 --input theta_d=0.0872665 --input rate_d=0 --input g=0 --out ${OUT}/servo)
+expect("simulate with --input failed" rc EQUAL 0)
+file(STRINGS ${OUT}/servo/bg.csv slines)
+list(GET slines 0 sheader)
+string(FIND "${sheader}" "t,theta_L,rate_m,u,i,v_m" at)
+expect("servo_axis columns are '${sheader}'" at EQUAL 0)
+run(${SCANSIM} bg simulate ${SRC}/bondgraph/models/servo_axis.yaml --until 0.3 --out ${OUT}/servo2)
+expect("simulate without the inputs should fail" NOT rc EQUAL 0)
+string(FIND "${err}" "servo_axis.yaml:56: th_d: cb(theta_d): no C callback" at)
+expect("the missing input is not named with file:line" NOT at EQUAL -1)
