@@ -435,6 +435,52 @@ static void elevation_step_against_the_rig(void **state)
     step_against_the_rig(1, 5 * DEG, 1);
 }
 
+/* The aircraft's controls, each against a closed form (their signs and gains):
+ * - translation: a 10 m step of x_d. F_c = m_B (wn^2 e - 2 zeta wn x') acts on the whole mass
+ *   m = m_B + m_G + m_A, drag c_d: x'' = (m_B/m)(wn^2 (x_d - x) - 2 zeta wn x') - (c_d/m) x',
+ *   a linear second-order equation solved here by its characteristic roots. The scanner's
+ *   bodies move with the aircraft (servos holding): bound 1e-3 of the step.
+ * - roll: a 0.1 rad step of phi_d. Q = Ixx (wn^2 e - 2 zeta wn phi') on the roll inertia; the
+ *   product of inertia Jxz changes the effective roll inertia by Jxz^2/(Ixx Izz) = 0.16 %, the
+ *   scanner bodies by < 0.1 %: phi follows the ideal second-order step to 1 % of the step (a
+ *   wrong sign or gain diverges or misses by tens of percent). */
+static void aircraft_controls(void **state)
+{
+    (void)state;
+    const double wt = 0.3, zt = 0.9, wa = 1.5, za = 0.8, mB = 9295, m = 9295 + 12 + 9, cd = 120;
+    for (int which = 0; which < 2; which++) {
+        static double values[NIN];
+        for (size_t k = 0; k < NIN; k++)
+            values[k] = !strcmp(inputs[k], which ? "eta_d_phi" : "x_d_x") ? (which ? 0.1 : 10) : 0;
+        bg_model *m_ = load_scanner(NULL, NULL, 0, values);
+        char err[1024];
+        double T = which ? 6 : 30;
+        bg_sim_options o = {T, 0.01, 1e-9, 1e-11, 0, BG_JAC_COLORED};
+        bg_sim *s = bg_sim_create(m_, &o, err, sizeof err);
+        assert_non_null(s);
+        int c = col(m_, which ? "phi" : "x");
+        double out[256], worst = 0;
+        /* closed form: y'' + a y' + b y = b r, y(0) = y'(0) = 0 */
+        double a = which ? 2 * za * wa : (mB / m) * 2 * zt * wt + cd / m;
+        double b = which ? wa * wa : (mB / m) * wt * wt, r = which ? 0.1 : 10;
+        double re = -a / 2, disc = b - a * a / 4; /* underdamped for both: disc > 0 */
+        double wd = sqrt(disc);
+        for (int k = 0; k <= 300; k++) {
+            double t = T * k / 300;
+            if (k) assert_int_equal(bg_sim_advance(s, t, err, sizeof err), 0);
+            assert_int_equal(bg_sim_outputs(s, out), 0);
+            double y = r * (1 - exp(re * t) * (cos(wd * t) - re / wd * sin(wd * t)));
+            worst = fmax(worst, fabs(out[c] - y) / r);
+        }
+        printf("aircraft %s step: max |response - closed form| = %.2e of the step, final %.5g "
+               "(%ld steps)\n",
+               which ? "roll" : "x", worst, out[c], bg_sim_steps(s));
+        assert_true(worst < (which ? 1e-2 : 1e-3));
+        bg_sim_destroy(s);
+        bg_model_destroy(m_);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -443,6 +489,7 @@ int main(void)
         cmocka_unit_test(torque_free_tumble),
         cmocka_unit_test(azimuth_step_against_the_rig),
         cmocka_unit_test(elevation_step_against_the_rig),
+        cmocka_unit_test(aircraft_controls),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
