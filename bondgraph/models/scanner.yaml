@@ -282,6 +282,14 @@ outputs:
   - {epsilon: "s(epsilon)"}
   - {alpha_dot: "f(b19)"}
   - {epsilon_dot: "f(b119)"}
+  - {alpha_tach: "s(az_rate_m)"}
+  - {epsilon_tach: "s(el_rate_m)"}
+  - {alpha_d: "s(az_th_d)"}
+  - {epsilon_d: "s(el_th_d)"}
+  - {alpha_error: "s(az_dth)"}
+  - {epsilon_error: "s(el_dth)"}
+  - {alpha_rate_d: "cb(az_rate_d)"}
+  - {epsilon_rate_d: "cb(el_rate_d)"}
   - {i_az: "f(az_J_e)"}
   - {i_el: "f(el_J_e)"}
   - {u_az: "s(az_u)"}
@@ -290,6 +298,8 @@ outputs:
   - {v_m_el: "e(el_SE_1)"}
   - {tau_az: "e(b19)"}
   - {tau_el: "e(b119)"}
+  - {g_az: "cb(az_g)"}
+  - {g_el: "cb(el_g)"}
   - {omega_m_az: "f(az_J_m)"}
   - {omega_m_el: "f(el_J_m)"}
   - {u_i_az: "s(az_u_i)"}
