@@ -171,6 +171,21 @@ int bg_model_set_callback(bg_model *m, const char *name, bg_callback fn, void *u
  * name) with a message. */
 int bg_model_add_discrete(bg_model *m, const char *name, double value, char *err, size_t errlen);
 
+/* Add an event: when expression `when` (of t and the model's variables) crosses zero rising
+ * (direction +1), falling (-1) or either way (0), the simulation stops there, applies the
+ * event's assignments (bg_model_event_action) and restarts; initially != 0 also fires it at
+ * t = 0 when `when` is already past the crossing (> 0 for +1, < 0 for -1). Returns its index
+ * or < 0 with a message. */
+int bg_model_add_event(bg_model *m, const char *when, int direction, int initially, char *err,
+                       size_t errlen);
+
+/* Assignment of event k: target, a discrete variable or an element with a state (component
+ * comp: an integrator's output, a storage element's q or p in integral causality), takes the
+ * value of expression text, evaluated with all of the event's values before any is assigned.
+ * Returns 0 or < 0 with a message. */
+int bg_model_event_action(bg_model *m, int event, const char *target, int comp, const char *text,
+                          char *err, size_t errlen);
+
 /* ---- analysis ---------------------------------------------------------------------- */
 
 /* Assign causality, find ZCPs, sort equations, choose break variables. Returns 0, or < 0
@@ -324,6 +339,9 @@ int bg_sim_state(const bg_sim *s, double *y, double *yp);
 
 /* Free; safe on NULL. */
 void bg_sim_destroy(bg_sim *s);
+
+/* Number of the model's events applied so far (its section events; 0 for NULL). */
+long bg_sim_event_count(const bg_sim *s);
 
 /* Status of bg_sim_advance when it stopped at a root of a root function (information, > 0). */
 #define BG_ROOT 1

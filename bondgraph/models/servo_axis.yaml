@@ -9,10 +9,12 @@
 # that decays on T_bump after a mode switch.
 #
 # Demands come in through C callbacks: cb(theta_d) (rad), cb(rate_d) (rad/s), cb(g)
-# (disturbance estimate, rad/s). Discrete variables set from C at a switch (then bg_sim_reset):
-# mode (0 position, 1 velocity), xb (the bumpless offset u_before - law_after, V) and t_sw
-# (the switch time, s); entering position mode, the integrator u_i is reset to 0
-# (bg_sim_set_state). tests/bg/bg_servo.c runs it against servo/rig.
+# (disturbance estimate, rad/s). The mode switch is the file's own (section events, as
+# servo/src/srv_axis.c does it): into velocity mode when the rate demand exceeds the permitted
+# rate by hyst, back when it falls hyst below, checked at t = 0 too; at a switch the command
+# keeps its value (the bumpless offset xb = u_before - law_after decays on T_bump) and the
+# position integral restarts from 0. Discrete variables: mode (0 position, 1 velocity), xb (V),
+# t_sw (s). tests/bg/bg_servo.c runs it against servo/rig.
 bondgraph: servo_axis
 parameters:
   deg: "pi/180"
@@ -48,6 +50,7 @@ parameters:
   K_fv: "N_2*R_vm*G_cs*R_cs/K_t"
   K_gv: "-(K_vv + K_fv)"
   T_bump: 0.02     # s
+  hyst: "3*deg"    # rad/s, hysteresis of the mode switch
 discrete: {mode: 0, xb: 0, t_sw: 0}
 elements:
   # ---- measurements and demands
@@ -100,6 +103,16 @@ elements:
   TF_4:    {type: TF, m: "1/N_2"}          # port 1: N_2 omega_L at the gearbox, port 2: omega_L
   W_L:     {type: "1"}                     # load rate omega_L
   I_L:     {type: I, i: J_L, p0: 0}        # the rigid load
+events:
+  - when: "if(d(mode) == 0, abs(cb(rate_d)) - s(lim) - hyst, -1)"
+    direction: up
+    initially: true
+    set: {mode: 1, xb: "s(u) - s(u_vm)", t_sw: t}
+  - when: "if(d(mode) == 1, abs(cb(rate_d)) - s(lim) + hyst, 1)"
+    direction: down
+    initially: true
+    set: {mode: 0, xb: "s(u) - (s(u_mp) - s(u_i))", t_sw: t}
+    reset: {u_i: 0}
 bonds:
   - [SE_1, J_e]
   - [J_e, R_dc]

@@ -90,6 +90,22 @@ typedef struct bg_param {
     double value;
 } bg_param;
 
+/* An event of the model (section events of the format): when `when` crosses zero in its
+ * direction, the discrete variables and states listed take the values of their expressions
+ * (all evaluated before any is assigned) and the integration restarts. */
+#define BG_EVENT_MAXACT 8
+typedef struct bg_event {
+    bg_expr *when;
+    int direction; /* +1 rising, -1 falling, 0 both */
+    int initially; /* also fire at t = 0 when already past the crossing */
+    int line;
+    int nact;
+    int is_state[BG_EVENT_MAXACT];        /* 0: a discrete variable, 1: a state component */
+    char target[BG_EVENT_MAXACT][BG_NAME]; /* its name */
+    int comp[BG_EVENT_MAXACT];            /* component of a state */
+    bg_expr *value[BG_EVENT_MAXACT];
+} bg_event;
+
 /* A discrete variable: read as d(name), constant between events, changed by bg_sim. */
 typedef struct bg_discrete {
     char name[BG_NAME];
@@ -127,6 +143,8 @@ struct bg_model {
     int ncbs, capcbs;
     bg_discrete *discs;
     int ndiscs, capdiscs;
+    struct bg_event *events;
+    int nevents;
     char **colnames; /* outputs + energy + dissipation */
     int ncolnames;   /* entries of colnames (outputs may be added after an analysis) */
 
@@ -203,6 +221,8 @@ void bg_clear_analysis(bg_model *m);
 /* Evaluate all equations at (t, y, yp); values in m->vals. Returns 0 or the first failing
  * callback's code. */
 int bg_eval(bg_model *m, double t, const double *y, const double *yp);
+/* Value of expression x over the last bg_eval (callbacks included). */
+double bg_eval_expr(bg_model *m, const bg_expr *x, double t);
 /* Residual after bg_eval. */
 void bg_residual_from_vals(const bg_model *m, const double *yp, const double *y, double *res);
 /* Output columns after bg_eval: noutputs + 2 values. */

@@ -777,6 +777,12 @@ static int resolve_references(bg_model *m, char *err, size_t errlen)
     }
     for (int o = 0; o < m->noutputs; o++)
         if ((rc = resolve(m, m->outputs[o].x, -1, m->outputs[o].line, err, errlen))) return rc;
+    for (int k = 0; k < m->nevents; k++) {
+        const bg_event *ev = &m->events[k];
+        if ((rc = resolve(m, ev->when, -1, ev->line, err, errlen))) return rc;
+        for (int a = 0; a < ev->nact; a++)
+            if ((rc = resolve(m, ev->value[a], -1, ev->line, err, errlen))) return rc;
+    }
     return 0;
 }
 
@@ -1176,6 +1182,17 @@ int bg_check_callbacks(const bg_model *m, char *err, size_t errlen)
             nm = unbound_callback(el->mat[k]);
         if (nm)
             return bg_fail(err, errlen, BG_ERR_INPUT, m, el->line, el->name,
+                           "cb(%s): no C callback registered as '%s' (bg_model_set_callback "
+                           "before bg_model_analyze)",
+                           nm, nm);
+    }
+    for (int k = 0; k < m->nevents; k++) {
+        const bg_event *ev = &m->events[k];
+        const char *nm = unbound_callback(ev->when);
+        for (int a = 0; !nm && a < ev->nact; a++)
+            nm = unbound_callback(ev->value[a]);
+        if (nm)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, ev->line, "events",
                            "cb(%s): no C callback registered as '%s' (bg_model_set_callback "
                            "before bg_model_analyze)",
                            nm, nm);

@@ -80,6 +80,11 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
     return m->cb_failed;
 }
 
+double bg_eval_expr(bg_model *m, const bg_expr *x, double t)
+{
+    return x ? bg_expr_eval(x, t, m->vals, cb_eval, m).v : NAN;
+}
+
 void bg_residual_from_vals(const bg_model *m, const double *yp, const double *y, double *res)
 {
     const bg_dual *v = m->vals;

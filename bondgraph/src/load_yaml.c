@@ -339,6 +339,72 @@ static int load_bond(loader *L, yaml_node_t *b)
 
 static int load_doc(loader *L, yaml_node_t *root);
 
+/* events: [{when: expr, direction: up|down|both, initially: true|false,
+ *           set: {discrete: expr, ...}, reset: {element: expr, "element[k]": expr, ...}}] */
+static int load_events(loader *L, yaml_node_t *n)
+{
+    if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "events", "events is a list%s", NULL);
+    for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+         it++) {
+        yaml_node_t *e = node(L, *it);
+        L->m->cur_line = line_of(e);
+        if (e->type != YAML_MAPPING_NODE)
+            return fail(L, e, "events", "an event is {when: , direction: , set: , reset: }%s",
+                        NULL);
+        const char *when = NULL;
+        int dir = 0, initially = 0;
+        yaml_node_t *acts[2] = {NULL, NULL}; /* set, reset */
+        for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top;
+             p++) {
+            const char *key = scalar(node(L, p->key));
+            yaml_node_t *v = node(L, p->value);
+            const char *val = scalar(v);
+            if (!key) return fail(L, e, "events", "keys are scalars%s", NULL);
+            if (!strcmp(key, "when")) {
+                when = val;
+            } else if (!strcmp(key, "direction")) {
+                if (val && !strcmp(val, "up"))
+                    dir = 1;
+                else if (val && !strcmp(val, "down"))
+                    dir = -1;
+                else if (val && !strcmp(val, "both"))
+                    dir = 0;
+                else
+                    return fail(L, v, "events", "direction: up, down or both%s", NULL);
+            } else if (!strcmp(key, "initially")) {
+                initially = val && !strcmp(val, "true");
+            } else if (!strcmp(key, "set") || !strcmp(key, "reset")) {
+                if (v->type != YAML_MAPPING_NODE)
+                    return fail(L, v, "events", "%s: a mapping {name: expression}", key);
+                acts[key[0] == 'r'] = v;
+            } else {
+                return fail(L, v, "events",
+                            "unknown field '%s' (when, direction, initially, set, reset)", key);
+            }
+        }
+        if (!when) return fail(L, e, "events", "an event needs when%s", NULL);
+        int k = bg_model_add_event(L->m, when, dir, initially, L->err, L->errlen);
+        if (k < 0) return k;
+        for (int r = 0; r < 2; r++)
+            for (yaml_node_pair_t *p = acts[r] ? acts[r]->data.mapping.pairs.start : NULL;
+                 acts[r] && p < acts[r]->data.mapping.pairs.top; p++) {
+                const char *target = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                if (!target || !text)
+                    return fail(L, acts[r], "events", "name: expression%s", NULL);
+                char name[BG_NAME];
+                int comp = 0;
+                const char *br = strchr(target, '[');
+                snprintf(name, sizeof name, "%.*s", br ? (int)(br - target) : (int)strlen(target),
+                         target);
+                if (br) comp = atoi(br + 1) - 1;
+                L->m->cur_line = line_of(node(L, p->key));
+                int rc = bg_model_event_action(L->m, k, name, comp, text, L->err, L->errlen);
+                if (rc) return rc;
+            }
+    }
+    return 0;
+}
+
 /* Null in YAML: ~, null or nothing. */
 static int is_null(const yaml_node_t *n)
 {
@@ -498,19 +564,19 @@ static int load_doc(loader *L, yaml_node_t *root)
         return fail(L, root, NULL,
                     "a bond-graph file is a mapping with bondgraph, elements, bonds%s", NULL);
     static const char *const order[] = {"bondgraph", "parameters", "elements", "bonds",
-                                        "outputs",   "discrete",   "include"};
-    yaml_node_t *sect[7] = {0};
+                                        "outputs",   "discrete",   "include",  "events"};
+    yaml_node_t *sect[8] = {0};
     for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
          p++) {
         yaml_node_t *k = node(L, p->key);
         const char *key = scalar(k);
         int found = -1;
-        for (int i = 0; i < 7 && key; i++)
+        for (int i = 0; i < 8 && key; i++)
             if (!strcmp(key, order[i])) found = i;
         if (found < 0)
             return fail(L, k, NULL,
                         "unknown key '%s' (bondgraph, parameters, discrete, elements, include, "
-                        "bonds, outputs)",
+                        "bonds, events, outputs)",
                         key ? key : "?");
         if (found == 6 && L->m->scope.depth >= 4)
             return fail(L, k, NULL, "includes nested more than 4 deep (a file including "
@@ -540,6 +606,7 @@ static int load_doc(loader *L, yaml_node_t *root)
          it < sect[3]->data.sequence.items.top; it++)
         if ((rc = load_bond(L, node(L, *it)))) return rc;
     if (sect[6] && (rc = load_includes(L, sect[6], 2))) return rc;
+    if (sect[7] && (rc = load_events(L, sect[7]))) return rc;
     if (sect[4] && (!L->is_include || L->include_outputs)) {
         if (sect[4]->type != YAML_SEQUENCE_NODE)
             return fail(L, sect[4], "outputs", "outputs must be a list%s", NULL);

@@ -112,6 +112,12 @@ void bg_model_destroy(bg_model *m)
     free(m->params);
     free(m->cbs);
     free(m->discs);
+    for (int k = 0; k < m->nevents; k++) {
+        bg_expr_free(m->events[k].when);
+        for (int a = 0; a < m->events[k].nact; a++)
+            bg_expr_free(m->events[k].value[a]);
+    }
+    free(m->events);
     free(m);
 }
 
@@ -711,4 +717,74 @@ int bg_model_add_named_output(bg_model *m, const char *name, const char *text, c
         snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s%s",
                  m->scope.active ? m->scope.full_prefix : "", name);
     return o;
+}
+
+/* An expression of the model's variables (an event's condition or value), renamed inside an
+ * include; NULL with a message naming who. */
+static bg_expr *model_expr(bg_model *m, const char *text, const char *who, char *err,
+                           size_t errlen)
+{
+    char msg[200];
+    bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, m, msg, sizeof msg);
+    if (!x) {
+        bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who, "bad expression \"%.60s%s\": %s",
+                text, strlen(text) > 60 ? "..." : "", msg);
+        return NULL;
+    }
+    if (scope_expr(m, x, who, err, errlen)) {
+        bg_expr_free(x);
+        return NULL;
+    }
+    return x;
+}
+
+int bg_model_add_event(bg_model *m, const char *when, int direction, int initially, char *err,
+                       size_t errlen)
+{
+    if (!m || !when || direction < -1 || direction > 1) return BG_ERR_ARGUMENT;
+    bg_expr *x = model_expr(m, when, "events", err, errlen);
+    if (!x) return BG_ERR_INPUT;
+    bg_event *n = realloc(m->events, sizeof *n * (size_t)(m->nevents + 1));
+    if (!n) {
+        bg_expr_free(x);
+        return BG_ERR_NOMEM;
+    }
+    m->events = n;
+    bg_event *e = &m->events[m->nevents];
+    memset(e, 0, sizeof *e);
+    e->when = x;
+    e->direction = direction;
+    e->initially = initially != 0;
+    e->line = m->cur_line;
+    bg_clear_analysis(m);
+    return m->nevents++;
+}
+
+int bg_model_event_action(bg_model *m, int event, const char *target, int comp, const char *text,
+                          char *err, size_t errlen)
+{
+    if (!m || event < 0 || event >= m->nevents || !target || !text || comp < 0)
+        return BG_ERR_ARGUMENT;
+    bg_event *e = &m->events[event];
+    if (e->nact == BG_EVENT_MAXACT)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events",
+                       "at most %d assignments per event", BG_EVENT_MAXACT);
+    char buf[2 * BG_NAME];
+    const char *name = bg_scoped_name(m, target, buf, sizeof buf);
+    if (!name || strlen(name) >= BG_NAME)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events", "%s: not a name here",
+                       target);
+    int disc = bg_find_discrete(m, name) >= 0, elem = bg_find_elem(m, name) >= 0;
+    if (!disc && !elem)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events",
+                       "%s: neither a discrete variable nor an element", name);
+    bg_expr *x = model_expr(m, text, "events", err, errlen);
+    if (!x) return BG_ERR_INPUT;
+    int a = e->nact++;
+    e->is_state[a] = !disc;
+    snprintf(e->target[a], sizeof e->target[a], "%s", name);
+    e->comp[a] = comp;
+    e->value[a] = x;
+    bg_clear_analysis(m);
+    return 0;
 }

@@ -29,10 +29,12 @@ struct bg_sim {
     SUNLinearSolver LS;
     bg_jac *jac;      /* grouped difference quotients (NULL: IDA's dense DQ) */
     N_Vector ewt;     /* work: IDA's error weights for the Jacobian increments */
-    int nroots;       /* root functions (bg_sim_set_roots) */
+    int nroots;       /* the user's root functions (bg_sim_set_roots) */
     bg_root_fn root_fn;
     void *root_user;
-    int *roots_found; /* nroots entries after BG_ROOT */
+    int *user_dir;    /* their directions */
+    int *roots_found; /* model events then the user's functions, after a root */
+    long events;      /* model events applied */
     double *outbuf;   /* output columns for the root functions (no allocation in a step) */
     long steps_before; /* IDA steps before the last reset (IDAReInit zeroes IDA's count) */
     long res_before;   /* residual evaluations before the last reset */
@@ -81,15 +83,74 @@ static int jacobian(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector 
     return rc ? (rc > 0 ? 1 : -1) : 0;
 }
 
-/* IDA's root function: the user's functions of the output columns at (t, y, y'). */
+/* IDA's root functions: the model's events (their `when`), then the user's functions of the
+ * output columns, at (t, y, y'). */
 static int roots(realtype t, N_Vector yy, N_Vector yp, realtype *g, void *user)
 {
     bg_sim *s = user;
     bg_model *m = s->m;
     if (bg_eval(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp)) < 0) return -1;
+    for (int k = 0; k < m->nevents; k++)
+        g[k] = bg_eval_expr(m, m->events[k].when, t);
+    if (!s->nroots) return 0;
     bg_outputs_from_vals(m, t, s->outbuf);
-    return s->root_fn(s->root_user, t, s->outbuf, m->noutputs + 2, g) < 0 ? -1 : 0;
+    return s->root_fn(s->root_user, t, s->outbuf, m->noutputs + 2, g + m->nevents) < 0 ? -1 : 0;
 }
+
+/* (Re)initialise IDA's root finding for the model's events and the user's functions. */
+static int init_roots(bg_sim *s)
+{
+    int ne = s->m->nevents, n = ne + s->nroots;
+    int *found = n ? calloc((size_t)n, sizeof(int)) : NULL, *dir = calloc((size_t)n + 1, sizeof(int));
+    if ((n && !found) || !dir) {
+        free(found);
+        free(dir);
+        return BG_ERR_NOMEM;
+    }
+    for (int k = 0; k < ne; k++)
+        dir[k] = s->m->events[k].direction;
+    for (int k = 0; k < s->nroots; k++)
+        dir[ne + k] = s->user_dir ? s->user_dir[k] : 0;
+    int rc = IDARootInit(s->mem, n, n ? roots : NULL) || (n && IDASetRootDirection(s->mem, dir));
+    free(dir);
+    free(s->roots_found);
+    s->roots_found = found;
+    return rc ? BG_ERR_SOLVER : 0;
+}
+
+/* Apply the model's events fired[k] != 0 at the current time: every value first, from the
+ * state before the event, then the assignments; the caller restarts the integration. */
+static int apply_events(bg_sim *s, const int *fired)
+{
+    bg_model *m = s->m;
+    double *Y = N_VGetArrayPointer(s->y);
+    if (bg_eval(m, s->t, Y, N_VGetArrayPointer(s->yp)) < 0) return BG_ERR_CALLBACK;
+    double v[64][BG_EVENT_MAXACT];
+    int nev = m->nevents < 64 ? m->nevents : 64;
+    for (int k = 0; k < nev; k++)
+        for (int a = 0; fired[k] && a < m->events[k].nact; a++)
+            v[k][a] = bg_eval_expr(m, m->events[k].value[a], s->t);
+    for (int k = 0; k < nev; k++) {
+        if (!fired[k]) continue;
+        const bg_event *ev = &m->events[k];
+        for (int a = 0; a < ev->nact; a++) {
+            if (!ev->is_state[a]) {
+                m->discs[bg_find_discrete(m, ev->target[a])].value = v[k][a];
+                continue;
+            }
+            int e = bg_find_elem(m, ev->target[a]);
+            int i = e >= 0 ? m->elems[e].state + ev->comp[a] : -1;
+            if (e < 0 || m->elems[e].state < 0 || i >= m->nstates || m->state_elem[i] != e)
+                return BG_ERR_INPUT;
+            Y[i] = v[k][a];
+        }
+        s->events++;
+    }
+    return 0;
+}
+
+/* Restart after events: IDAReInit and consistent values at the current time. */
+static int restart(bg_sim *s, char *err, size_t errlen);
 
 void bg_sim_destroy(bg_sim *s)
 {
@@ -98,6 +159,7 @@ void bg_sim_destroy(bg_sim *s)
     bg_jac_free(s->jac);
     N_VDestroy(s->ewt);
     free(s->roots_found);
+    free(s->user_dir);
     free(s->outbuf);
     SUNLinSolFree(s->LS);
     SUNMatDestroy(s->A);
@@ -122,6 +184,27 @@ static int calc_ic(bg_sim *s, double dt_hint, char *err, size_t errlen)
     }
     IDAGetConsistentIC(s->mem, s->y, s->yp);
     return 0;
+}
+
+/* The model's events at t = 0: root finding for them, and those marked initially fired when
+ * their condition is already past the crossing. */
+static int start_events(bg_sim *s, char *err, size_t errlen)
+{
+    bg_model *m = s->m;
+    if (init_roots(s)) return bg_fail(err, errlen, BG_ERR_SOLVER, m, 0, NULL, "IDARootInit failed");
+    int fired[64] = {0}, any = 0;
+    if (bg_eval(m, s->t, N_VGetArrayPointer(s->y), N_VGetArrayPointer(s->yp)) < 0)
+        return bg_fail(err, errlen, BG_ERR_CALLBACK, m, 0, NULL, "a callback failed at t = 0");
+    for (int k = 0; k < m->nevents && k < 64; k++) {
+        const bg_event *ev = &m->events[k];
+        double g = bg_eval_expr(m, ev->when, s->t);
+        fired[k] = ev->initially && ((ev->direction >= 0 && g > 0) || (ev->direction <= 0 && g < 0));
+        any |= fired[k];
+    }
+    if (!any) return 0;
+    int rc = apply_events(s, fired);
+    return rc ? bg_fail(err, errlen, rc, m, 0, NULL, "an event could not be applied at t = 0")
+              : restart(s, err, errlen);
 }
 
 bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t errlen)
@@ -155,6 +238,14 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     bg_ic *ic = bg_ic_create(m);
     if (!ic) {
         bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
+        free(s->outbuf);
+        free(s);
+        return NULL;
+    }
+    if (s->n == 0 && m->nevents) {
+        bg_fail(err, errlen, BG_ERR_INPUT, m, m->events[0].line, "events",
+                "events need a model with unknowns (this one is evaluated directly)");
+        bg_ic_free(ic);
         free(s->outbuf);
         free(s);
         return NULL;
@@ -259,6 +350,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         rc = bg_ic_check(m, ic, N_VGetArrayPointer(s->y), N_VGetArrayPointer(s->yp), atol, err,
                          errlen);
     bg_ic_free(ic);
+    if (!rc && m->nevents) rc = start_events(s, err, errlen);
     if (rc) {
         bg_sim_destroy(s);
         return NULL;
@@ -274,11 +366,31 @@ int bg_sim_advance(bg_sim *s, double t_out, char *err, size_t errlen)
         return 0;
     }
     double tret = s->t;
-    int flag = IDASolve(s->mem, t_out, &tret, s->y, s->yp, IDA_NORMAL);
-    if (flag == IDA_ROOT_RETURN) {
+    int flag, ne = s->m->nevents, same_time = 0;
+    for (;;) {
+        flag = IDASolve(s->mem, t_out, &tret, s->y, s->yp, IDA_NORMAL);
+        if (flag != IDA_ROOT_RETURN) break;
         IDAGetRootInfo(s->mem, s->roots_found);
+        double t_prev = s->t;
         s->t = tret;
-        return BG_ROOT;
+        int user = 0, model = 0;
+        for (int k = 0; k < ne + s->nroots; k++) {
+            if (k < ne)
+                model |= s->roots_found[k] != 0;
+            else
+                user |= s->roots_found[k] != 0;
+        }
+        if (model) { /* the model's own events: apply, restart, go on */
+            same_time = tret == t_prev ? same_time + 1 : 0;
+            if (same_time > 100)
+                return bg_fail(err, errlen, BG_ERR_SOLVER, s->m, 0, NULL,
+                               "events keep firing at t = %g s without time advancing", tret);
+            int rc = apply_events(s, s->roots_found);
+            if (!rc) rc = restart(s, err, errlen);
+            if (rc) return rc;
+        }
+        if (user) return BG_ROOT;
+        if (tret >= t_out) return 0;
     }
     if (flag < 0) {
         IDAGetCurrentTime(s->mem, &tret);
@@ -305,6 +417,11 @@ int bg_sim_outputs(bg_sim *s, double *out)
 int bg_sim_reset(bg_sim *s, char *err, size_t errlen)
 {
     if (!s) return BG_ERR_ARGUMENT;
+    return restart(s, err, errlen);
+}
+
+static int restart(bg_sim *s, char *err, size_t errlen)
+{
     if (s->n == 0) return 0;
     long n = 0, nre = 0, nrl = 0;
     IDAGetNumSteps(s->mem, &n);
@@ -325,35 +442,30 @@ int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn,
         return bg_fail(err, errlen, BG_ERR_ARGUMENT, s->m, 0, NULL,
                        "root functions need a model with unknowns (this one is evaluated "
                        "directly)");
-    int *found = nroots ? calloc((size_t)nroots, sizeof(int)) : NULL;
-    if (nroots && !found) return bg_fail(err, errlen, BG_ERR_NOMEM, s->m, 0, NULL, "out of memory");
-    if (s->n && IDARootInit(s->mem, nroots, nroots ? roots : NULL)) {
-        free(found);
-        return bg_fail(err, errlen, BG_ERR_SOLVER, s->m, 0, NULL, "IDARootInit failed");
-    }
-    if (nroots && direction) {
-        int dir[256];
-        if (nroots > 256) {
-            free(found);
-            return bg_fail(err, errlen, BG_ERR_ARGUMENT, s->m, 0, NULL,
-                           "at most 256 root functions with directions");
-        }
-        memcpy(dir, direction, sizeof(int) * (size_t)nroots);
-        IDASetRootDirection(s->mem, dir);
-    }
-    free(s->roots_found);
-    s->roots_found = found;
+    int *dir = calloc((size_t)nroots + 1, sizeof(int));
+    if (!dir) return bg_fail(err, errlen, BG_ERR_NOMEM, s->m, 0, NULL, "out of memory");
+    for (int k = 0; k < nroots && direction; k++)
+        dir[k] = direction[k];
+    free(s->user_dir);
+    s->user_dir = dir;
     s->nroots = nroots;
     s->root_fn = fn;
     s->root_user = user;
-    return 0;
+    if (s->n == 0) return 0;
+    int rc = init_roots(s);
+    return rc ? bg_fail(err, errlen, rc, s->m, 0, NULL, "IDARootInit failed") : 0;
+}
+
+long bg_sim_event_count(const bg_sim *s)
+{
+    return s ? s->events : 0;
 }
 
 int bg_sim_roots_found(const bg_sim *s, int *found)
 {
     if (!s || !found) return BG_ERR_ARGUMENT;
     for (int k = 0; k < s->nroots; k++)
-        found[k] = s->roots_found[k];
+        found[k] = s->roots_found ? s->roots_found[s->m->nevents + k] : 0;
     return 0;
 }
 

@@ -165,11 +165,11 @@ static void azimuth_velocity_mode(void **state)
     assert_agree(w);
 }
 
-/* The mode switch with hysteresis, driven the way a simulation drives it (root functions,
- * discrete variables, an integral reset, bg_sim_reset), against the rig's own switching
- * (auto_switch, CVODE root finding on srv_axis_switch_functions): a 40 deg, 1 Hz scan asks
- * for 251 deg/s, above the 120 deg/s limit, so the axis goes into velocity mode and back
- * twice a period. Switch times and angles are compared. */
+/* The mode switch with hysteresis, the file's own events (servo_axis.yaml: root functions of
+ * the model, discrete variables, the integral reset, the restart), against the rig's own
+ * switching (auto_switch, CVODE root finding on srv_axis_switch_functions): a 40 deg, 1 Hz scan
+ * asks for 251 deg/s, above the 120 deg/s limit, so the axis goes into velocity mode and back
+ * twice a period. The switch times are compared, and the command must not jump. */
 #define SCAN_A (40 * DEG)
 #define SCAN_W (2 * M_PI)
 static int scan_demand(double t, double *theta_d, double *rate_d, double *u_ext, void *user)
@@ -195,8 +195,7 @@ static int cb_scan_rate(void *user, double t, bg_dual *out)
 
 typedef struct switch_log {
     double t[32];
-    int n, mode;
-    double hyst;
+    int n;
 } switch_log;
 
 static int rig_switches(const srv_rig_sample *s, void *user)
@@ -204,40 +203,6 @@ static int rig_switches(const srv_rig_sample *s, void *user)
     switch_log *l = user;
     if (s->event == 2 && l->n < 32) l->t[l->n++] = s->t;
     return 0;
-}
-
-/* g = |rate_d| - theta_limit - hyst in position mode, + hyst in velocity mode (srv_axis.c);
- * columns: 0 theta_L, 11 rate_lim. */
-static int switch_function(void *user, double t, const double *out, int n, double *g)
-{
-    (void)n;
-    const switch_log *l = user;
-    double excess = fabs(SCAN_A * SCAN_W * cos(SCAN_W * t)) - out[11];
-    g[0] = l->mode == 0 ? excess - l->hyst : excess + l->hyst;
-    return 0;
-}
-
-/* The switch: u stays where it was (bumpless offset x_b), the integral starts from 0 in
- * position mode (srv_axis_switch); then the root function of the new mode. Columns: 2 u,
- * 8 u_i, 9 u_mp, 10 u_vm. */
-static void switch_mode(bg_sim *s, switch_log *l, const int *up, const int *down)
-{
-    char err[512];
-    double out[16];
-    assert_int_equal(bg_sim_outputs(s, out), 0);
-    int to = l->mode == 0 ? 1 : 0;
-    double u_before = out[2], law_after = to == 0 ? out[9] - out[8] : out[10];
-    assert_int_equal(bg_sim_set_discrete(s, "mode", to), 0);
-    assert_int_equal(bg_sim_set_discrete(s, "xb", u_before - law_after), 0);
-    assert_int_equal(bg_sim_set_discrete(s, "t_sw", bg_sim_time(s)), 0);
-    if (to == 0) assert_int_equal(bg_sim_set_state(s, "u_i", 0, 0.0), 0);
-    l->mode = to;
-    if (l->n < 32) l->t[l->n++] = bg_sim_time(s);
-    assert_int_equal(
-        bg_sim_set_roots(s, 1, to == 0 ? up : down, switch_function, l, err, sizeof err), 0);
-    assert_int_equal(bg_sim_reset(s, err, sizeof err), 0);
-    assert_int_equal(bg_sim_outputs(s, out), 0);
-    assert_true(fabs(out[2] - u_before) < 1e-9); /* no jump in u */
 }
 
 static void mode_switch_against_the_rig(void **state)
@@ -261,36 +226,42 @@ static void mode_switch_against_the_rig(void **state)
     assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
     bg_sim_options o = {1.5, 1e-3, 1e-10, 1e-12, 0, BG_JAC_COLORED};
     bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+    if (!s) fprintf(stderr, "%s\n", err);
     assert_non_null(s);
+    /* the file's own events switch the mode (checked at t = 0 too: the scan starts at full
+     * rate); each switch is a discrete change of d(mode) seen as a step of the sampled mode */
     static switch_log bg;
     memset(&bg, 0, sizeof bg);
-    bg.hyst = p.hyst;
-    const int up[1] = {+1}, down[1] = {-1};
-    assert_int_equal(bg_sim_set_roots(s, 1, up, switch_function, &bg, err, sizeof err), 0);
-    double out[16], g0;
-    /* as the rig does, the wanted mode is checked at the start too (a root at t0 is not one
-     * IDA reports): the scan starts at its full rate */
-    assert_int_equal(bg_sim_outputs(s, out), 0);
-    switch_function(&bg, 0, out, 12, &g0);
-    if (g0 > 0) switch_mode(s, &bg, up, down);
-    while (bg_sim_time(s) < 1.5) {
-        int rc = bg_sim_advance(s, 1.5, err, sizeof err);
-        assert_true(rc == 0 || rc == BG_ROOT);
-        if (rc != BG_ROOT) break;
-        switch_mode(s, &bg, up, down);
+    double out[16], mode = bg_sim_discrete(s, "mode"), u_prev = 0;
+    if (mode != 0) bg.t[bg.n++] = 0;
+    int jumps = 0;
+    for (int k = 1; k <= 15000; k++) {
+        double t = 1e-4 * k;
+        assert_int_equal(bg_sim_advance(s, t, err, sizeof err), 0);
+        assert_int_equal(bg_sim_outputs(s, out), 0);
+        if (bg_sim_discrete(s, "mode") != mode) {
+            mode = bg_sim_discrete(s, "mode");
+            /* the switch happened inside (t - 0.1 ms, t]: find it by the switch time t_sw */
+            if (bg.n < 32) bg.t[bg.n++] = bg_sim_discrete(s, "t_sw");
+        }
+        jumps += k > 1 && fabs(out[2] - u_prev) > 0.5; /* bumpless: u moves by < 0.5 V per step */
+        u_prev = out[2];
     }
     double worst = 0;
-    printf("mode switches: rig %d, bond graph %d:", rig.n, bg.n);
+    printf("mode switches: rig %d, bond graph %d (events applied %ld):", rig.n, bg.n,
+           bg_sim_event_count(s));
     for (int k = 0; k < bg.n && k < rig.n; k++) {
         printf(" %.6f/%.6f", rig.t[k], bg.t[k]);
         worst = fmax(worst, fabs(rig.t[k] - bg.t[k]));
     }
-    printf(" s; largest difference %.2e s\n", worst);
-    /* both locate a root of the same switch function at rtol 1e-10: the times agree to far
-     * below the 1 ms that issue 10 asks of scenes with events (bound 1e-6 s) */
+    printf(" s; largest difference %.2e s; %d jumps of u\n", worst, jumps);
+    /* both locate a root of the same switch function at rtol 1e-10: the times agree far below
+     * the 1 ms that issue 10 asks of scenes with events (bound 1e-6 s) */
     assert_true(rig.n >= 4);
     assert_int_equal(bg.n, rig.n);
+    assert_int_equal(bg_sim_event_count(s), rig.n);
     assert_true(worst < 1e-6);
+    assert_int_equal(jumps, 0);
     bg_sim_destroy(s);
     bg_model_destroy(m);
 }
