@@ -397,6 +397,26 @@ static void include_twice_with_prefixes(void **state)
                  w3, 2);
 }
 
+/* events: a bad target or direction is refused with file:line: events */
+static void event_errors(void **state)
+{
+    (void)state;
+    static const char head2[] = "bondgraph: ev\ndiscrete: {k: 1}\nelements:\n"
+                                "  U: {type: Se, e: \"d(k)\"}\n  J: {type: \"1\"}\n"
+                                "  C1: {type: C, c: 1}\n  R1: {type: R, r: 1}\n"
+                                "bonds: [[U, J], [J, C1], [J, R1]]\n";
+    char text[1024];
+    snprintf(text, sizeof text, "%sevents:\n  - {when: \"e(C1) - 0.5\", direction: up,\n"
+                                "     set: {zz: 0}}\n", head2);
+    const char *w1[] = {"event_target.yaml:11: events: zz: neither a discrete variable nor an "
+                        "element"};
+    expect_error("event_target", text, w1, 1);
+    snprintf(text, sizeof text, "%sevents:\n  - {when: \"e(C1) - 0.5\", direction: sideways}\n",
+             head2);
+    const char *w2[] = {"event_direction.yaml:10: events: direction: up, down or both"};
+    expect_error("event_direction", text, w2, 1);
+}
+
 /* Nesting deeper than 256 levels fails with file:line: element (it crashed the recursive
  * descent with 200000 levels); 250 levels still parse and give the right value. */
 static void deep_nesting(void **state)
@@ -529,6 +549,7 @@ int main(void)
         cmocka_unit_test(comparisons_step_and_if),
         cmocka_unit_test(switched_source_at_a_stop),
         cmocka_unit_test(include_twice_with_prefixes),
+        cmocka_unit_test(event_errors),
         cmocka_unit_test(deep_nesting),
         cmocka_unit_test(outward_bond_warned),
         cmocka_unit_test(reserved_parameter_names),
