@@ -481,6 +481,57 @@ static void aircraft_controls(void **state)
     }
 }
 
+/* docs/model.md section 5's scan specification on the whole scanner: a 0.25 Hz, +-60 deg
+ * azimuth scan followed with a peak error <= 0.5 deg after the first period, here while the
+ * aircraft flies at 200 m/s and banks to 0.5 rad (its roll reaches the azimuth axis only through
+ * g, fed forward). Near the travel ends the ramped rate limit puts the axis into velocity mode
+ * and back: the file's own events. */
+static int scan_theta(void *user, double t, bg_dual *out)
+{
+    double A = *(const double *)user, w = 2 * M_PI * 0.25;
+    *out = (bg_dual){A * sin(w * t), A * w * cos(w * t)};
+    return 0;
+}
+static int scan_rate(void *user, double t, bg_dual *out)
+{
+    double A = *(const double *)user, w = 2 * M_PI * 0.25;
+    *out = (bg_dual){A * w * cos(w * t), -A * w * w * sin(w * t)};
+    return 0;
+}
+
+static void scan_while_banking(void **state)
+{
+    (void)state;
+    static double values[NIN], A = 60 * DEG;
+    for (size_t k = 0; k < NIN; k++)
+        values[k] = !strcmp(inputs[k], "v_d_x") ? 200 : !strcmp(inputs[k], "eta_d_phi") ? 0.5 : 0;
+    const char *names[] = {"vx0"};
+    const double vals[] = {200};
+    bg_model *m = load_scanner(names, vals, 1, values);
+    assert_int_equal(bg_model_set_callback(m, "az_theta_d", scan_theta, &A), 0);
+    assert_int_equal(bg_model_set_callback(m, "az_rate_d", scan_rate, &A), 0);
+    char err[1024];
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {8, 0, 1e-8, 1e-10, 0, BG_JAC_COLORED};
+    bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+    assert_non_null(s);
+    int ce = col(m, "alpha_error"), cp = col(m, "phi");
+    double out[256], peak = 0;
+    for (int k = 1; k <= 800; k++) {
+        assert_int_equal(bg_sim_advance(s, k * 0.01, err, sizeof err), 0);
+        assert_int_equal(bg_sim_outputs(s, out), 0);
+        if (k * 0.01 > 4) peak = fmax(peak, fabs(out[ce]));
+    }
+    printf("scan 0.25 Hz +-60 deg while banking: peak error after the first period %.3f deg, "
+           "phi %.3f rad, %ld mode switches, %ld steps\n",
+           peak / DEG, out[cp], bg_sim_event_count(s), bg_sim_steps(s));
+    assert_true(peak <= 0.5 * DEG);              /* the specification */
+    assert_true(fabs(out[cp] - 0.5) < 0.01);     /* the bank reached (8 s, wn 1.5 rad/s) */
+    assert_true(bg_sim_event_count(s) >= 2);     /* velocity mode near the ends and back */
+    bg_sim_destroy(s);
+    bg_model_destroy(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -490,6 +541,7 @@ int main(void)
         cmocka_unit_test(azimuth_step_against_the_rig),
         cmocka_unit_test(elevation_step_against_the_rig),
         cmocka_unit_test(aircraft_controls),
+        cmocka_unit_test(scan_while_banking),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
