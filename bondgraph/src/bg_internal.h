@@ -75,6 +75,7 @@ typedef struct bg_zcp {
 
 typedef struct bg_output {
     bg_expr *x;
+    char name[BG_NAME]; /* column name; empty: the expression's text */
     int line; /* source line, 0 through the C API */
 } bg_output;
 
@@ -89,8 +90,45 @@ typedef struct bg_param {
     double value;
 } bg_param;
 
+/* An event of the model (section events of the format): when `when` crosses zero in its
+ * direction, the discrete variables and states listed take the values of their expressions
+ * (all evaluated before any is assigned) and the integration restarts. */
+#define BG_EVENT_MAXACT 8
+typedef struct bg_event {
+    bg_expr *when;
+    int direction; /* +1 rising, -1 falling, 0 both */
+    int initially; /* also fire at t = 0 when already past the crossing */
+    int line;
+    int nact;
+    int is_state[BG_EVENT_MAXACT];        /* 0: a discrete variable, 1: a state component */
+    char target[BG_EVENT_MAXACT][BG_NAME]; /* its name */
+    int comp[BG_EVENT_MAXACT];            /* component of a state */
+    bg_expr *value[BG_EVENT_MAXACT];
+} bg_event;
+
+/* A discrete variable: read as d(name), constant between events, changed by bg_sim. */
+typedef struct bg_discrete {
+    char name[BG_NAME];
+    double initial; /* value at bg_sim_create */
+    double value;   /* current value */
+    int slot;       /* its variable slot (analysis) */
+} bg_discrete;
+
+/* While an included file is read: its names get a prefix, or are replaced by names of the
+ * including file (to[k] NULL: the element is left out, with its bonds). */
+typedef struct bg_scope {
+    int active;
+    char prefix[BG_NAME];      /* of this file */
+    char full_prefix[BG_NAME]; /* of this file and those including it, outermost first */
+    const char *const *from, *const *to;
+    int n;
+    int depth;                     /* 1 for a file included by the one loaded */
+    const struct bg_scope *parent; /* the including file's scope, when it is included too */
+} bg_scope;
+
 struct bg_model {
     char name[BG_NAME];
+    bg_scope scope;
     char file[256];
     int cur_line; /* line of the item being loaded (0 through the C API) */
     bg_param *params;
@@ -103,7 +141,12 @@ struct bg_model {
     int noutputs, capoutputs;
     bg_cbent *cbs;
     int ncbs, capcbs;
+    bg_discrete *discs;
+    int ndiscs, capdiscs;
+    struct bg_event *events;
+    int nevents;
     char **colnames; /* outputs + energy + dissipation */
+    int ncolnames;   /* entries of colnames (outputs may be added after an analysis) */
 
     /* analysis results */
     int analyzed;
@@ -147,6 +190,18 @@ int bg_fail(char *err, size_t errlen, int code, const bg_model *m, int line, con
 int bg_find_elem(const bg_model *m, const char *name);
 /* Index of the bond or -1. */
 int bg_find_bond(const bg_model *m, const char *name);
+/* The model's name for name read in an included file (replaced or prefixed; name itself outside
+ * an include), written into buf; NULL when the include leaves that element out. */
+const char *bg_scoped_name(const bg_model *m, const char *name, char *buf, size_t n);
+/* Nonzero when an include's replace map names name (left out or stood in for). */
+int bg_scope_replaced(const bg_model *m, const char *name);
+/* Index of the callback registered as name, or -1. */
+int bg_find_callback(const bg_model *m, const char *name);
+/* 0 when every cb(name) of the model has a registered callback (after analysis); else
+ * BG_ERR_INPUT with "file:line: element: cb(name): no C callback registered ...". */
+int bg_check_callbacks(const bg_model *m, char *err, size_t errlen);
+/* Index of discrete variable name or -1. */
+int bg_find_discrete(const bg_model *m, const char *name);
 /* Parameter lookup for bg_expr_parse (ctx is the model). */
 int bg_param_lookup_model(void *ctx, const char *name, double *value);
 
@@ -154,6 +209,10 @@ int bg_param_lookup_model(void *ctx, const char *name, double *value);
 int bg_assign_causality(bg_model *m, char *err, size_t errlen);
 /* Equations, sort, break variables, states (after causality). */
 int bg_build_equations(bg_model *m, char *err, size_t errlen);
+/* Marks in reach[0..nvars-1] every variable slot that depends on slot through the sorted
+ * equations (slot itself included). Returns nonzero when the dependency passes through the
+ * time derivative of a storage element in derivative causality (after equations). */
+int bg_reach(const bg_model *m, int slot, char *reach);
 /* ZCP enumeration (after equations). */
 int bg_find_zcps(bg_model *m, char *err, size_t errlen);
 /* Free analysis results. */
@@ -162,6 +221,8 @@ void bg_clear_analysis(bg_model *m);
 /* Evaluate all equations at (t, y, yp); values in m->vals. Returns 0 or the first failing
  * callback's code. */
 int bg_eval(bg_model *m, double t, const double *y, const double *yp);
+/* Value of expression x over the last bg_eval (callbacks included). */
+double bg_eval_expr(bg_model *m, const bg_expr *x, double t);
 /* Residual after bg_eval. */
 void bg_residual_from_vals(const bg_model *m, const double *yp, const double *y, double *res);
 /* Output columns after bg_eval: noutputs + 2 values. */
@@ -176,6 +237,21 @@ int bg_bond_outward(const bg_model *m, int b);
 int bg_elem_sets_effort(const bg_model *m, int e, int b);
 /* Nonzero when bond b is a port of storage element e in derivative causality. */
 int bg_port_is_derivative(const bg_model *m, int e, int b);
+
+/* Jacobian of the residual by difference quotients over groups of structurally independent
+ * unknowns (jacobian.c). */
+typedef struct bg_jac bg_jac;
+/* Pattern and column groups of the analysed model's residual; NULL when out of memory. */
+bg_jac *bg_jac_create(const bg_model *m);
+/* Frees J (may be NULL). */
+void bg_jac_free(bg_jac *J);
+/* Number of column groups (residual evaluations per Jacobian). */
+int bg_jac_groups(const bg_jac *J);
+/* Fills the column-major n x n matrix A (leading dimension n) with dF/dy + cj dF/dy' at (t, y,
+ * yp), whose residual is r; ewt are IDA's error weights, h its current step. Uses the work
+ * arrays inside J; y and yp are restored. Returns 0 or the failing residual's status. */
+int bg_jac_fill(bg_jac *J, bg_model *m, double t, double cj, double h, double *y, double *yp,
+                const double *r, const double *ewt, double *A);
 
 /* Initial conditions of storage in derivative causality (initial.c). */
 typedef struct bg_ic bg_ic;

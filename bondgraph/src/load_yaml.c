@@ -16,6 +16,15 @@ typedef struct loader {
     const double *values;
     int n;
     int *used; /* which overrides matched a parameter of the file */
+    /* inside an include: its own parameter values by the included file's names */
+    const char *const *inc_names;
+    const double *inc_values;
+    int inc_n;
+    int *inc_used;
+    int is_include, include_outputs;
+    int nbond; /* bonds read so far in this file (names of unnamed bonds in an include) */
+    int phase; /* of an include: 1 its parameters, discrete variables and elements, 2 its bonds
+                * and outputs (0: a whole file) */
 } loader;
 
 static int line_of(const yaml_node_t *n)
@@ -46,6 +55,7 @@ static const struct {
              {"R", BG_R},          {"C", BG_C},
              {"I", BG_I},          {"TF", BG_TF},
              {"GY", BG_GY},        {"MTF", BG_MTF},
+             {"split", BG_SPLIT},
              {"MGY", BG_MGY},      {"0", BG_ZERO},
              {"1", BG_ONE},        {"integrator", BG_INT},
              {"function", BG_FUN}, {"gain", BG_FUN},
@@ -76,13 +86,50 @@ static int load_parameters(loader *L, yaml_node_t *n)
         }
         double val = bg_expr_const_value(x);
         bg_expr_free(x);
+        for (int o = 0; o < L->inc_n; o++) /* the include's value replaces the file's */
+            if (!strcmp(L->inc_names[o], name)) {
+                val = L->inc_values[o];
+                L->inc_used[o] = 1;
+            }
+        char buf[2 * BG_NAME];
+        const char *full = bg_scoped_name(L->m, name, buf, sizeof buf);
+        if (!full) return fail(L, k, "parameters", "'%s' is replaced by the include", name);
         for (int o = 0; o < L->n; o++) /* an override replaces the file's value */
-            if (!strcmp(L->names[o], name)) {
+            if (!strcmp(L->names[o], full)) {
                 val = L->values[o];
                 L->used[o] = 1;
             }
-        if (bg_model_set_parameter(L->m, name, val))
-            return fail(L, k, "parameters", "bad parameter name '%s'", name);
+        if (bg_model_set_parameter(L->m, full, val))
+            return fail(L, k, "parameters", "bad parameter name '%s'", full);
+    }
+    return 0;
+}
+
+/* discrete: {name: initial value, ...}: values read as d(name), changed between steps. */
+static int load_discrete(loader *L, yaml_node_t *n)
+{
+    if (n->type != YAML_MAPPING_NODE)
+        return fail(L, n, "discrete", "must be a mapping {name: initial value}%s", NULL);
+    for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
+        yaml_node_t *k = node(L, p->key), *v = node(L, p->value);
+        const char *name = scalar(k), *text = scalar(v);
+        if (!name || !text) return fail(L, k, "discrete", "each entry is name: number%s", NULL);
+        char msg[200];
+        bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg);
+        if (!x || !bg_expr_is_const(x)) {
+            bg_expr_free(x);
+            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(v), "discrete",
+                           "%s: \"%s\" is not a number or an expression of parameters", name,
+                           text);
+        }
+        double val = bg_expr_const_value(x);
+        bg_expr_free(x);
+        L->m->cur_line = line_of(k);
+        char buf[2 * BG_NAME];
+        if (bg_scope_replaced(L->m, name)) continue; /* the including file's stands in */
+        const char *full = bg_scoped_name(L->m, name, buf, sizeof buf);
+        int rc = bg_model_add_discrete(L->m, full, val, L->err, L->errlen);
+        if (rc < 0) return rc;
     }
     return 0;
 }
@@ -133,13 +180,26 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
 {
     const char *name = scalar(k);
     if (!name) return fail(L, k, NULL, "an element name must be a scalar%s", NULL);
+    char buf[2 * BG_NAME];
+    if (bg_scope_replaced(L->m, name)) return 0; /* left out, or the including file's stands in */
+    name = bg_scoped_name(L->m, name, buf, sizeof buf);
     L->m->cur_line = line_of(k);
     if (v->type != YAML_MAPPING_NODE)
         return fail(L, v, name, "an element is a mapping {type: ..., ...}%s", NULL);
     const char *type = NULL;
     for (yaml_node_pair_t *p = v->data.mapping.pairs.start; p < v->data.mapping.pairs.top; p++) {
         const char *key = scalar(node(L, p->key));
-        if (key && !strcmp(key, "type")) type = scalar(node(L, p->value));
+        if (!key || strcmp(key, "type")) continue;
+        yaml_node_t *tn = node(L, p->value);
+        type = scalar(tn);
+        /* YAML 1.1 reads an unquoted 0 or 1 as a number; libyaml hands us the text, but the
+         * same file read by any other YAML tool would say "type: 0 (int)": refuse it */
+        if (type && tn->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+            (!strcmp(type, "0") || !strcmp(type, "1")))
+            return fail(L, tn, name,
+                        "type: %s without quotes is a number in YAML: write the junction type "
+                        "in quotes (type: \"0\" or type: \"1\")",
+                        type);
     }
     if (!type) return fail(L, v, name, "missing type%s", NULL);
     int ti = -1;
@@ -147,7 +207,7 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
         if (!strcmp(types[i].name, type)) ti = (int)i;
     if (ti < 0)
         return fail(L, v, name,
-                    "unknown type '%s' (Se Sf MSe MSf R C I TF GY MTF MGY 0 1 integrator function "
+                    "unknown type '%s' (Se Sf MSe MSf R C I TF GY MTF MGY 0 1 split integrator function "
                     "gain sum product)",
                     type);
     int rc = bg_model_add_element(L->m, name, types[ti].type, L->err, L->errlen);
@@ -253,6 +313,19 @@ static int load_bond(loader *L, yaml_node_t *b)
         }
     }
     if (!from || !to) return fail(L, b, "bonds", "a bond needs from and to%s", NULL);
+    char fb[2 * BG_NAME], tb[2 * BG_NAME], nb[2 * BG_NAME], auto_name[32];
+    L->nbond++;
+    if (L->m->scope.active) {
+        from = bg_scoped_name(L->m, from, fb, sizeof fb);
+        to = bg_scoped_name(L->m, to, tb, sizeof tb);
+        if (!from || !to) return 0; /* to an element the include leaves out */
+        if (!name) { /* the included file's own b<k>, prefixed */
+            snprintf(auto_name, sizeof auto_name, "b%d", L->nbond);
+            name = auto_name;
+        }
+        name = bg_scoped_name(L->m, name, nb, sizeof nb);
+        if (!name) return fail(L, b, "bonds", "a bond cannot be left out by name%s", NULL);
+    }
     int rc = bg_model_add_bond(L->m, from, to, name, L->err, L->errlen);
     if (rc < 0) return rc;
     if (dim) {
@@ -264,46 +337,295 @@ static int load_bond(loader *L, yaml_node_t *b)
     return 0;
 }
 
+static int load_doc(loader *L, yaml_node_t *root);
+
+/* events: [{when: expr, direction: up|down|both, initially: true|false,
+ *           set: {discrete: expr, ...}, reset: {element: expr, "element[k]": expr, ...}}] */
+static int load_events(loader *L, yaml_node_t *n)
+{
+    if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "events", "events is a list%s", NULL);
+    for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+         it++) {
+        yaml_node_t *e = node(L, *it);
+        L->m->cur_line = line_of(e);
+        if (e->type != YAML_MAPPING_NODE)
+            return fail(L, e, "events", "an event is {when: , direction: , set: , reset: }%s",
+                        NULL);
+        const char *when = NULL;
+        int dir = 0, initially = 0;
+        yaml_node_t *acts[2] = {NULL, NULL}; /* set, reset */
+        for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top;
+             p++) {
+            const char *key = scalar(node(L, p->key));
+            yaml_node_t *v = node(L, p->value);
+            const char *val = scalar(v);
+            if (!key) return fail(L, e, "events", "keys are scalars%s", NULL);
+            if (!strcmp(key, "when")) {
+                when = val;
+            } else if (!strcmp(key, "direction")) {
+                if (val && !strcmp(val, "up"))
+                    dir = 1;
+                else if (val && !strcmp(val, "down"))
+                    dir = -1;
+                else if (val && !strcmp(val, "both"))
+                    dir = 0;
+                else
+                    return fail(L, v, "events", "direction: up, down or both%s", NULL);
+            } else if (!strcmp(key, "initially")) {
+                initially = val && !strcmp(val, "true");
+            } else if (!strcmp(key, "set") || !strcmp(key, "reset")) {
+                if (v->type != YAML_MAPPING_NODE)
+                    return fail(L, v, "events", "%s: a mapping {name: expression}", key);
+                acts[key[0] == 'r'] = v;
+            } else {
+                return fail(L, v, "events",
+                            "unknown field '%s' (when, direction, initially, set, reset)", key);
+            }
+        }
+        if (!when) return fail(L, e, "events", "an event needs when%s", NULL);
+        int k = bg_model_add_event(L->m, when, dir, initially, L->err, L->errlen);
+        if (k < 0) return k;
+        for (int r = 0; r < 2; r++)
+            for (yaml_node_pair_t *p = acts[r] ? acts[r]->data.mapping.pairs.start : NULL;
+                 acts[r] && p < acts[r]->data.mapping.pairs.top; p++) {
+                const char *target = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                if (!target || !text)
+                    return fail(L, acts[r], "events", "name: expression%s", NULL);
+                char name[BG_NAME];
+                int comp = 0;
+                const char *br = strchr(target, '[');
+                snprintf(name, sizeof name, "%.*s", br ? (int)(br - target) : (int)strlen(target),
+                         target);
+                if (br) comp = atoi(br + 1) - 1;
+                L->m->cur_line = line_of(node(L, p->key));
+                int rc = bg_model_event_action(L->m, k, name, comp, text, L->err, L->errlen);
+                if (rc) return rc;
+            }
+    }
+    return 0;
+}
+
+/* Null in YAML: ~, null or nothing. */
+static int is_null(const yaml_node_t *n)
+{
+    const char *s = scalar(n);
+    return s && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+           (!s[0] || !strcmp(s, "~") || !strcmp(s, "null"));
+}
+
+#define MAXINC 64
+
+/* One include entry: {file: F, prefix: P, parameters: {name: value}, replace: {name: name or ~},
+ * outputs: true|false}. The included file's parameters, discrete variables, elements and bonds
+ * join the model with the prefix; replace maps its names to the including file's (~ leaves an
+ * element out, with its bonds); parameters override its values (expressions of the including
+ * file's parameters). */
+static int load_include(loader *L, yaml_node_t *e, int phase)
+{
+    if (e->type != YAML_MAPPING_NODE)
+        return fail(L, e, "include", "an include is {file: , prefix: , parameters: , replace: }%s",
+                    NULL);
+    const char *file = NULL, *prefix = "";
+    yaml_node_t *pars = NULL, *repl = NULL;
+    int outputs = 0;
+    for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top; p++) {
+        const char *key = scalar(node(L, p->key));
+        yaml_node_t *v = node(L, p->value);
+        if (!key) return fail(L, e, "include", "keys are scalars%s", NULL);
+        if (!strcmp(key, "file"))
+            file = scalar(v);
+        else if (!strcmp(key, "prefix"))
+            prefix = scalar(v) ? scalar(v) : "";
+        else if (!strcmp(key, "parameters"))
+            pars = v;
+        else if (!strcmp(key, "replace"))
+            repl = v;
+        else if (!strcmp(key, "outputs"))
+            outputs = scalar(v) && !strcmp(scalar(v), "true");
+        else
+            return fail(L, v, "include",
+                        "unknown field '%s' (file, prefix, parameters, replace, outputs)", key);
+    }
+    if (!file) return fail(L, e, "include", "an include needs its file%s", NULL);
+    if (strlen(prefix) >= BG_NAME / 2) return fail(L, e, "include", "prefix too long%s", NULL);
+    /* its parameter values, in the including file's terms */
+    const char *inames[MAXINC], *from[MAXINC], *to[MAXINC];
+    double ivalues[MAXINC];
+    int ni = 0, nr = 0, iused[MAXINC] = {0};
+    if (pars && pars->type == YAML_MAPPING_NODE)
+        for (yaml_node_pair_t *p = pars->data.mapping.pairs.start;
+             p < pars->data.mapping.pairs.top && ni < MAXINC; p++) {
+            yaml_node_t *v = node(L, p->value);
+            const char *name = scalar(node(L, p->key)), *text = scalar(v);
+            char msg[200];
+            bg_expr *x = text ? bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg)
+                              : NULL;
+            if (!name || !x || !bg_expr_is_const(x)) {
+                bg_expr_free(x);
+                return fail(L, v, "include", "parameters: %s is not a number or an expression of "
+                            "parameters", name ? name : "?");
+            }
+            inames[ni] = name;
+            ivalues[ni++] = bg_expr_const_value(x);
+            bg_expr_free(x);
+        }
+    else if (pars)
+        return fail(L, pars, "include", "parameters: a mapping {name: value}%s", NULL);
+    if (repl && repl->type == YAML_MAPPING_NODE)
+        for (yaml_node_pair_t *p = repl->data.mapping.pairs.start;
+             p < repl->data.mapping.pairs.top && nr < MAXINC; p++) {
+            yaml_node_t *v = node(L, p->value);
+            from[nr] = scalar(node(L, p->key));
+            to[nr] = is_null(v) ? NULL : scalar(v);
+            if (!from[nr] || (!to[nr] && !is_null(v)))
+                return fail(L, v, "include", "replace: name: name (or ~ to leave it out)%s", NULL);
+            nr++;
+        }
+    else if (repl)
+        return fail(L, repl, "include", "replace: a mapping {name: name or ~}%s", NULL);
+    /* the file, next to the including one */
+    char path[sizeof L->m->file];
+    const char *slash = strrchr(L->m->file, '/');
+    int w = (file[0] == '/' || !slash)
+                ? snprintf(path, sizeof path, "%s", file)
+                : snprintf(path, sizeof path, "%.*s/%s", (int)(slash - L->m->file), L->m->file,
+                           file);
+    if (w < 0 || (size_t)w >= sizeof path)
+        return fail(L, e, "include", "the path of %s is too long", file);
+    FILE *f = fopen(path, "rb");
+    if (!f) return fail(L, e, "include", "cannot open %s", path);
+    yaml_parser_t parser;
+    yaml_document_t doc;
+    if (!yaml_parser_initialize(&parser)) {
+        fclose(f);
+        return BG_ERR_NOMEM;
+    }
+    yaml_parser_set_input_file(&parser, f);
+    char outer_file[sizeof L->m->file];
+    memcpy(outer_file, L->m->file, sizeof outer_file);
+    int rc;
+    if (!yaml_parser_load(&parser, &doc)) {
+        memcpy(L->m->file, path, sizeof path);
+        rc = bg_fail(L->err, L->errlen, BG_ERR_PARSE, L->m, (int)parser.problem_mark.line + 1,
+                     NULL, "YAML syntax: %s", parser.problem ? parser.problem : "error");
+        memcpy(L->m->file, outer_file, sizeof outer_file);
+        yaml_parser_delete(&parser);
+        fclose(f);
+        return rc;
+    }
+    loader I = *L;
+    I.doc = &doc;
+    I.inc_names = inames;
+    I.inc_values = ivalues;
+    I.inc_n = ni;
+    I.inc_used = iused;
+    I.is_include = 1;
+    I.include_outputs = outputs;
+    I.nbond = 0;
+    I.phase = phase;
+    bg_scope *sc = &L->m->scope, outer = *sc; /* an include inside an include: nested */
+    sc->active = 1;
+    snprintf(sc->prefix, sizeof sc->prefix, "%s", prefix);
+    snprintf(sc->full_prefix, sizeof sc->full_prefix, "%.31s%.31s",
+             outer.active ? outer.full_prefix : "", prefix);
+    sc->from = from;
+    sc->to = to;
+    sc->n = nr;
+    sc->depth = outer.depth + 1;
+    sc->parent = outer.active ? &outer : NULL;
+    memcpy(L->m->file, path, sizeof path); /* its errors name its own file */
+    rc = load_doc(&I, yaml_document_get_root_node(&doc));
+    *sc = outer;
+    memcpy(L->m->file, outer_file, sizeof outer_file);
+    yaml_document_delete(&doc);
+    yaml_parser_delete(&parser);
+    fclose(f);
+    for (int o = 0; o < ni && !rc && phase == 1; o++)
+        if (!iused[o])
+            rc = fail(L, pars, "include", "parameters: %s is not a parameter of the included file",
+                      inames[o]);
+    return rc;
+}
+
+static int load_includes(loader *L, yaml_node_t *n, int phase)
+{
+    if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "include", "include is a list%s", NULL);
+    for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+         it++) {
+        int rc = load_include(L, node(L, *it), phase);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
 static int load_doc(loader *L, yaml_node_t *root)
 {
     if (!root || root->type != YAML_MAPPING_NODE)
         return fail(L, root, NULL,
                     "a bond-graph file is a mapping with bondgraph, elements, bonds%s", NULL);
-    static const char *const order[] = {"bondgraph", "parameters", "elements", "bonds", "outputs"};
-    yaml_node_t *sect[5] = {0};
+    static const char *const order[] = {"bondgraph", "parameters", "elements", "bonds",
+                                        "outputs",   "discrete",   "include",  "events"};
+    yaml_node_t *sect[8] = {0};
     for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
          p++) {
         yaml_node_t *k = node(L, p->key);
         const char *key = scalar(k);
         int found = -1;
-        for (int i = 0; i < 5 && key; i++)
+        for (int i = 0; i < 8 && key; i++)
             if (!strcmp(key, order[i])) found = i;
         if (found < 0)
             return fail(L, k, NULL,
-                        "unknown key '%s' (bondgraph, parameters, elements, bonds, outputs)",
+                        "unknown key '%s' (bondgraph, parameters, discrete, elements, include, "
+                        "bonds, events, outputs)",
                         key ? key : "?");
+        if (found == 6 && L->m->scope.depth >= 4)
+            return fail(L, k, NULL, "includes nested more than 4 deep (a file including "
+                                    "itself?)%s", NULL);
         sect[found] = node(L, p->value);
     }
     int rc;
-    if (sect[0] && scalar(sect[0])) snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
-    if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
-    if (!sect[2] || sect[2]->type != YAML_MAPPING_NODE)
-        return fail(L, sect[2] ? sect[2] : root, "elements", "elements must be a mapping%s", NULL);
-    for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;
-         p < sect[2]->data.mapping.pairs.top; p++)
-        if ((rc = load_element(L, node(L, p->key), node(L, p->value)))) return rc;
+    if (sect[0] && scalar(sect[0]) && !L->is_include)
+        snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
+    if (L->phase != 2) {
+        if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
+        if (sect[5] && (rc = load_discrete(L, sect[5]))) return rc;
+        if (!sect[2] || sect[2]->type != YAML_MAPPING_NODE)
+            return fail(L, sect[2] ? sect[2] : root, "elements", "elements must be a mapping%s",
+                        NULL);
+        for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;
+             p < sect[2]->data.mapping.pairs.top; p++)
+            if ((rc = load_element(L, node(L, p->key), node(L, p->value)))) return rc;
+        /* the included elements exist before any bond is read, their bonds come after this
+         * file's (so that its unnamed bonds keep their numbers b1, b2, ...) */
+        if (sect[6] && (rc = load_includes(L, sect[6], 1))) return rc;
+    }
+    if (L->phase == 1) return 0;
     if (!sect[3] || sect[3]->type != YAML_SEQUENCE_NODE)
         return fail(L, sect[3] ? sect[3] : root, "bonds", "bonds must be a list%s", NULL);
     for (yaml_node_item_t *it = sect[3]->data.sequence.items.start;
          it < sect[3]->data.sequence.items.top; it++)
         if ((rc = load_bond(L, node(L, *it)))) return rc;
-    if (sect[4]) {
+    if (sect[6] && (rc = load_includes(L, sect[6], 2))) return rc;
+    if (sect[7] && (rc = load_events(L, sect[7]))) return rc;
+    if (sect[4] && (!L->is_include || L->include_outputs)) {
         if (sect[4]->type != YAML_SEQUENCE_NODE)
             return fail(L, sect[4], "outputs", "outputs must be a list%s", NULL);
         for (yaml_node_item_t *it = sect[4]->data.sequence.items.start;
              it < sect[4]->data.sequence.items.top; it++) {
             yaml_node_t *o = node(L, *it);
             L->m->cur_line = line_of(o);
+            if (o->type == YAML_MAPPING_NODE) { /* {column: expression, ...} */
+                for (yaml_node_pair_t *p = o->data.mapping.pairs.start;
+                     p < o->data.mapping.pairs.top; p++) {
+                    const char *name = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                    if (!name || !text)
+                        return fail(L, o, "outputs", "a named output is column: expression%s",
+                                    NULL);
+                    if ((rc = bg_model_add_named_output(L->m, name, text, L->err, L->errlen)) < 0)
+                        return rc;
+                }
+                continue;
+            }
             if (!scalar(o)) return fail(L, o, "outputs", "an output is an expression%s", NULL);
             if ((rc = bg_model_add_output(L->m, scalar(o), L->err, L->errlen)) < 0) return rc;
         }
@@ -348,14 +670,15 @@ bg_model *bg_model_load_with(const char *path, const char *const *names, const d
         bg_model_destroy(m);
         return NULL;
     }
-    int used[64] = {0};
-    if (n > 64) n = 64;
-    loader L = {m, &doc, err, errlen, names, values, n, used};
-    rc = load_doc(&L, yaml_document_get_root_node(&doc));
+    int *used = calloc((size_t)n + 1, sizeof(int)); /* which overrides the file has */
+    loader L = {m, &doc, err, errlen, names, values, n, used, NULL, NULL, 0, NULL, 0, 0, 0, 0};
+    rc = used ? load_doc(&L, yaml_document_get_root_node(&doc))
+              : bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
     for (int o = 0; o < n && !rc; o++)
         if (!used[o])
             rc = bg_fail(err, errlen, BG_ERR_INPUT, m, 0, "parameters",
                          "no parameter '%s' in the file to override", names[o]);
+    free(used);
     m->cur_line = 0;
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);

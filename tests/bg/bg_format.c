@@ -97,6 +97,19 @@ static void unknown_type_and_field(void **state)
                       "bonds:\n  - [U, R1]\n";
     const char *w2[] = {"unknown_field.yaml:4:", "R1:", "field 'c'"};
     expect_error("unknown_field", t2, w2, 3);
+    /* the message lists every field the element takes, closed (it was cut off after p0) */
+    const char t3[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 10}\n"
+                      "  M: {type: I, inertia: 2}\nbonds:\n  - [U, M]\n";
+    const char *w3[] = {"wrong_field.yaml:4:", "M:",
+                        "field 'inertia' does not belong to element type I (it takes i, p0, "
+                        "causality)"};
+    expect_error("wrong_field", t3, w3, 3);
+    /* an unquoted junction type (YAML 1.1 reads 0 as a number) is refused with its line */
+    const char t4[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 10}\n  J: {type: 0}\n"
+                      "  R1: {type: R, r: 1}\nbonds:\n  - [U, J]\n  - [J, R1]\n";
+    const char *w4[] = {"unquoted_type.yaml:4:", "J:", "type: 0 without quotes",
+                        "type: \"0\""};
+    expect_error("unquoted_type", t4, w4, 4);
 }
 
 static void issue_example_with_unconnected_elements(void **state)
@@ -156,8 +169,18 @@ static void unknown_callback_and_zero_parameter(void **state)
     (void)state;
     const char t1[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 1}\n  R1: {type: R, r: 1}\n"
                       "bonds:\n  - [U, R1]\noutputs: [\"cb(zz)\"]\n";
-    const char *w1[] = {"unknown_callback.yaml:7:", "outputs", "'zz'"};
-    expect_error("unknown_callback", t1, w1, 3);
+    /* analysis needs no callback (a file is loaded before they are registered); the run
+     * names the missing one */
+    const char *path = write_tmp("unknown_callback", t1);
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {1, 0, 0, 0, 0, BG_JAC_COLORED};
+    assert_null(bg_sim_create(m, &o, err, sizeof err));
+    printf("unknown_callback -> %s\n", err);
+    assert_non_null(strstr(err, "unknown_callback.yaml:7: outputs: cb(zz): no C callback"));
+    bg_model_destroy(m);
     const char t2[] = "bondgraph: bad\nelements:\n  U: {type: Se, e: 1}\n  J: {type: \"1\"}\n"
                       "  C1: {type: C, c: 0}\n  R1: {type: R, r: 1}\n"
                       "bonds:\n  - [U, J]\n  - [J, C1]\n  - [J, R1]\n";
@@ -227,6 +250,171 @@ static void dual_numbers_give_exact_derivatives(void **state)
         bgt_free(&r);
         bg_model_destroy(m);
     }
+}
+
+/* Comparisons (1/0), step() and if(): values against the same rules written in C, and their
+ * time derivatives (through a capacitor in derivative causality: f = e'(t)): a comparison or
+ * a step has derivative 0, if() the derivative of the branch it takes. Exact (1e-12). */
+static void comparisons_step_and_if(void **state)
+{
+    (void)state;
+    const char *expr = "(t<0.2) + 2*(t<=0.25) + 4*(t>0.7) + 8*(t>=0.75) + 16*(t==0.5) + "
+                       "32*(t!=0.5) + 64*step(t-0.625) + if(t < 0.3, t, 3*t) + 2*(t+1 > 1.5)";
+    bg_model *m = bg_model_create("cmp");
+    char err[256];
+    assert_true(bg_model_add_element(m, "U", BG_SE, err, sizeof err) >= 0);
+    assert_true(bg_model_add_element(m, "C1", BG_C, err, sizeof err) >= 0);
+    assert_int_equal(bg_model_set_field(m, "U", "e", expr, err, sizeof err), 0);
+    assert_int_equal(bg_model_set_field(m, "C1", "c", "1", err, sizeof err), 0);
+    assert_true(bg_model_add_bond(m, "U", "C1", NULL, err, sizeof err) >= 0);
+    assert_true(bg_model_add_output(m, "e(C1)", err, sizeof err) >= 0);
+    assert_true(bg_model_add_output(m, "f(C1)", err, sizeof err) >= 0);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bgt_run r;
+    assert_int_equal(bgt_simulate(m, &r, 1.0, 0.125, 0, 0), 0); /* samples hit 0.25, 0.5, 0.75 */
+    assert_int_equal(r.n, 9);
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        double v = (t < 0.2) + 2 * (t <= 0.25) + 4 * (t > 0.7) + 8 * (t >= 0.75) +
+                   16 * (t == 0.5) + 32 * (t != 0.5) + 64 * (t - 0.625 >= 0) +
+                   (t < 0.3 ? t : 3 * t) + 2 * (t + 1 > 1.5);
+        double d = t < 0.3 ? 1 : 3;
+        assert_true(fabs(bgt_at(&r, i, 0) - v) < 1e-12);
+        assert_true(fabs(bgt_at(&r, i, 1) - d) < 1e-12);
+    }
+    bgt_free(&r);
+    bg_model_destroy(m);
+    /* a comparison without its right-hand side is refused with the column */
+    m = bg_model_create("cmp_bad");
+    assert_true(bg_model_add_element(m, "U", BG_SE, err, sizeof err) >= 0);
+    assert_true(bg_model_set_field(m, "U", "e", "t >", err, sizeof err) < 0);
+    printf("%s\n", err);
+    assert_non_null(strstr(err, "column 4"));
+    bg_model_destroy(m);
+}
+
+/* The issue's "V0*(t>0.1)": an RC circuit switched on at 0.1 s. The discontinuity is put at
+ * a stop (advance to 0.1 s, reset, go on), as docs/bondgraph-format.md asks; then
+ * e_C = V0 (1 - exp(-(t - 0.1)/(R C))) for t > 0.1 and 0 before. Tolerance 1e-6 V = 100 rtol
+ * V0 (measured in the output). */
+static void switched_source_at_a_stop(void **state)
+{
+    (void)state;
+    const char *text = "bondgraph: rc_switch\n"
+                       "parameters: {V0: 10, R: 100, C: 1.0e-3}\n"
+                       "elements:\n"
+                       "  U: {type: Se, e: \"V0*(t>0.1)\"}\n"
+                       "  J: {type: \"1\"}\n"
+                       "  R1: {type: R, r: R}\n"
+                       "  C1: {type: C, c: C, q0: 0}\n"
+                       "bonds: [[U, J], [J, R1], [J, C1]]\n"
+                       "outputs: [e(C1)]\n";
+    const char *path = write_tmp("rc_switch", text);
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    bg_sim_options o = {0.5, 0.01, 1e-8, 1e-10, 0, BG_JAC_COLORED};
+    bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+    assert_non_null(s);
+    double worst = 0, out[3];
+    for (int k = 1; k <= 50; k++) {
+        double t = 0.01 * k;
+        assert_int_equal(bg_sim_advance(s, t, err, sizeof err), 0);
+        if (k == 10) assert_int_equal(bg_sim_reset(s, err, sizeof err), 0); /* at the switch */
+        assert_int_equal(bg_sim_outputs(s, out), 0);
+        double want = t > 0.1 + 1e-12 ? 10 * (1 - exp(-(t - 0.1) / 0.1)) : 0;
+        worst = fmax(worst, fabs(out[0] - want));
+    }
+    printf("V0*(t>0.1) into RC, reset at the switch: max error %.2e V\n", worst);
+    assert_true(worst < 1e-6);
+    bg_sim_destroy(s);
+    bg_model_destroy(m);
+}
+
+/* include: the same cell twice under two prefixes, with its own parameter values, its source
+ * left out and its junction bonded by the including file: two RC charges from one 10 V source,
+ * e_C = V0 (1 - exp(-t/(R C))) with R = 100 and 300 ohm, C = 1 mF (rtol 1e-10: 1e-7 V). Errors
+ * name the right file and line. */
+static void include_twice_with_prefixes(void **state)
+{
+    (void)state;
+    write_tmp("rc_cell", "bondgraph: rc_cell\n"
+                         "parameters: {V0: 10, R: 100, C: 1.0e-3}\n"
+                         "elements:\n"
+                         "  U: {type: Se, e: V0}\n"
+                         "  J: {type: \"1\"}\n"
+                         "  R1: {type: R, r: R}\n"
+                         "  C1: {type: C, c: C, q0: 0}\n"
+                         "bonds: [[U, J], [J, R1], [J, C1]]\n"
+                         "outputs: [e(C1)]\n");
+    const char *path = write_tmp("two_cells", "bondgraph: two_cells\n"
+                                              "parameters: {V: 10}\n"
+                                              "elements:\n"
+                                              "  S: {type: Se, e: V}\n"
+                                              "  N: {type: \"0\"}\n"
+                                              "include:\n"
+                                              "  - {file: rc_cell.yaml, prefix: a_, replace: {U: ~}}\n"
+                                              "  - {file: rc_cell.yaml, prefix: b_, replace: {U: ~},\n"
+                                              "     parameters: {R: 3*100}, outputs: true}\n"
+                                              "bonds: [[S, N], [N, a_J], [N, b_J]]\n"
+                                              "outputs: [e(a_C1)]\n");
+    char err[512];
+    bg_model *m = bg_model_load(path, err, sizeof err);
+    if (!m) fprintf(stderr, "%s\n", err);
+    assert_non_null(m);
+    assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
+    assert_string_equal(bg_model_output_name(m, 0), "b_e(C1)"); /* b_'s own, under its prefix */
+    assert_string_equal(bg_model_output_name(m, 1), "e(a_C1)");
+    bgt_run r;
+    assert_int_equal(bgt_simulate(m, &r, 1.0, 0.01, 1e-10, 1e-12), 0);
+    double worst = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        worst = fmax(worst, fabs(bgt_at(&r, i, 1) - 10 * (1 - exp(-t / 0.1))));
+        worst = fmax(worst, fabs(bgt_at(&r, i, 0) - 10 * (1 - exp(-t / 0.3))));
+    }
+    printf("two included RC cells: max error %.2e V\n", worst);
+    assert_true(worst < 1e-7);
+    bgt_free(&r);
+    bg_model_destroy(m);
+    /* errors: a missing file (the including file's line), a parameter the file lacks, a bad
+     * expression inside the included file (its own file and line) */
+    const char *w1[] = {"inc_missing.yaml:5: include: cannot open", "nothing.yaml"};
+    expect_error("inc_missing", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                                "  - {file: nothing.yaml, prefix: a_}\nbonds: [[S, S]]\n",
+                 w1, 2);
+    const char *w2[] = {"inc_param.yaml:5: include: parameters: Q is not a parameter"};
+    expect_error("inc_param", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                              "  - {file: rc_cell.yaml, prefix: a_, parameters: {Q: 1}}\n"
+                              "bonds: [[S, a_J]]\n",
+                 w2, 1);
+    write_tmp("bad_cell", "bondgraph: bad_cell\nelements:\n  J: {type: \"1\"}\n"
+                          "  R1: {type: R, r: \"2*zz\"}\nbonds: [[J, R1]]\n");
+    const char *w3[] = {"bad_cell.yaml:4: a_R1: r: bad expression", "zz"};
+    expect_error("inc_bad", "bondgraph: x\nelements:\n  S: {type: Se, e: 1}\ninclude:\n"
+                            "  - {file: bad_cell.yaml, prefix: a_}\nbonds: [[S, a_J]]\n",
+                 w3, 2);
+}
+
+/* events: a bad target or direction is refused with file:line: events */
+static void event_errors(void **state)
+{
+    (void)state;
+    static const char head2[] = "bondgraph: ev\ndiscrete: {k: 1}\nelements:\n"
+                                "  U: {type: Se, e: \"d(k)\"}\n  J: {type: \"1\"}\n"
+                                "  C1: {type: C, c: 1}\n  R1: {type: R, r: 1}\n"
+                                "bonds: [[U, J], [J, C1], [J, R1]]\n";
+    char text[1024];
+    snprintf(text, sizeof text, "%sevents:\n  - {when: \"e(C1) - 0.5\", direction: up,\n"
+                                "     set: {zz: 0}}\n", head2);
+    const char *w1[] = {"event_target.yaml:11: events: zz: neither a discrete variable nor an "
+                        "element"};
+    expect_error("event_target", text, w1, 1);
+    snprintf(text, sizeof text, "%sevents:\n  - {when: \"e(C1) - 0.5\", direction: sideways}\n",
+             head2);
+    const char *w2[] = {"event_direction.yaml:10: events: direction: up, down or both"};
+    expect_error("event_direction", text, w2, 1);
 }
 
 /* Nesting deeper than 256 levels fails with file:line: element (it crashed the recursive
@@ -358,6 +546,10 @@ int main(void)
         cmocka_unit_test(yaml_syntax_and_causal_conflict),
         cmocka_unit_test(unknown_callback_and_zero_parameter),
         cmocka_unit_test(dual_numbers_give_exact_derivatives),
+        cmocka_unit_test(comparisons_step_and_if),
+        cmocka_unit_test(switched_source_at_a_stop),
+        cmocka_unit_test(include_twice_with_prefixes),
+        cmocka_unit_test(event_errors),
         cmocka_unit_test(deep_nesting),
         cmocka_unit_test(outward_bond_warned),
         cmocka_unit_test(reserved_parameter_names),
