@@ -47,6 +47,7 @@ add_subdirectory(render)
 add_subdirectory(scene)
 add_subdirectory(sim)
 add_subdirectory(c_api)   # after sim/: the shared library takes sim's prelinked object
+add_subdirectory(study)   # sweeps and tuning (scansim sweep|tune)
 add_subdirectory(apps)
 
 add_subdirectory(examples)

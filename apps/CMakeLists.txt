@@ -1,8 +1,8 @@
 # The scansim command-line program: <build>/bin/scansim.
 # Each subcommand lives in its own cmd_<name>.c; libraries are added as they land.
 scansim_executable(scansim_cli
-  SOURCES scansim.c cmd_run.c cmd_servo.c cmd_bg.c
-  LIBS scansim_capi scansim_render)
+  SOURCES scansim.c cmd_run.c cmd_servo.c cmd_bg.c cmd_sweep.c cmd_tune.c
+  LIBS scansim_capi scansim_render scansim_study)
 set_target_properties(scansim_cli PROPERTIES OUTPUT_NAME scansim)
 target_include_directories(scansim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(TARGET scansim_servo_rig)

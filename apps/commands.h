@@ -6,5 +6,7 @@
 int cmd_servo(int argc, char **argv); /* scansim servo step|bode ...   (apps/cmd_servo.c) */
 int cmd_bg(int argc, char **argv);    /* scansim bg analyze|equations|dot|simulate ... (apps/cmd_bg.c) */
 int cmd_run(int argc, char **argv);   /* scansim run SCENE ...          (apps/cmd_run.c) */
+int cmd_sweep(int argc, char **argv); /* scansim sweep FILE ...         (apps/cmd_sweep.c) */
+int cmd_tune(int argc, char **argv);  /* scansim tune FILE ...          (apps/cmd_tune.c) */
 
 #endif

@@ -15,6 +15,8 @@ static const command commands[] = {
     {"run", cmd_run, "run a scene file: timeseries.csv, events.csv, summary.json"},
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
+    {"sweep", cmd_sweep, "run a sweep of scenes (grid, Latin hypercube, Monte Carlo): results.csv"},
+    {"tune", cmd_tune, "tune gains against step, margin and scene constraints (NLopt)"},
 };
 
 static void usage(FILE *to)

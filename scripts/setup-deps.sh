@@ -14,6 +14,9 @@ PACKAGES=(
   libplplot-dev plplot-driver-cairo   # plots (PNG through cairo)
   libcmocka-dev         # unit tests
   graphviz              # scansim bg dot | dot -Tpng
+  libgsl-dev            # sweeps: the designs' random numbers and normal quantiles (study/)
+  libnlopt-dev          # scansim tune: global and local derivative-free optimisers (study/)
+  libopenmpi-dev openmpi-bin  # scansim sweep under mpirun (study/; optional at configure time)
 )
 
 missing=()

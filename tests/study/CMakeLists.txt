@@ -1,0 +1,14 @@
+# The study module: sweeps (designs, figures, runner, resume, MPI) and tuning.
+foreach(t sweep_design sweep_errors sweep_run)
+  scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_study TIMEOUT 60)
+endforeach()
+add_test(NAME sweep_kill_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_kill_resume.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill)
+set_tests_properties(sweep_kill_resume PROPERTIES TIMEOUT 60)
+if(SCANSIM_HAVE_MPI)
+  # CI runs as root: OpenMPI refuses that unless told (also --allow-run-as-root in the script).
+  add_test(NAME sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.sh
+    $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(sweep_mpi PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

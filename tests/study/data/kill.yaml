@@ -1,0 +1,16 @@
+# 12 runs of the servo-step scene (1.2 s each), for the kill-and-resume test.
+sweep: kill
+scene: ../../../scenes/servo-step.yaml
+set:
+  output.rate: 200
+design:
+  type: grid
+parameters:
+  - key: servo.azimuth.K_p
+    uniform: [90, 130]
+    levels: 4
+  - key: servo.elevation.K_v
+    values: [20, 24, 28]
+figures:
+  - {name: steps, summary: solver.steps}
+  - {name: eps_max, column: epsilon, reduce: max}
