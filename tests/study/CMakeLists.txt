@@ -12,3 +12,6 @@ if(SCANSIM_HAVE_MPI)
   set_tests_properties(sweep_mpi PROPERTIES TIMEOUT 120
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
+scansim_add_test(NAME tune_closed_form SOURCES tune_closed_form.c LIBS scansim_study TIMEOUT 60)
+# A real tuning run (65 evaluations of five judges): the slowest test of the module.
+scansim_add_test(NAME tune_real SOURCES tune_real.c LIBS scansim_study TIMEOUT 300)
