@@ -15,6 +15,8 @@
  *   bode: phase_margin_deg, gain_margin_db, gain_margin_low_db (both capped at 100 dB),
  *         crossover_hz, bandwidth_hz, resonance_db (closed-loop peak over its low-frequency
  *         gain)
+ *   rate:  error_ff_deg, error_noff_deg (peak pointing error with and without the disturbance
+ *         feedforward), ff_ratio (their ratio; docs/model.md section 5 asks <= 1/3)
  *   scene: the judge's own figures (as in a sweep file)
  */
 #ifndef SCANSIM_STUDY_STD_TUNE_H
@@ -30,7 +32,10 @@ extern "C" {
 #endif
 
 /* Kinds of judges. */
-typedef enum std_judge_kind { STD_JUDGE_STEP, STD_JUDGE_SCAN, STD_JUDGE_BODE, STD_JUDGE_SCENE } std_judge_kind;
+typedef enum std_judge_kind {
+    STD_JUDGE_STEP, STD_JUDGE_SCAN, STD_JUDGE_BODE, STD_JUDGE_SCENE,
+    STD_JUDGE_RATE /* an aircraft-rate step of deg/s at 0.1 s while holding a fixed direction */
+} std_judge_kind;
 
 /* Most figures a judge gives. */
 #define STD_JUDGE_FIGURES_MAX 32
@@ -40,7 +45,7 @@ typedef struct std_judge {
     char name[64];
     std_judge_kind kind;
     int axis;              /* 0 azimuth, 1 elevation (step, scan, bode) */
-    double deg;            /* step size / scan amplitude (deg) */
+    double deg;            /* step size / scan amplitude (deg) / aircraft rate (deg/s) */
     double hz;             /* scan frequency (Hz) */
     double until;          /* simulated time (s) */
     srv_loop loop;         /* bode */

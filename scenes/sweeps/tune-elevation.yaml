@@ -1,7 +1,8 @@
 # Tuning the elevation position loop (docs/sweeps.md, "Tuning"). Today's hand-tuned gains
 # (docs/servo.md) meet the step, margin and scan specs but their closed loop peaks at 6.9 dB
-# near the gearbox mode; this file asks for every spec of docs/model.md section 5 plus a
-# resonance peak <= 3 dB, and keeps the 6 g manoeuvre's pointing error within 0.5 deg.
+# near the gearbox mode; this file asks for every spec of docs/model.md section 5 (steps,
+# scan, feedforward ratio, margins, current) plus a resonance peak <= 3 dB, and keeps the 6 g
+# manoeuvre's pointing error within 0.5 deg.
 tune: tune-elevation
 scene: ../servo-step.yaml
 parameters:
@@ -16,6 +17,7 @@ judges:
   - {name: el5, type: step, axis: elevation, deg: 5, until: 2.0}
   - {name: el20, type: step, axis: elevation, deg: 20, until: 1.5}
   - {name: scan, type: scan, axis: elevation, deg: 60, hz: 0.25, until: 8}
+  - {name: rate, type: rate, axis: elevation, deg: 20, until: 2}   # 20 deg/s aircraft-rate step
   - {name: pos, type: bode, axis: elevation, loop: position}
   - name: hold
     type: scene
@@ -36,6 +38,7 @@ constraints:
   - {figure: pos.gain_margin_low_db, min: 6}
   - {figure: pos.resonance_db, max: 3}
   - {figure: scan.error_max_deg, max: 0.5}
+  - {figure: rate.ff_ratio, max: 0.3333333333}
   - {figure: el5.peak_current_A, max: 10.5}   # the 10 V command is 10 A; 5 % for the loop's own transient
   - {figure: el20.peak_current_A, max: 10.5}
   - {figure: hold.err_max_deg, max: 0.5}

@@ -201,12 +201,12 @@ static int cmp_double(const void *a, const void *b)
 }
 
 /* Half the width of a map cell along column c: half the smallest gap between its distinct
- * values on a grid (few distinct values), else the range over 2 sqrt(n) (random designs). */
+ * values on a grid (few distinct values), else the range over 3 sqrt(n) (random designs). */
 static double half_cell(const std_table *t, int c, double lo, double hi)
 {
     long n = t->nrows, k = 0;
     double *v = malloc((size_t)(n > 0 ? n : 1) * sizeof *v);
-    double fallback = (hi - lo) / (2.0 * ceil(sqrt((double)(n > 0 ? n : 1))));
+    double fallback = (hi - lo) / (3.0 * ceil(sqrt((double)(n > 0 ? n : 1))));
     if (!v) return fallback;
     for (long i = 0; i < n; i++)
         if (isfinite(t->v[i * t->ncols + c])) v[k++] = t->v[i * t->ncols + c];
@@ -243,15 +243,16 @@ static int map2(const std_table *t, int cx, int cy, int cz, const char *png, con
     for (long i = 0; i < n; i++) {
         double x = t->v[i * t->ncols + cx], y = t->v[i * t->ncols + cy], z = t->v[i * t->ncols + cz];
         if (!isfinite(x) || !isfinite(y)) continue;
-        if (!isfinite(z)) {
-            plcol0(1);
-            PLFLT px = x, py = y;
-            plpoin(1, &px, &py, 5); /* a failed run: a cross */
-            continue;
-        }
+        if (!isfinite(z)) continue; /* failed runs: crosses, drawn on top below */
         plcol1((z - zlo) / (zhi - zlo));
         PLFLT bx[4] = {x - hx, x - hx, x + hx, x + hx}, by[4] = {y - hy, y + hy, y + hy, y - hy};
         plfill(4, bx, by);
+    }
+    plcol0(1);
+    plssym(0, 1.4);
+    for (long i = 0; i < n; i++) {
+        PLFLT px = t->v[i * t->ncols + cx], py = t->v[i * t->ncols + cy];
+        if (isfinite(px) && isfinite(py) && !isfinite(t->v[i * t->ncols + cz])) plpoin(1, &px, &py, 5);
     }
     PLFLT cw, ch;
     PLINT opts[] = {PL_COLORBAR_GRADIENT};

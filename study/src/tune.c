@@ -133,7 +133,7 @@ static void at(tuner *tn, const double *u)
     int st = evaluate_point(tn, x, tn->last_fig, &tn->last_cost, tn->last_g, &viol, msg, sizeof msg);
     csv_row(tn, x, st, msg, tn->last_cost, viol, tn->last_fig);
     if (tn->evals < tn->hist_cap) {
-        tn->hist_cost[tn->evals] = viol <= 0 ? tn->last_cost : NAN;
+        tn->hist_cost[tn->evals] = st ? NAN : tn->last_cost;
         tn->hist_viol[tn->evals] = viol;
     }
     /* the best: feasible with the lowest cost, else the least violation */

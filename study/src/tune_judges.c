@@ -15,6 +15,7 @@
 #include <string.h>
 
 #define DEG (3.14159265358979323846 / 180.0)
+#define T_RATE 0.1           /* time of a rate judge's aircraft-rate step (s) */
 #define MARGIN_CAP_DB 100.0 /* an infinite margin is reported as this (NLopt needs finite numbers) */
 
 scn_scene *std_tune_scene(const std_tune *t, const scn_scene *base, const double *x, char *msg, size_t len)
@@ -58,6 +59,9 @@ static int demand(double t, double *th, double *rd, double *ue, void *user)
     if (r->j->kind == STD_JUDGE_STEP) {
         *th = r->target;
         *rd = 0;
+    } else if (r->j->kind == STD_JUDGE_RATE) { /* hold the inertial direction 0: theta_d = -psi */
+        *th = t > T_RATE ? -r->target * (t - T_RATE) : 0.0;
+        *rd = 0;
     } else {
         double w = 2 * 3.14159265358979323846 * r->j->hz, a = r->j->deg * DEG;
         *th = a * sin(w * t);
@@ -66,12 +70,22 @@ static int demand(double t, double *th, double *rd, double *ue, void *user)
     return 0;
 }
 
+static double base_rate(double t, void *user)
+{
+    const rig_run *r = user;
+    return r->j->kind == STD_JUDGE_RATE && t >= T_RATE ? r->target : 0.0;
+}
+
 static int observe(const srv_rig_sample *s, void *user)
 {
     rig_run *r = user;
     if (s->event == 1) return 0; /* the sample just before a switch repeats the time */
     double th = s->x[SRV_RIG_THETA_L], e = s->out->theta_d - th;
     if (r->j->kind == STD_JUDGE_STEP) e = r->target - th;
+    if (r->j->kind == STD_JUDGE_RATE) { /* pointing error: boresight psi + theta_L against 0 */
+        e = s->x[SRV_RIG_PSI] + th;
+        r->err_max = fmax(r->err_max, fabs(e));
+    }
     if (r->n > 0) { /* trapezoids */
         double dt = s->t - r->prev_t;
         r->iae += 0.5 * dt * (fabs(e) + fabs(r->prev_e));
@@ -125,8 +139,15 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
     c.dt_out = dt;
     c.h_max = 0.01;
     c.demand = demand;
+    c.base_rate = base_rate;
     c.user = &r;
     c.auto_switch = 1;
+    double breaks[1] = {T_RATE};
+    if (j->kind == STD_JUDGE_RATE) {
+        r.target = j->deg * DEG; /* deg/s -> rad/s */
+        c.t_breaks = breaks;
+        c.n_breaks = 1;
+    }
     char err[512];
     if (srv_rig_run(&c, observe, &r, NULL, err, sizeof err)) {
         snprintf(msg, len, "%s rig: %s", j->axis ? "elevation" : "azimuth", err);
@@ -148,6 +169,8 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
         fig[4] = r.iae / DEG;
         fig[5] = r.ise;
         fig[6] = r.err_after / DEG;
+    } else if (j->kind == STD_JUDGE_RATE) {
+        fig[0] = r.err_max / DEG; /* with feedforward; the caller fills the run without */
     } else {
         fig[0] = r.err_max / DEG;
         fig[1] = r.err_n > 0 ? sqrt(r.err_sq / r.err_n) / DEG : NAN;
@@ -210,6 +233,15 @@ int std_judge_eval(const std_tune *t, const std_judge *j, const double *x, const
         const srv_params *p = j->axis == 0 ? &sc->servo.azimuth : &sc->servo.elevation;
         rc = j->kind == STD_JUDGE_BODE ? bode_judge(j, p, fig, cx, cy, cap, n, msg, len)
                                        : rig_judge(j, p, fig, cx, cy, cap, n, msg, len);
+        if (!rc && j->kind == STD_JUDGE_RATE) { /* the same without the feedforward */
+            srv_params q = *p;
+            q.K_gp = 0;
+            q.K_gv = 0;
+            double without[3];
+            rc = rig_judge(j, &q, without, NULL, NULL, 0, NULL, msg, len);
+            fig[1] = without[0];
+            fig[2] = fig[0] / fig[1];
+        }
     }
     scn_scene_free(sc);
     return rc;

@@ -12,13 +12,16 @@
 static const char *const step_figs[] = {"overshoot_pct", "settling_s", "rise_s", "peak_current_A",
                                         "iae_deg_s", "ise_rad2_s", "error_after_deg"};
 static const char *const scan_figs[] = {"error_max_deg", "error_rms_deg", "peak_current_A"};
+static const char *const rate_figs[] = {"error_ff_deg", "error_noff_deg", "ff_ratio"};
 static const char *const bode_figs[] = {"phase_margin_deg", "gain_margin_db", "gain_margin_low_db",
                                         "crossover_hz", "bandwidth_hz", "resonance_db"};
 
 int std_judge_figure_names(const std_judge *j, const char **names)
 {
-    const char *const *src = j->kind == STD_JUDGE_STEP ? step_figs : j->kind == STD_JUDGE_SCAN ? scan_figs : bode_figs;
-    int n = j->kind == STD_JUDGE_STEP ? 7 : j->kind == STD_JUDGE_SCAN ? 3 : j->kind == STD_JUDGE_BODE ? 6 : j->nfigures;
+    const char *const *src = j->kind == STD_JUDGE_STEP ? step_figs : j->kind == STD_JUDGE_SCAN ? scan_figs
+                           : j->kind == STD_JUDGE_RATE ? rate_figs : bode_figs;
+    int n = j->kind == STD_JUDGE_STEP ? 7 : j->kind == STD_JUDGE_SCAN || j->kind == STD_JUDGE_RATE ? 3
+          : j->kind == STD_JUDGE_BODE ? 6 : j->nfigures;
     for (int i = 0; i < n; i++) names[i] = j->kind == STD_JUDGE_SCENE ? j->figures[i].name : src[i];
     return n;
 }
@@ -127,12 +130,13 @@ static int parse_judge(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
         if (!strcmp(t->judges[q].name, j->name)) return std_yerr(d, std_yline(v), k, "'%s' is used twice", j->name);
     snprintf(k, sizeof k, "%s.type", path);
     const char *ty = std_ytext(std_yget(d, n, "type"));
-    if (!ty) return std_yerr(d, j->line, k, "missing (step, scan, bode or scene)");
+    if (!ty) return std_yerr(d, j->line, k, "missing (step, scan, rate, bode or scene)");
     if (!strcmp(ty, "step")) j->kind = STD_JUDGE_STEP;
     else if (!strcmp(ty, "scan")) j->kind = STD_JUDGE_SCAN;
     else if (!strcmp(ty, "bode")) j->kind = STD_JUDGE_BODE;
     else if (!strcmp(ty, "scene")) j->kind = STD_JUDGE_SCENE;
-    else return std_yerr(d, std_yline(std_yget(d, n, "type")), k, "'%s' is not step, scan, bode or scene", ty);
+    else if (!strcmp(ty, "rate")) j->kind = STD_JUDGE_RATE;
+    else return std_yerr(d, std_yline(std_yget(d, n, "type")), k, "'%s' is not step, scan, rate, bode or scene", ty);
     if (j->kind == STD_JUDGE_SCENE) {
         yaml_node_t *sc = std_yget(d, n, "scene");
         if (sc) {
@@ -170,12 +174,12 @@ static int parse_judge(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
         else if (l && !strcmp(l, "current")) j->loop = SRV_LOOP_CURRENT;
         else return std_yerr(d, j->line, k, "missing or not position/velocity/current");
     }
-    if (j->kind == STD_JUDGE_STEP || j->kind == STD_JUDGE_SCAN) {
+    if (j->kind == STD_JUDGE_STEP || j->kind == STD_JUDGE_SCAN || j->kind == STD_JUDGE_RATE) {
         snprintf(k, sizeof k, "%s.deg", path);
         if (!(v = std_yget(d, n, "deg")) || std_ynum(d, v, k, &j->deg))
-            return v ? -1 : std_yerr(d, j->line, k, "missing (step size or scan amplitude, deg)");
+            return v ? -1 : std_yerr(d, j->line, k, "missing (step size or scan amplitude, deg; aircraft rate, deg/s)");
         if (j->deg == 0) return std_yerr(d, std_yline(v), k, "must not be 0");
-        j->until = j->kind == STD_JUDGE_STEP ? 1.0 : 8.0;
+        j->until = j->kind == STD_JUDGE_STEP ? 1.0 : j->kind == STD_JUDGE_RATE ? 2.0 : 8.0;
     }
     if (j->kind == STD_JUDGE_SCAN) {
         snprintf(k, sizeof k, "%s.hz", path);

@@ -21,17 +21,17 @@ int std_tune_plot_convergence(const char *dir, const char *name, const double *c
     double b = NAN;
     for (long i = 0; i < n; i++) {
         x[i] = (double)i;
-        if (isfinite(cost[i]) && !(cost[i] >= b)) b = cost[i];
+        if (isfinite(cost[i]) && violation[i] <= 0 && !(cost[i] >= b)) b = cost[i];
         best[i] = b;
         viol[i] = violation[i] > 0 ? violation[i] : 0.0;
     }
-    rnd_series s1[] = {{"cost of each feasible evaluation", cost}, {"best feasible so far", best}};
-    rnd_series s2[] = {{"largest constraint violation (normalised, 0 = met)", viol}};
-    rnd_panel panels[] = {{"cost", s1, 2}, {"violation", s2, 1}};
+    rnd_series s1[] = {{"each", cost}, {"best met", best}};
+    rnd_series s2[] = {{"worst", viol}};
+    rnd_panel panels[] = {{"cost", s1, 2}, {"constraint violation", s2, 1}};
     char title[300], png[1300];
-    snprintf(title, sizeof title, "%s: convergence (start, global, local)", name);
+    snprintf(title, sizeof title, "%s: convergence", name);
     snprintf(png, sizeof png, "%s/convergence.png", dir);
-    rnd_figure fig = {.title = title, .xlabel = "evaluation"};
+    rnd_figure fig = {.title = title, .xlabel = "evaluation", .height = 720};
     rc = rnd_plot_panels(png, &fig, x, (size_t)n, panels, 2, err, len);
 out:
     free(x);
@@ -63,12 +63,12 @@ int std_tune_plot_judge(const std_tune *t, int judge, const double *x_start, con
     }
     size_t n = n0 < n1 ? n0 : n1; /* the same sample times (rig output grid / sweep points) */
     int step = j->kind == STD_JUDGE_STEP;
-    rnd_series s[] = {{"start (today's values)", y0}, {"tuned", y1}};
-    rnd_panel panel = {step ? "angle (deg)" : "|T| relative to low frequency (dB)", s, 2};
-    snprintf(title, sizeof title, "%s: %s %s, before and after tuning", t->name, j->name,
-             step ? "step response" : "closed-loop Bode magnitude");
+    rnd_series s[] = {{"start", y0}, {"tuned", y1}};
+    rnd_panel panel = {step ? "angle (deg)" : "|T| / |T(0)| (dB)", s, 2};
+    snprintf(title, sizeof title, "%s: %s %s", t->name, j->name, step ? "step response" : "closed loop");
     snprintf(png, sizeof png, "%s/%s_%s.png", dir, step ? "step" : "bode", j->name);
-    rnd_figure f = {.title = title, .xlabel = step ? "time (s)" : "frequency (Hz)", .log_x = !step};
+    /* render/plot.h keeps 5 % of the height for the title: 720 px leave it room */
+    rnd_figure f = {.title = title, .xlabel = step ? "time (s)" : "frequency (Hz)", .log_x = !step, .height = 720};
     rc = rnd_plot_panels(png, &f, x0, n, &panel, 1, err, len);
 out:
     free(x0);
