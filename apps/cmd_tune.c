@@ -5,6 +5,7 @@
  * and after. */
 #define _POSIX_C_SOURCE 200809L
 #include "commands.h"
+#include "study/std_run.h"
 #include "study/std_tune.h"
 
 #include <stdio.h>
@@ -48,6 +49,10 @@ int cmd_tune(int argc, char **argv)
     }
     if (!file) {
         usage(stderr);
+        return 2;
+    }
+    if (std_mpi_launched()) { /* every rank would run the whole tuning into the same DIR */
+        fprintf(stderr, "scansim tune: runs on the threads of one machine (-j); start it without mpirun\n");
         return 2;
     }
     char err[2048], dir[1024];

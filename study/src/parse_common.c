@@ -125,3 +125,12 @@ int std_parse_scene(std_ydoc *d, yaml_node_t *root, scn_scene **scene, char *pat
     }
     return 0;
 }
+
+int std_parse_head(std_ydoc *d, yaml_node_t *root, const char *key, const char *what, char *name,
+                   size_t nlen, scn_scene **scene, char *path, size_t plen)
+{
+    yaml_node_t *v = std_yget(d, root, key);
+    if (!v) return std_yerr(d, 1, key, "missing (%s)", what);
+    if (std_ystr(d, v, key, name, nlen)) return -1;
+    return std_parse_scene(d, root, scene, path, plen);
+}

@@ -16,6 +16,11 @@ int std_parse_figures(std_ydoc *d, yaml_node_t *seq, const char *path, std_figur
  * Returns 0 or -1 with d->err naming the line and key. */
 int std_parse_scene(std_ydoc *d, yaml_node_t *root, scn_scene **scene, char *path, size_t len);
 
+/* The head of a study file: its name under key (e.g. "sweep"; what says what it names, for the
+ * error) into name, then the scene and `set:` as std_parse_scene. Returns 0 or -1. */
+int std_parse_head(std_ydoc *d, yaml_node_t *root, const char *key, const char *what, char *name,
+                   size_t nlen, scn_scene **scene, char *path, size_t plen);
+
 /* Read the base value of key from scene; fails naming the line when the key is unknown. */
 int std_scene_key_value(std_ydoc *d, const scn_scene *scene, const char *key, int line,
                         const char *path, double *value);

@@ -200,17 +200,15 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
     static const char *const keys[] = {"sweep", "description", "scene", "until", "set", "design",
                                        "parameters", "figures", "plots", "keep_runs", NULL};
     std_ydoc d;
+    if (err && errlen) err[0] = '\0';
     if (std_ydoc_load(&d, path, err, errlen)) return NULL;
     std_sweep *sw = calloc(1, sizeof *sw);
     yaml_node_t *root = std_yroot(&d), *v;
     if (!sw || !root || std_ycheck_keys(&d, root, "", keys)) goto fail;
     snprintf(sw->file, sizeof sw->file, "%s", path);
-    if (!(v = std_yget(&d, root, "sweep"))) {
-        std_yerr(&d, 1, "sweep", "missing (the sweep's name)");
+    if (std_parse_head(&d, root, "sweep", "the sweep's name", sw->name, sizeof sw->name, &sw->base, sw->scene_file,
+                       sizeof sw->scene_file))
         goto fail;
-    }
-    if (std_ystr(&d, v, "sweep", sw->name, sizeof sw->name)) goto fail;
-    if (std_parse_scene(&d, root, &sw->base, sw->scene_file, sizeof sw->scene_file)) goto fail;
     sw->until = scn_scene_until(sw->base);
     if ((v = std_yget(&d, root, "until"))) {
         if (std_ynum(&d, v, "until", &sw->until)) goto fail;
@@ -243,6 +241,7 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
     std_ydoc_free(&d);
     return sw;
 fail:
+    if (err && errlen && !err[0]) snprintf(err, errlen, "%s: out of memory", path);
     std_ydoc_free(&d);
     std_sweep_free(sw);
     return NULL;

@@ -310,15 +310,12 @@ std_tune *std_tune_load(const char *path, char *err, size_t errlen)
     if (err && errlen) err[0] = '\0';
     if (std_ydoc_load(&d, path, err, errlen)) return NULL;
     std_tune *t = calloc(1, sizeof *t);
-    yaml_node_t *root = std_yroot(&d), *v;
+    yaml_node_t *root = std_yroot(&d);
     if (!t || !root || std_ycheck_keys(&d, root, "", keys)) goto fail;
     snprintf(t->file, sizeof t->file, "%s", path);
-    if (!(v = std_yget(&d, root, "tune"))) {
-        std_yerr(&d, 1, "tune", "missing (the tuning's name)");
+    if (std_parse_head(&d, root, "tune", "the tuning's name", t->name, sizeof t->name, &t->base, t->scene_file,
+                       sizeof t->scene_file))
         goto fail;
-    }
-    if (std_ystr(&d, v, "tune", t->name, sizeof t->name)) goto fail;
-    if (std_parse_scene(&d, root, &t->base, t->scene_file, sizeof t->scene_file)) goto fail;
     yaml_node_t *ps = std_yget(&d, root, "parameters");
     t->nparams = std_ylen(ps);
     if (t->nparams < 1) {
@@ -354,7 +351,7 @@ std_tune *std_tune_load(const char *path, char *err, size_t errlen)
     std_ydoc_free(&d);
     return t;
 fail:
-    if (t && !err[0]) snprintf(err, errlen, "%s: out of memory", path);
+    if (err && errlen && !err[0]) snprintf(err, errlen, "%s: out of memory", path);
     std_ydoc_free(&d);
     std_tune_free(t);
     return NULL;
