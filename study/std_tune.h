@@ -10,8 +10,9 @@
  * Judge figures (referred to as "<judge>.<figure>"):
  *   step: overshoot_pct, settling_s, rise_s, peak_current_A, iae_deg_s (integral of |error|),
  *         ise_rad2_s (integral of error^2), error_after_deg (largest |error| from 0.25 s after
- *         the step to the end)
- *   scan: error_max_deg (after the first period), error_rms_deg, peak_current_A
+ *         the step to the end), energy_J (electrical energy drawn from the bus, integral of
+ *         v_m i)
+ *   scan: error_max_deg (after the first period), error_rms_deg, peak_current_A, energy_J
  *   bode: phase_margin_deg, gain_margin_db, gain_margin_low_db (both capped at 100 dB),
  *         crossover_hz, bandwidth_hz, resonance_db (closed-loop peak over its low-frequency
  *         gain)

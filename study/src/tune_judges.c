@@ -48,6 +48,7 @@ typedef struct rig_run {
     size_t n, cap;
     double *t, *y, *i;   /* samples for the step metrics */
     double iae, ise, err_after, err_max, err_sq, err_n, prev_t, prev_e, i_peak;
+    double e_in;         /* electrical energy drawn from the bus so far (J) */
     double *cx, *cy;     /* curve for plots (may be NULL) */
     size_t ccap, cn;
 } rig_run;
@@ -94,6 +95,7 @@ static int observe(const srv_rig_sample *s, void *user)
     r->prev_t = s->t;
     r->prev_e = e;
     r->i_peak = fmax(r->i_peak, fabs(s->out->i));
+    r->e_in = s->x[SRV_RIG_E_IN];
     if (r->j->kind == STD_JUDGE_STEP && s->t >= r->t_after) r->err_after = fmax(r->err_after, fabs(e));
     if (r->j->kind == STD_JUDGE_SCAN && s->t >= 1.0 / r->j->hz) {
         r->err_max = fmax(r->err_max, fabs(e));
@@ -169,12 +171,14 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
         fig[4] = r.iae / DEG;
         fig[5] = r.ise;
         fig[6] = r.err_after / DEG;
+        fig[7] = r.e_in;
     } else if (j->kind == STD_JUDGE_RATE) {
         fig[0] = r.err_max / DEG; /* with feedforward; the caller fills the run without */
     } else {
         fig[0] = r.err_max / DEG;
         fig[1] = r.err_n > 0 ? sqrt(r.err_sq / r.err_n) / DEG : NAN;
         fig[2] = r.i_peak;
+        fig[3] = r.e_in;
     }
     if (cn) *cn = r.cn;
 out:

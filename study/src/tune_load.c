@@ -10,8 +10,8 @@
 #include <string.h>
 
 static const char *const step_figs[] = {"overshoot_pct", "settling_s", "rise_s", "peak_current_A",
-                                        "iae_deg_s", "ise_rad2_s", "error_after_deg"};
-static const char *const scan_figs[] = {"error_max_deg", "error_rms_deg", "peak_current_A"};
+                                        "iae_deg_s", "ise_rad2_s", "error_after_deg", "energy_J"};
+static const char *const scan_figs[] = {"error_max_deg", "error_rms_deg", "peak_current_A", "energy_J"};
 static const char *const rate_figs[] = {"error_ff_deg", "error_noff_deg", "ff_ratio"};
 static const char *const bode_figs[] = {"phase_margin_deg", "gain_margin_db", "gain_margin_low_db",
                                         "crossover_hz", "bandwidth_hz", "resonance_db"};
@@ -20,7 +20,7 @@ int std_judge_figure_names(const std_judge *j, const char **names)
 {
     const char *const *src = j->kind == STD_JUDGE_STEP ? step_figs : j->kind == STD_JUDGE_SCAN ? scan_figs
                            : j->kind == STD_JUDGE_RATE ? rate_figs : bode_figs;
-    int n = j->kind == STD_JUDGE_STEP ? 7 : j->kind == STD_JUDGE_SCAN || j->kind == STD_JUDGE_RATE ? 3
+    int n = j->kind == STD_JUDGE_STEP ? 8 : j->kind == STD_JUDGE_SCAN ? 4 : j->kind == STD_JUDGE_RATE ? 3
           : j->kind == STD_JUDGE_BODE ? 6 : j->nfigures;
     for (int i = 0; i < n; i++) names[i] = j->kind == STD_JUDGE_SCENE ? j->figures[i].name : src[i];
     return n;

@@ -1,6 +1,7 @@
-# 12 runs of the servo-step scene (1.2 s each), for the kill-and-resume test.
+# 12 runs of the servo-step scene (0.7 s each: both steps), for the kill-and-resume test.
 sweep: kill
 scene: ../../../scenes/servo-step.yaml
+until: 0.7
 set:
   output.rate: 200
 design:
