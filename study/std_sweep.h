@@ -60,6 +60,9 @@ typedef struct std_figure {
     int line;
 } std_figure;
 
+/* Most figures a sweep records per run. */
+#define STD_FIGURES_MAX 256
+
 /* The design kinds. */
 typedef enum std_design_kind { STD_DESIGN_GRID, STD_DESIGN_LHS, STD_DESIGN_MONTE_CARLO } std_design_kind;
 

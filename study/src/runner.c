@@ -36,9 +36,9 @@ void std_run_dir(const std_sweep *sw, const char *out, long index, int worker, c
 int std_run_row(const std_sweep *sw, const double *design, long index, const char *dir,
                 char *line, size_t len)
 {
-    double figs[256];
+    double figs[STD_FIGURES_MAX];
     std_outcome o = {.figures = figs};
-    if (sw->nfigures > 256) return -1;
+    if (sw->nfigures > STD_FIGURES_MAX) return -1; /* the loader refuses more */
     std_run_one(sw, design + index * sw->nparams, index, dir, &o);
     return std_row_format(sw, index, design + index * sw->nparams, &o, line, len);
 }

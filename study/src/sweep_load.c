@@ -44,6 +44,9 @@ static int parse_dist(std_ydoc *d, yaml_node_t *n, const char *path, std_param *
         else if (std_ynum(d, v, k, &tol)) return -1;
         if (!(tol > 0 && tol < 1))
             return std_yerr(d, std_yline(v), k, "a relative tolerance in (0, 1), e.g. 0.1 or \"10%%\"; got %s", t);
+        if (p->base == 0)
+            return std_yerr(d, std_yline(v), k, "'%s' is 0 in the base scene: a relative tolerance would not vary it "
+                            "(use uniform: [lo, hi])", p->key);
         p->tol = tol;
         p->lo = p->base * (1 - tol);
         p->hi = p->base * (1 + tol);
@@ -232,6 +235,10 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
         goto fail;
     }
     if (std_parse_figures(&d, fs, "figures", &sw->figures, &sw->nfigures)) goto fail;
+    if (sw->nfigures > STD_FIGURES_MAX) {
+        std_yerr(&d, std_yline(fs), "figures", "at most %d figures", STD_FIGURES_MAX);
+        goto fail;
+    }
     if (parse_plots(&d, root, sw)) goto fail;
     if (std_sweep_rows(sw) > 100000000L) {
         std_yerr(&d, 1, "parameters", "the grid has more than 1e8 rows");
