@@ -6,5 +6,6 @@ if(SCANSIM_HAVE_MPI)
   set(_study_mpiexec "${MPIEXEC_EXECUTABLE}")
 endif()
 target_compile_definitions(study_bench_sweep PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCANSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
   SCANSIM_CLI="$<TARGET_FILE:scansim_cli>" SCANSIM_MPIEXEC="${_study_mpiexec}")
 add_dependencies(study_bench_sweep scansim_cli)

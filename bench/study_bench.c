@@ -50,23 +50,24 @@ static int best_of_3(const char *fmt, const char *out, long *rows, double *wall,
 int main(void)
 {
     const char *cli = SCANSIM_CLI, *src = SCANSIM_SOURCE_DIR, *mpi = SCANSIM_MPIEXEC;
+    const char *out = SCANSIM_BINARY_DIR "/bench-study"; /* the sweeps' output folders */
     const char *mpiopt = "--allow-run-as-root --oversubscribe";
     char fmt[3000];
     long rows = 0;
     double w1, w2, wm1 = NAN, wm2 = NAN, u, us_over = NAN, wall_over = NAN;
     snprintf(fmt, sizeof fmt, "rm -rf %%1$s/t1-%%2$d; %s sweep %s/bench/study_sweep.yaml --out %%1$s/t1-%%2$d -j 1", cli, src);
-    if (best_of_3(fmt, "bench-study", &rows, &w1, &u)) return 1;
+    if (best_of_3(fmt, out, &rows, &w1, &u)) return 1;
     snprintf(fmt, sizeof fmt, "rm -rf %%1$s/t2-%%2$d; %s sweep %s/bench/study_sweep.yaml --out %%1$s/t2-%%2$d -j 2", cli, src);
-    if (best_of_3(fmt, "bench-study", &rows, &w2, &u)) return 1;
+    if (best_of_3(fmt, out, &rows, &w2, &u)) return 1;
     int have_mpi = mpi[0] != '\0';
     if (have_mpi) {
         snprintf(fmt, sizeof fmt, "rm -rf %%1$s/m1-%%2$d; %s %s -np 2 %s sweep %s/bench/study_sweep.yaml --out %%1$s/m1-%%2$d", mpi, mpiopt, cli, src);
-        if (best_of_3(fmt, "bench-study", &rows, &wm1, &u)) return 1;
+        if (best_of_3(fmt, out, &rows, &wm1, &u)) return 1;
         snprintf(fmt, sizeof fmt, "rm -rf %%1$s/m2-%%2$d; %s %s -np 3 %s sweep %s/bench/study_sweep.yaml --out %%1$s/m2-%%2$d", mpi, mpiopt, cli, src);
-        if (best_of_3(fmt, "bench-study", &rows, &wm2, &u)) return 1;
+        if (best_of_3(fmt, out, &rows, &wm2, &u)) return 1;
         long orows;
         snprintf(fmt, sizeof fmt, "rm -rf %%1$s/o-%%2$d; %s %s -np 3 %s sweep %s/bench/study_overhead.yaml --out %%1$s/o-%%2$d", mpi, mpiopt, cli, src);
-        if (best_of_3(fmt, "bench-study", &orows, &wall_over, &us_over)) return 1;
+        if (best_of_3(fmt, out, &orows, &wall_over, &us_over)) return 1;
         wall_over /= (double)orows;
     }
     double T = w1 / (double)rows; /* one run, one core */
