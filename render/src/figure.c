@@ -26,6 +26,9 @@ static void set_colours(void)
 
 static int colour_of(int i) { return ((i % RND_PALETTE_SIZE) + RND_PALETTE_SIZE) % RND_PALETTE_SIZE; }
 
+/* x as drawn: log10 on a logarithmic axis (NaN where x <= 0). */
+static double xmap(const rnd_axes *a, double x) { return a->log_x ? (x > 0 ? log10(x) : NAN) : x; }
+
 static void extend(double v, double *lo, double *hi)
 {
     if (!isfinite(v)) return;
@@ -40,8 +43,8 @@ static void window_of(const rnd_axes *a, double vw, double vh, double w[4])
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     for (int c = 0; c < a->ncurves; c++)
         for (size_t i = 0; i < a->curves[c].n; i++)
-            if (isfinite(a->curves[c].x[i]) && isfinite(a->curves[c].y[i])) {
-                extend(a->curves[c].x[i], &xlo, &xhi);
+            if (isfinite(xmap(a, a->curves[c].x[i])) && isfinite(a->curves[c].y[i])) {
+                extend(xmap(a, a->curves[c].x[i]), &xlo, &xhi);
                 extend(a->curves[c].y[i], &ylo, &yhi);
             }
     for (int h = 0; h < a->nhlines; h++) extend(a->hlines[h].y, &ylo, &yhi);
@@ -66,7 +69,7 @@ static void window_of(const rnd_axes *a, double vw, double vh, double w[4])
     w[0] = xlo - 0.03 * dx, w[1] = xhi + 0.03 * dx, w[2] = ylo - 0.05 * dy, w[3] = yhi + 0.05 * dy;
 }
 
-static void draw_curve(const rnd_curve *c, PLFLT *bx, PLFLT *by)
+static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLFLT *bx, PLFLT *by)
 {
     static const PLINT marks[] = {4, 7, 5, 3, 6}; /* Hershey symbols via plpoin codes */
     plcol0(2 + colour_of(c->colour));
@@ -77,10 +80,10 @@ static void draw_curve(const rnd_curve *c, PLFLT *bx, PLFLT *by)
     }
     size_t run = 0;
     for (size_t i = 0; i <= c->n; i++) {
-        int ok = i < c->n && isfinite(c->x[i]) && isfinite(c->y[i]);
+        int ok = i < c->n && isfinite(xmap(a, c->x[i])) && isfinite(c->y[i]);
         if (ok) {
-            bx[run] = c->x[i];
-            by[run] = c->y[i];
+            bx[run] = xmap(a, c->x[i]);
+            by[run] = c->y[i] - offset;
             run++;
         }
         if ((!ok || i == c->n) && run > 0) {
@@ -97,12 +100,13 @@ static void draw_curve(const rnd_curve *c, PLFLT *bx, PLFLT *by)
     plwidth(1.0);
 }
 
-/* The legend, right of the axes: curves, then bands (one entry per label), then lines. */
-static void draw_legend(const rnd_axes *a, double top, double bottom)
+/* The legend, right of the axes: curves, then bands (one entry per label), then lines; one
+ * entry every 26 pixels (height_px: the axes' height). */
+static void draw_legend(const rnd_axes *a, double top, double bottom, double height_px)
 {
     plvpor(0.0, 1.0, bottom, top);
     plwind(0, 1, 0, 1);
-    double y = 0.92, dy = fmin(0.10, 0.9 / fmax(1.0, (double)(a->ncurves + a->nbands + a->nhlines)));
+    double dy = fmin(0.12, 26.0 / height_px), y = 1.0 - 0.6 * dy;
     for (int c = 0; c < a->ncurves; c++) {
         const rnd_curve *cv = &a->curves[c];
         if (!cv->name || !cv->name[0]) continue;
@@ -194,14 +198,34 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
     plinit();
     pladv(0);
     plschr(0.0, 0.8);
-    /* the title line and the x label below the last axes need room */
-    const double top = 0.93, bottom = 0.12, gap = 0.10, left = 0.10, right = 0.80;
+    /* margins in pixels: the title above, the x label below, tick labels between axes that
+     * do not share x (axes that share it show the numbers on the last only) */
+    int shared = naxes > 1 && axes[naxes - 1].shared_x;
+    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height, left = 0.12, right = 0.80;
+    const double gap = (shared ? 22.0 : 80.0) / height;
     double h = (top - bottom - gap * (naxes - 1)) / naxes;
     for (int i = 0; i < naxes; i++) {
         const rnd_axes *a = &axes[i];
         double y1 = top - i * (h + gap), y0 = y1 - h;
         double w[4];
         window_of(a, (right - left) * width, h * height, w);
+        if (a->shared_x && i > 0) { /* the first axes' x window */
+            double w0[4];
+            window_of(&axes[0], (right - left) * width, h * height, w0);
+            w[0] = w0[0], w[1] = w0[1];
+        }
+        /* a small variation on a large value (an altitude of 5000 m changing by centimetres)
+         * would get identical tick labels: plot it about a round reference named in the label */
+        double offset = 0.0, mag = fmax(fabs(w[2]), fabs(w[3]));
+        char ylabel[200];
+        snprintf(ylabel, sizeof ylabel, "%s", a->ylabel ? a->ylabel : "");
+        if (!a->equal && w[3] > w[2] && w[3] - w[2] < 1e-2 * mag) {
+            double unit = pow(10.0, ceil(log10(w[3] - w[2])));
+            offset = unit * round(0.5 * (w[2] + w[3]) / unit);
+            snprintf(ylabel, sizeof ylabel, "%s, from %.10g", a->ylabel ? a->ylabel : "", offset);
+            w[2] -= offset;
+            w[3] -= offset;
+        }
         plvpor(left, right, y0, y1);
         plwind(w[0], w[1], w[2], w[3]);
         for (int b = 0; b < a->nbands; b++) { /* the bands under everything */
@@ -212,21 +236,37 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
             plfill(4, fx, fy);
         }
         plcol0(1);
-        plbox("bcnstg", 0, 0, "bcnstvg", 0, 0);
-        pllab(a->xlabel ? a->xlabel : "", a->ylabel ? a->ylabel : "", a->title ? a->title : "");
+        int numbers = !(shared && i < naxes - 1);
+        plbox(a->log_x ? (numbers ? "bcnstgl" : "bcstgl") : (numbers ? "bcnstg" : "bcstg"), 0, 0, "bcnstvg", 0, 0);
+        pllab(a->xlabel ? a->xlabel : "", ylabel, a->title ? a->title : "");
         for (int hl = 0; hl < a->nhlines; hl++) { /* reference lines: red, dashed */
             plcol0(2 + 1);
             plwidth(2.0);
             PLINT mark = 600, space = 400;
             plstyl(1, &mark, &space);
-            PLFLT lx[2] = {w[0], w[1]}, ly[2] = {a->hlines[hl].y, a->hlines[hl].y};
+            PLFLT lx[2] = {w[0], w[1]}, ly[2] = {a->hlines[hl].y - offset, a->hlines[hl].y - offset};
             plline(2, lx, ly);
             plstyl(0, NULL, NULL);
             plwidth(1.0);
             plcol0(1);
         }
-        for (int c = 0; c < a->ncurves; c++) draw_curve(&a->curves[c], bx, by);
-        draw_legend(a, y1, y0);
+        for (int v = 0; v < a->nvlines; v++) { /* markers: grey, dashed, labelled at the top */
+            double xv = xmap(a, a->vlines[v].x);
+            if (!(xv >= w[0] && xv <= w[1])) continue;
+            plcol0(2 + 6);
+            PLINT mark = 300, space = 300;
+            plstyl(1, &mark, &space);
+            PLFLT lx[2] = {xv, xv}, ly[2] = {w[2], w[3]};
+            plline(2, lx, ly);
+            plstyl(0, NULL, NULL);
+            plcol0(1);
+            plschr(0.0, 0.65);
+            plptex(xv, w[3] - 0.04 * (w[3] - w[2]) * (1 + v % 3), 0, 1, xv > 0.5 * (w[0] + w[1]) ? 1.02 : -0.02,
+                   a->vlines[v].label ? a->vlines[v].label : "");
+            plschr(0.0, 0.8);
+        }
+        for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, bx, by);
+        draw_legend(a, y1, y0, h * height);
     }
     plend1();
     free(bx);

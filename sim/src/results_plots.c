@@ -1,9 +1,11 @@
 /* The plots of a run (scanner.png, aircraft.png, track.png) from the kept sample columns,
  * drawn with render/plot.h. Angles are shown in degrees. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/figure.h"
 #include "render/plot.h"
 #include "results_internal.h"
 #include "samples_internal.h"
@@ -23,15 +25,31 @@ static double *column(double *const *col, size_t n, const char *name, double sca
     return out;
 }
 
-enum { C_T, C_ALPHA, C_ALPHA_D, C_EPS, C_EPS_D, C_PE, C_IAZ, C_IEL, C_UAZ, C_UEL, C_PSI, C_THETA,
+enum { C_T, C_ALPHA, C_ALPHA_D, C_EPS, C_EPS_D, C_AERR, C_EERR, C_PE, C_IAZ, C_IEL, C_PSI, C_THETA,
        C_PHI, C_P, C_Q, C_R, C_NORTH, C_EAST, C_ALT, NCOLS };
+
+static int any_finite(const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(v[i])) return 1;
+    return 0;
+}
+
+/* The spread of v (max - min over finite values). */
+static double spread(const double *v, size_t n)
+{
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(v[i])) lo = fmin(lo, v[i]), hi = fmax(hi, v[i]);
+    return hi > lo ? hi - lo : 0.0;
+}
 
 int sim_results_plots(const char *dir, const char *title, double *const *col, size_t n, char *err,
                       size_t errlen)
 {
     static const struct { const char *name; double scale; } want[NCOLS] = {
         {"t", 1}, {"alpha", R2D}, {"alpha_d", R2D}, {"epsilon", R2D}, {"epsilon_d", R2D},
-        {"pointing_error", R2D}, {"i_az", 1}, {"i_el", 1}, {"u_az", 1}, {"u_el", 1},
+        {"alpha_error", R2D}, {"epsilon_error", R2D}, {"pointing_error", R2D}, {"i_az", 1}, {"i_el", 1},
         {"psi", R2D}, {"theta", R2D}, {"phi", R2D}, {"p", R2D}, {"q", R2D}, {"r", R2D},
         {"x", 1}, {"y", 1}, {"z", -1}};
     double *c[NCOLS] = {0};
@@ -43,17 +61,26 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
         goto done;
     }
     char path[1200], head[256];
-    rnd_series angles[] = {{"alpha", c[C_ALPHA]}, {"alpha_d", c[C_ALPHA_D]},
-                           {"epsilon", c[C_EPS]}, {"epsilon_d", c[C_EPS_D]}};
+    /* scanner.png: each axis with its demand (dashed, drawn over it so both show), the
+     * tracking errors, the pointing error where it is defined, the currents (the command is
+     * the current demand at 1 A/V: not drawn twice) */
+    rnd_series az[] = {{"alpha", c[C_ALPHA]}, {"alpha_d", c[C_ALPHA_D], 1}};
+    rnd_series el[] = {{"epsilon", c[C_EPS]}, {"epsilon_d", c[C_EPS_D], 1}};
+    rnd_series errs[] = {{"azimuth", c[C_AERR]}, {"elevation", c[C_EERR]}}; /* demand - resolver */
     rnd_series pointing[] = {{"error", c[C_PE]}};
     rnd_series currents[] = {{"i_az", c[C_IAZ]}, {"i_el", c[C_IEL]}};
-    rnd_series commands[] = {{"u_az", c[C_UAZ]}, {"u_el", c[C_UEL]}};
-    rnd_panel scanner[] = {{"joint angle (deg)", angles, 4}, {"pointing error (deg)", pointing, 1},
-                           {"current (A)", currents, 2}, {"command (V)", commands, 2}};
+    rnd_panel scanner[5] = {{"azimuth (deg)", az, 2}, {"elevation (deg)", el, 2},
+                            {"error (deg)", errs, 2}, {"current (A)", currents, 2}};
+    int np = 4;
+    if (any_finite(c[C_PE], n)) { /* before the currents */
+        scanner[4] = scanner[3];
+        scanner[3] = (rnd_panel){"pointing (deg)", pointing, 1};
+        np = 5;
+    }
     snprintf(head, sizeof head, "%s: scanner", title);
     rnd_figure fig = {.title = head, .xlabel = "t (s)"};
     snprintf(path, sizeof path, "%s/scanner.png", dir);
-    if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, scanner, 4, err, errlen))) goto done;
+    if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, scanner, np, err, errlen))) goto done;
 
     rnd_series att[] = {{"psi", c[C_PSI]}, {"theta", c[C_THETA]}, {"phi", c[C_PHI]}};
     rnd_series rates[] = {{"p", c[C_P]}, {"q", c[C_Q]}, {"r", c[C_R]}};
@@ -65,12 +92,14 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     snprintf(path, sizeof path, "%s/aircraft.png", dir);
     if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, aircraft, 3, err, errlen))) goto done;
 
-    rnd_series track[] = {{"north (m)", c[C_NORTH]}};
-    rnd_panel tp[] = {{"north (m)", track, 1}};
+    /* track.png: the north-east track at equal scales; none when the aircraft stays put */
+    if (spread(c[C_NORTH], n) + spread(c[C_EAST], n) < 1.0) goto done;
+    rnd_curve track = {"aircraft", c[C_EAST], c[C_NORTH], n, 0, RND_LINE, 0};
     snprintf(head, sizeof head, "%s: X-Y track", title);
-    rnd_figure tf = {.title = head, .xlabel = "east (m)", .width = 800, .height = 800};
+    rnd_axes map = {.title = head, .xlabel = "east (m)", .ylabel = "north (m)", .equal = 1,
+                    .curves = &track, .ncurves = 1};
     snprintf(path, sizeof path, "%s/track.png", dir);
-    rc = rnd_plot_panels(path, &tf, c[C_EAST], n, tp, 1, err, errlen);
+    rc = rnd_plot_axes(path, 800, 800, &map, 1, err, errlen);
 done:
     for (int k = 0; k < NCOLS; k++) free(c[k]);
     return rc;
