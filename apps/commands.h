@@ -6,5 +6,6 @@
 int cmd_servo(int argc, char **argv); /* scansim servo step|bode ...   (apps/cmd_servo.c) */
 int cmd_bg(int argc, char **argv);    /* scansim bg analyze|equations|dot|simulate ... (apps/cmd_bg.c) */
 int cmd_run(int argc, char **argv);   /* scansim run SCENE ...          (apps/cmd_run.c) */
+int cmd_render(int argc, char **argv); /* scansim render RUN_DIR ...    (apps/cmd_render.c) */
 
 #endif

@@ -14,6 +14,7 @@ typedef struct command {
 static const command commands[] = {
     {"run", cmd_run, "run a scene file: timeseries.csv, events.csv, summary.json"},
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
+    {"render", cmd_render, "draw a saved run's frames again (PNG, optionally a video)"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
 };
 

@@ -134,11 +134,18 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
         step = 1000.0;
     }
     load_model(v, identity, (double[3]){0, 0, 0}, 1.0);
+    /* tiles and short line pieces: fog uses |eye z| per vertex, which is not linear across a
+     * primitive that reaches behind the camera, so nothing is drawn as one huge primitive */
     glColor3fv(ground_rgb);
+    const int tiles = v->ortho ? 1 : 30;
+    double tile = 2.0 * half / tiles;
     glBegin(GL_QUADS);
-    double q[4][3] = {{c[0] - half, c[1] - half, 0}, {c[0] + half, c[1] - half, 0},
-                      {c[0] + half, c[1] + half, 0}, {c[0] - half, c[1] + half, 0}};
-    for (int i = 0; i < 4; i++) vertex_rel(v, q[i]);
+    for (int i = 0; i < tiles; i++)
+        for (int j = 0; j < tiles; j++) {
+            double x0 = c[0] - half + i * tile, y0 = c[1] - half + j * tile;
+            double q[4][3] = {{x0, y0, 0}, {x0 + tile, y0, 0}, {x0 + tile, y0 + tile, 0}, {x0, y0 + tile, 0}};
+            for (int k = 0; k < 4; k++) vertex_rel(v, q[k]);
+        }
     glEnd();
     /* map: one grid; perspective: 1 km lines out to 12 km, 5 km lines out to 60 km */
     double steps[2] = {step, 5000.0}, extents[2] = {v->ortho ? half : 12e3, 60e3};
@@ -155,12 +162,15 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
                 if (pass == 0 && !v->ortho && fmod(fabs(at), 5000.0) < 1.0) continue;
                 int major = pass == 1 || (v->ortho && k % 5 == 0);
                 glColor3f(major ? 0.60f : 0.45f, major ? 0.68f : 0.55f, major ? 0.50f : 0.38f);
-                double p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0};
-                p0[axis] = p1[axis] = at;
-                p0[1 - axis] = c[1 - axis] - gh;
-                p1[1 - axis] = c[1 - axis] + gh;
-                vertex_rel(v, p0);
-                vertex_rel(v, p1);
+                const int pieces = v->ortho ? 1 : 24;
+                for (int m = 0; m < pieces; m++) {
+                    double p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0};
+                    p0[axis] = p1[axis] = at;
+                    p0[1 - axis] = c[1 - axis] - gh + 2.0 * gh * m / pieces;
+                    p1[1 - axis] = c[1 - axis] - gh + 2.0 * gh * (m + 1) / pieces;
+                    vertex_rel(v, p0);
+                    vertex_rel(v, p1);
+                }
             }
         }
     }
@@ -319,7 +329,9 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
         glFogfv(GL_FOG_COLOR, haze_rgb);
         glEnable(GL_FOG);
     }
+    int first_label = *nlabels;
     if (layers & RND_LAYER_GROUND) draw_ground(v, s, labels, nlabels);
+    if (v->cut_radome) *nlabels = first_label; /* no marks in the close-up: they are km away */
     glDisable(GL_FOG);
 
     /* the bodies with depth and light, then lines, then the translucent beam */
@@ -342,8 +354,10 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
         double t[3];
         placed(v, s, s->p_B, t);
         load_model(v, s->R_NB, t, v->model_scale);
-        glColor3f(0.72f, 0.74f, 0.78f);
+        glEnable(GL_BLEND);
+        glColor4f(0.80f, 0.82f, 0.86f, 0.35f);
         glCallList(g->models + RND_MODEL_RADOME_WIRE);
+        glDisable(GL_BLEND);
     }
     if ((layers & RND_LAYER_BEAM) && s->beam_half_angle > 0) {
         draw_beam(v, s, 1);
@@ -374,6 +388,17 @@ const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
     glDisable(GL_CULL_FACE);
     for (int i = 0; i < nviews; i++)
         draw_view(g, &views[i], s, aircraft, target, layers, labels, nlabels);
+    /* a distance mark whose ground point is hidden by a body or trail (depth written there;
+     * the background leaves the cleared 1.0) is dropped */
+    int kept = 0;
+    for (int i = 0; i < *nlabels; i++) {
+        int x = (int)labels[i].x - 3, y = (int)labels[i].y + 3;
+        float depth = 1.0f;
+        if (x >= 0 && x < g->w && y >= 0 && y < g->h)
+            glReadPixels(x, g->h - 1 - y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+        if (depth >= 1.0f) labels[kept++] = labels[i];
+    }
+    *nlabels = kept;
     glFinish();
     return g->pixels;
 }
