@@ -3,3 +3,9 @@ scansim_add_test(NAME render_outputs SOURCES render_outputs.c LIBS scansim_rende
 # The OSMesa frame writer and the replay of a saved run (issue 12).
 scansim_add_test(NAME render_frames SOURCES render_frames.c LIBS scansim_render PkgConfig::PNG
   TIMEOUT 120)
+scansim_add_test(NAME render_replay SOURCES render_replay.c LIBS scansim_render PkgConfig::PNG
+  TIMEOUT 120)
+# scansim render as a user runs it (exit codes, messages, files).
+add_test(NAME render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh
+  $<TARGET_FILE:scansim_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(render_cli PROPERTIES TIMEOUT 120)

@@ -16,7 +16,7 @@ typedef struct rgb_image {
 } rgb_image;
 
 /* Reads an 8-bit RGB PNG; returns 0 or -1. */
-static int read_png_rgb(const char *path, rgb_image *img)
+static inline int read_png_rgb(const char *path, rgb_image *img)
 {
     png_image im;
     memset(&im, 0, sizeof im);
@@ -34,13 +34,13 @@ static int read_png_rgb(const char *path, rgb_image *img)
     return 0;
 }
 
-static const unsigned char *pixel(const rgb_image *img, int x, int y)
+static inline const unsigned char *pixel(const rgb_image *img, int x, int y)
 {
     return img->px + 3 * ((size_t)y * img->w + x);
 }
 
 /* The whole content of a file (malloc'd), or NULL; *n its length. */
-static unsigned char *slurp(const char *path, size_t *n)
+static inline unsigned char *slurp(const char *path, size_t *n)
 {
     FILE *f = fopen(path, "rb");
     if (!f) return NULL;
@@ -54,7 +54,7 @@ static unsigned char *slurp(const char *path, size_t *n)
 }
 
 /* 1 when both files exist and hold the same bytes. */
-static int same_bytes(const char *a, const char *b)
+static inline int same_bytes(const char *a, const char *b)
 {
     size_t na = 0, nb = 0;
     unsigned char *x = slurp(a, &na), *y = slurp(b, &nb);
@@ -64,14 +64,14 @@ static int same_bytes(const char *a, const char *b)
     return same;
 }
 
-static int file_exists(const char *p)
+static inline int file_exists(const char *p)
 {
     struct stat st;
     return stat(p, &st) == 0;
 }
 
 /* Number of frame_*.png files in dir/frames (0 when the directory is absent). */
-static int count_frames(const char *dir)
+static inline int count_frames(const char *dir)
 {
     char p[1024];
     int n = 0;
