@@ -97,7 +97,7 @@ typedef struct rnd_frame_options {
     unsigned layers;     /* RND_LAYER_* mask; default RND_LAYER_ALL */
     int threads;         /* encoder threads, 1..16; default 2 */
     int png_level;       /* zlib level 0..9; default 1 (see docs/render.md for why) */
-    int png_filter;      /* 0 none, 1 sub, 2 up, 3 avg, 4 paeth; default 1 (sub) */
+    int png_filter;      /* 0 none, 1 sub, 2 up, 3 avg, 4 paeth; default 0 (none) */
 } rnd_frame_options;
 
 /* The defaults listed above. */

@@ -65,7 +65,7 @@ rnd_frame_options rnd_frame_options_default(void)
 {
     rnd_frame_options o = {.width = 960, .height = 540, .fps = 25.0, .camera = RND_CAMERA_CHASE,
                            .layers = RND_LAYER_ALL, .threads = 2, .png_level = 1,
-                           .png_filter = 1};
+                           .png_filter = 0};
     return o;
 }
 
