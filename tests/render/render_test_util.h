@@ -18,6 +18,8 @@ typedef struct rgb_image {
 /* Reads an 8-bit RGB PNG; returns 0 or -1. */
 static inline int read_png_rgb(const char *path, rgb_image *img)
 {
+    img->w = img->h = 0;
+    img->px = NULL;
     png_image im;
     memset(&im, 0, sizeof im);
     im.version = PNG_IMAGE_VERSION;
@@ -29,6 +31,7 @@ static inline int read_png_rgb(const char *path, rgb_image *img)
     if (!img->px || !png_image_finish_read(&im, NULL, img->px, 0, NULL)) {
         png_image_free(&im);
         free(img->px);
+        img->px = NULL;
         return -1;
     }
     return 0;
