@@ -117,7 +117,7 @@ static void add_label(rnd_label *labels, int *n, double x, double y, const char 
 }
 
 /* Ground plane and grid, drawn as background (no depth), with km marks where the grid crosses
- * near the aircraft (perspective) or along the map's left and bottom edges (map). */
+ * near the aircraft (perspective) or along the map's left and top edges (map). */
 static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *labels,
                         int *nlabels)
 {
@@ -190,7 +190,7 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
             rnd_view_project(v, p, &px, &py);
             if (px < v->x + 70 || px > v->x + v->w - 50) continue;
             snprintf(text, sizeof text, "%g km E", k * step / 1000.0);
-            add_label(labels, nlabels, px + 2, v->y + v->h - 6, text);
+            add_label(labels, nlabels, px + 2, v->y + 46, text); /* the strip holds the bottom */
         }
         return;
     }
@@ -369,6 +369,29 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
     }
 }
 
+/* In a perspective view a distance mark is dropped when a body or trail (which write depth;
+ * the background leaves the cleared 1.0) lies under its text, a box of about 64 x 12 px. On
+ * the map the marks stay (a track crossing one does not hide it). */
+static void drop_hidden_labels(const rnd_gl *g, rnd_label *labels, int *nlabels, int first)
+{
+    int kept = 0;
+    float depth[12 * 64];
+    for (int i = 0; i < *nlabels - first; i++) {
+        int x0 = (int)labels[i].x - 3, y1 = (int)labels[i].y + 3, bw = 64, bh = 12;
+        if (x0 < 0) x0 = 0;
+        if (x0 + bw > g->w) bw = g->w - x0;
+        if (y1 >= g->h) y1 = g->h - 1;
+        if (y1 - bh + 1 < 0) bh = y1 + 1;
+        int clear = 1;
+        if (bw > 0 && bh > 0) {
+            glReadPixels(x0, g->h - 1 - y1, bw, bh, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+            for (int k = 0; k < bw * bh && clear; k++) clear = depth[k] >= 1.0f;
+        }
+        if (clear) labels[kept++] = labels[i];
+    }
+    *nlabels = first + kept;
+}
+
 const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
                            const rnd_frame_state *s, const rnd_trail *aircraft,
                            const rnd_trail *target, unsigned layers, rnd_label *labels,
@@ -386,19 +409,11 @@ const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glShadeModel(GL_SMOOTH);
     glDisable(GL_CULL_FACE);
-    for (int i = 0; i < nviews; i++)
+    for (int i = 0; i < nviews; i++) {
+        int first = *nlabels;
         draw_view(g, &views[i], s, aircraft, target, layers, labels, nlabels);
-    /* a distance mark whose ground point is hidden by a body or trail (depth written there;
-     * the background leaves the cleared 1.0) is dropped */
-    int kept = 0;
-    for (int i = 0; i < *nlabels; i++) {
-        int x = (int)labels[i].x - 3, y = (int)labels[i].y + 3;
-        float depth = 1.0f;
-        if (x >= 0 && x < g->w && y >= 0 && y < g->h)
-            glReadPixels(x, g->h - 1 - y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
-        if (depth >= 1.0f) labels[kept++] = labels[i];
+        if (!views[i].ortho) drop_hidden_labels(g, labels + first, nlabels, first);
     }
-    *nlabels = kept;
     glFinish();
     return g->pixels;
 }

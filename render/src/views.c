@@ -88,7 +88,7 @@ static void tactical_view(const rnd_frame_state *s, const rnd_trail *ac, const r
         zmin = fmin(zmin, s->target_N[2]);
     }
     double aspect = (double)v->w / v->h;
-    double need = fmax(0.6 * (hi[0] - lo[0]), 0.6 * (hi[1] - lo[1]) / aspect);
+    double need = fmax(0.7 * (hi[0] - lo[0]), 0.7 * (hi[1] - lo[1]) / aspect);
     need = fmax(need, 1500.0);
     if (need > mem->map_half) mem->map_half = need;
     double eye[3] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), zmin - 1000.0};
