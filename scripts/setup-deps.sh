@@ -9,6 +9,8 @@ PACKAGES=(
   libsimbody-dev        # multibody plant (Simbody 3.7)
   libsundials-dev       # CVODE (Simbody engine) and IDA (bond-graph engine), static libs
   libosmesa6-dev        # off-screen OpenGL frames
+  libcairo2-dev         # the frames' heads-up overlay (text and strip chart)
+  fonts-dejavu-core     # the overlay's font (DejaVu Sans Mono, found through fontconfig)
   libpng-dev            # PNG writing
   libyaml-dev           # scene and bond-graph files
   libplplot-dev plplot-driver-cairo   # plots (PNG through cairo)

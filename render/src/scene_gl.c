@@ -397,6 +397,8 @@ const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
                            const rnd_trail *target, unsigned layers, rnd_label *labels,
                            int *nlabels)
 {
+    /* another writer in this thread may have made its own context current since */
+    if (OSMesaGetCurrentContext() != g->ctx) OSMesaMakeCurrent(g->ctx, g->pixels, GL_UNSIGNED_BYTE, g->w, g->h);
     glEnable(GL_SCISSOR_TEST);
     glEnable(GL_LIGHT0);
     glEnable(GL_NORMALIZE); /* the map scales the models */
