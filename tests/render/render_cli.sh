@@ -63,6 +63,15 @@ expect_error 2 "fps: 'abc' is not a number" out_fps run --fps abc --out out_fps
 expect_error 2 "unknown camera 'top'" out_cam run --camera top --out out_cam
 touch afile
 expect_error 1 "afile: exists and is not a directory" "" run --out afile/sub
+# an existing directory nobody may write into, root included (sysfs)
+if [ -d /sys/kernel ] && ! mkdir /sys/kernel/frames 2>/dev/null; then
+  expect_error 1 "/sys/kernel/frames: cannot create the directory" "" run --out /sys/kernel
+fi
+if [ "$(id -u)" -ne 0 ]; then # permissions bind only a user other than root
+  mkdir ro && chmod 555 ro
+  expect_error 1 "ro/frames: cannot create the directory: Permission denied" "" run --out ro
+  chmod 755 ro
+fi
 expect_error 2 "usage: scansim render" "" 
 
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi

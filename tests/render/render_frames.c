@@ -30,6 +30,32 @@ static void cardan(double psi, double theta, double phi, double R[9])
     memcpy(R, m, sizeof m);
 }
 
+/* The poses from Cardan angles against the test's own matrix and the boresight written out:
+ * x_A in B = (cos a cos e, sin a cos e, -sin e) (docs/model.md: alpha > 0 to starboard,
+ * epsilon > 0 up), z_G = z_B. 1e-14: a few roundings of products of sines and cosines. */
+static void poses_from_cardan_angles(void **st)
+{
+    (void)st;
+    static const double pos[3] = {100.0, -250.0, -3000.0}, r_S[3] = {5.8, 0.1, 0.4};
+    double psi = 2.5, theta = -0.4, phi = 1.1, a = 0.7, e = -0.3, R[9];
+    cardan(psi, theta, phi, R);
+    rnd_frame_state s = rnd_frame_state_default();
+    rnd_frame_state_set_poses(&s, psi, theta, phi, pos, a, e, r_S);
+    double xa[3] = {cos(a) * cos(e), sin(a) * cos(e), -sin(e)};
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) assert_true(fabs(s.R_NB[3 * i + j] - R[3 * i + j]) < 1e-14);
+        double bore = R[3 * i] * xa[0] + R[3 * i + 1] * xa[1] + R[3 * i + 2] * xa[2];
+        assert_true(fabs(s.R_NA[3 * i] - bore) < 1e-14);                 /* first column: x_A */
+        assert_true(fabs(s.R_NG[3 * i + 2] - R[3 * i + 2]) < 1e-14);     /* z_G = z_B */
+        double pS = pos[i] + R[3 * i] * r_S[0] + R[3 * i + 1] * r_S[1] + R[3 * i + 2] * r_S[2];
+        assert_true(fabs(s.p_S[i] - pS) < 1e-9);
+        assert_true(s.p_B[i] == pos[i] && s.r_S[i] == r_S[i]);
+    }
+    /* the elevation axis y_A = y_G (the antenna turns about Y_G) */
+    for (int i = 0; i < 3; i++) assert_true(fabs(s.R_NA[3 * i + 1] - s.R_NG[3 * i + 1]) < 1e-14);
+    assert_true(s.alpha == a && s.epsilon == e);
+}
+
 /* Draws one frame of s into dir with the given camera and layers; returns 0 on success. */
 static int draw_one(const char *dir, const rnd_frame_state *s, rnd_camera cam, unsigned layers,
                     int w, int h)
@@ -330,6 +356,14 @@ static void bad_options_and_directories(void **st)
     fclose(f);
     assert_null(rnd_frames_open("taken", NULL, err, sizeof err));
     assert_non_null(strstr(err, "taken/frames"));
+    /* a directory without write permission (binds users other than root only) */
+    if (geteuid() != 0) {
+        mkdir("readonly", 0555);
+        chmod("readonly", 0555);
+        assert_null(rnd_frames_open("readonly", NULL, err, sizeof err));
+        assert_non_null(strstr(err, "readonly/frames"));
+        chmod("readonly", 0755);
+    }
     /* time going back is refused, and the frames before it stay complete */
     o = rnd_frame_options_default();
     o.width = 64;
@@ -360,6 +394,7 @@ static void old_frames_are_removed(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(poses_from_cardan_angles),
         cmocka_unit_test(boresight_meets_target),
         cmocka_unit_test(frames_are_deterministic),
         cmocka_unit_test(frame_has_sky_ground_aircraft),
