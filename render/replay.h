@@ -16,11 +16,12 @@ typedef struct rnd_run_info {
     char scene[128];       /* the scene's name; the run directory's base name when absent */
     double r_S[3];         /* scanner.r_S, m in B; (5.8, 0, 0.4) when absent */
     int r_S_from_file;     /* 1 when r_S was read from the file */
+    double beam_half_angle; /* radar.beam_half_angle, rad; 2 deg when absent */
 } rnd_run_info;
 
 /* Reads run_dir/scene.resolved.yaml into info (defaults when the file is absent). Returns 0, or
  * -1 with "file:line: key: message" in err (may be NULL) when the file exists but is not valid
- * YAML or scanner.r_S is not three numbers. */
+ * YAML, scanner.r_S is not three numbers or radar.beam_half_angle not a number in (0, pi/2). */
 int rnd_run_info_read(const char *run_dir, rnd_run_info *info, char *err, size_t errlen);
 
 /* Called after each sample with the samples done and their total; ud is the caller's. */

@@ -157,6 +157,7 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
         for (int k = 0; k < NREQUIRED; k++) v[k] = rnd_table_at(&tab, r, c.req[k]) * c.req_si[k];
         rnd_frame_state s = rnd_frame_state_default();
         s.t = v[C_T];
+        s.beam_half_angle = info.beam_half_angle;
         double pos[3] = {v[C_X], v[C_Y], v[C_Z]};
         rnd_frame_state_set_poses(&s, v[C_PSI], v[C_THETA], v[C_PHI], pos, v[C_ALPHA], v[C_EPSILON], info.r_S);
         s.alpha_d = opt_value(&tab, &c, r, O_ALPHA_D);

@@ -1,5 +1,5 @@
 /* The few keys a replay needs from a run's scene.resolved.yaml, read with libyaml's document
- * API: the scene name and scanner.r_S. */
+ * API: the scene name, scanner.r_S and radar.beam_half_angle. */
 #include "render/replay.h"
 
 #include <stdio.h>
@@ -33,6 +33,7 @@ int rnd_run_info_read(const char *run_dir, rnd_run_info *info, char *err, size_t
     memset(info, 0, sizeof *info);
     info->r_S[0] = 5.8;
     info->r_S[2] = 0.4;
+    info->beam_half_angle = 2.0 * 3.14159265358979323846 / 180.0;
     const char *b = base_name(run_dir);
     size_t bl = strcspn(b, "/");
     snprintf(info->scene, sizeof info->scene, "%.*s", (int)(bl < 127 ? bl : 127), b);
@@ -71,6 +72,20 @@ int rnd_run_info_read(const char *run_dir, rnd_run_info *info, char *err, size_t
             snprintf(err, errlen, "%s:%zu: scanner.r_S: expected three numbers [x, y, z] in m", path,
                      rs->start_mark.line + 1);
         info->r_S_from_file = rc == 0;
+    }
+    yaml_node_t *bh = map_get(&doc, map_get(&doc, root, "radar"), "beam_half_angle");
+    if (bh && rc == 0) {
+        char *end = NULL;
+        const char *txt = bh->type == YAML_SCALAR_NODE ? (const char *)bh->data.scalar.value : "";
+        double v = strtod(txt, &end);
+        if (end == txt || *end || !(v > 0.0 && v < 1.5707963267948966)) {
+            if (err)
+                snprintf(err, errlen, "%s:%zu: radar.beam_half_angle: expected an angle in rad in (0, pi/2)",
+                         path, bh->start_mark.line + 1);
+            rc = -1;
+        } else {
+            info->beam_half_angle = v;
+        }
     }
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);

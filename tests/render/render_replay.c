@@ -172,6 +172,21 @@ static void r_S_is_read_from_the_scene(void **st)
     fclose(f);
     assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), -1);
     assert_non_null(strstr(err, "run_rs/scene.resolved.yaml:3: scanner.r_S"));
+    /* the beam half-angle, when the scene has a radar; 2 deg without */
+    f = fopen("run_rs/scene.resolved.yaml", "w");
+    fprintf(f, "scene: x\nradar:\n  beam_half_angle: 0.05    # rad\n");
+    fclose(f);
+    assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), 0);
+    assert_true(info.beam_half_angle == 0.05);
+    assert_false(info.r_S_from_file);
+    f = fopen("run_rs/scene.resolved.yaml", "w");
+    fprintf(f, "scene: x\nradar:\n  beam_half_angle: 2\n");
+    fclose(f);
+    assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), -1);
+    assert_non_null(strstr(err, "run_rs/scene.resolved.yaml:3: radar.beam_half_angle"));
+    write_run("run_plain", 0, r_S, 0);
+    assert_int_equal(rnd_run_info_read("run_plain", &info, err, sizeof err), 0);
+    assert_true(fabs(info.beam_half_angle - 2.0 * DEG) < 1e-15);
 }
 
 /* A truncated timeseries.csv: the error names the file and the last line, no frames appear. */
