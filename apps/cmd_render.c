@@ -81,7 +81,11 @@ static int make_video(const char *dir, const char *scene, double fps)
     char rate[32], input[4200], output[4200];
     snprintf(rate, sizeof rate, "%g", fps);
     snprintf(input, sizeof input, "%s/frames/frame_%%06d.png", dir);
-    snprintf(output, sizeof output, "%s/%s.mp4", dir, scene);
+    char name[128];
+    snprintf(name, sizeof name, "%s", scene);
+    for (char *c = name; *c; c++) /* a scene name is a file name here */
+        if (*c == '/' || *c == '\\') *c = '_';
+    snprintf(output, sizeof output, "%s/%s.mp4", dir, name);
     char *argv[] = {"ffmpeg", "-loglevel", "error", "-y", "-framerate", rate, "-i", input,
                     "-c:v", "libx264", "-pix_fmt", "yuv420p", output, NULL};
     pid_t pid;

@@ -414,6 +414,7 @@ int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s)
 
 int rnd_frames_close(rnd_frames *w, rnd_frame_stats *stats, char *err, size_t errlen)
 {
+    if (stats) memset(stats, 0, sizeof *stats);
     if (!w) return 0;
     pthread_mutex_lock(&w->mu);
     w->stopping = 1;

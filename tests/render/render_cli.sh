@@ -43,6 +43,30 @@ if ! command -v ffmpeg >/dev/null; then
   check "--video keeps the frames" test -s vid/frames/frame_000000.png
 fi
 
+# --video with an ffmpeg on PATH: a stand-in that records its arguments and writes the output
+mkdir -p fakebin
+cat > fakebin/ffmpeg <<'FAKE'
+#!/bin/sh
+echo "$@" > "$(dirname "$0")/args.txt"
+for last; do :; done
+[ -n "${FAKE_FFMPEG_FAIL:-}" ] && exit 1
+echo video > "$last"
+FAKE
+chmod +x fakebin/ffmpeg
+printf 'scene: "handmade"\n' > run/scene.resolved.yaml
+out=$(PATH="$PWD/fakebin:$PATH" "$scansim" render run --size 64x36 --fps 10 --out vidok --video 2>vid_err.txt)
+rc=$?
+check "--video with ffmpeg exits 0 (got $rc: $(cat vid_err.txt))" test $rc -eq 0
+check "--video writes DIR/<scene>.mp4" test -s vidok/handmade.mp4
+check "--video tells where" grep -q "video: vidok/handmade.mp4" <<<"$out"
+check "ffmpeg gets the rate and the frame pattern" grep -q -- "-framerate 10 -i vidok/frames/frame_%06d.png" fakebin/args.txt
+FAKE_FFMPEG_FAIL=1 PATH="$PWD/fakebin:$PATH" "$scansim" render run --size 64x36 --out vidbad --video >/dev/null 2>vid_err.txt
+rc=$?
+check "a failing ffmpeg exits 1 (got $rc)" test $rc -eq 1
+check "a failing ffmpeg is reported, the frames kept" grep -q "ffmpeg failed; the frames are in vidbad/frames/" vid_err.txt
+check "frames kept when ffmpeg fails" test -s vidbad/frames/frame_000000.png
+rm run/scene.resolved.yaml
+
 # errors: exit code, message, nothing written
 expect_error() { # expect_error CODE PATTERN OUTDIR ARGS...
   local code=$1 pattern=$2 outdir=$3
