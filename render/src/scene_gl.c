@@ -137,7 +137,7 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
     /* tiles and short line pieces: fog uses |eye z| per vertex, which is not linear across a
      * primitive that reaches behind the camera, so nothing is drawn as one huge primitive */
     glColor3fv(ground_rgb);
-    const int tiles = v->ortho ? 1 : 30;
+    const int tiles = v->ortho ? 1 : 12;
     double tile = 2.0 * half / tiles;
     glBegin(GL_QUADS);
     for (int i = 0; i < tiles; i++)
@@ -162,7 +162,7 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
                 if (pass == 0 && !v->ortho && fmod(fabs(at), 5000.0) < 1.0) continue;
                 int major = pass == 1 || (v->ortho && k % 5 == 0);
                 glColor3f(major ? 0.60f : 0.45f, major ? 0.68f : 0.55f, major ? 0.50f : 0.38f);
-                const int pieces = v->ortho ? 1 : 24;
+                const int pieces = v->ortho ? 1 : 8;
                 for (int m = 0; m < pieces; m++) {
                     double p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0};
                     p0[axis] = p1[axis] = at;
