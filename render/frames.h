@@ -41,7 +41,8 @@ typedef struct rnd_frame_state {
     double alpha, epsilon;       /* measured azimuth and elevation, rad */
     double alpha_d, epsilon_d;   /* demanded azimuth and elevation, rad */
     int mode_az, mode_el;        /* RND_MODE_*; other values are shown as "?" */
-    int has_target;              /* nonzero: target_N holds the target position */
+    int has_target;              /* nonzero: target_N holds the target position (a non-finite
+                                    position is taken as no target) */
     double target_N[3];          /* target position in N, m */
     double range;                /* range to the target, m; NaN when unknown */
     const char *phase;           /* phase name; may be NULL. Copied by rnd_frames_add */
@@ -118,8 +119,9 @@ rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *e
 
 /* One output sample (s->t must not decrease). Draws every frame that falls due and queues it for
  * encoding (blocks while all frame buffers are being encoded). Returns 0, or < 0 after a failure
- * (an earlier frame's file could not be written, a decreasing time, or a NULL state); the
- * message is then in rnd_frames_error(). */
+ * (an earlier frame's file could not be written, a decreasing or non-finite time, a pose that is
+ * not finite, or a NULL state); the message is then in rnd_frames_error(), and every later call
+ * returns < 0 at once. */
 int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s);
 
 /* Medians over the frames of one writer, ms, and totals (filled by rnd_frames_close). */

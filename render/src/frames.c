@@ -325,8 +325,11 @@ static void strip_copy(const rnd_frames *w, double t, rnd_hud_data *d)
     }
 }
 
-static int draw_frame(rnd_frames *w, const rnd_frame_state *s, double tk)
+static int draw_frame(rnd_frames *w, const rnd_frame_state *in, double tk)
 {
+    rnd_frame_state copy = *in, *s = &copy;
+    if (s->has_target && !(isfinite(s->target_N[0]) && isfinite(s->target_N[1]) && isfinite(s->target_N[2])))
+        s->has_target = 0; /* a target without a position is not drawn */
     double dt = w->drawn ? tk - w->last_frame_t : 0.0;
     w->last_frame_t = tk;
     if (rnd_trail_push(&w->trail_ac, s->p_B) < 0 ||
@@ -390,6 +393,13 @@ int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s)
         fail_locked(w, msg);
         return -1;
     }
+    for (int i = 0; i < 9; i++)
+        if (!isfinite(s->R_NB[i]) || !isfinite(s->R_NG[i]) || !isfinite(s->R_NA[i]) ||
+            (i < 3 && (!isfinite(s->p_B[i]) || !isfinite(s->p_S[i])))) {
+            snprintf(msg, sizeof msg, "frame state at t = %.9g s: a pose is not finite", s->t);
+            fail_locked(w, msg);
+            return -1;
+        }
     const double fps = w->o.fps;
     if (!w->started) {
         /* the first frame is the first frame time at or after the first sample */

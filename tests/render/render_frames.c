@@ -378,6 +378,15 @@ static void bad_options_and_directories(void **st)
     assert_true(rnd_frames_close(fw, NULL, err, sizeof err) < 0);
     assert_non_null(strstr(err, "time goes back"));
     assert_int_equal(rnd_frames_close(NULL, NULL, NULL, 0), 0);
+    /* a pose that is not finite (a solver that blew up) is refused, naming the time */
+    fw = rnd_frames_open("nonfinite", &o, err, sizeof err);
+    assert_non_null(fw);
+    s = level_state(0.0);
+    s.R_NA[4] = NAN;
+    assert_true(rnd_frames_add(fw, &s) < 0);
+    assert_true(rnd_frames_close(fw, NULL, err, sizeof err) < 0);
+    assert_non_null(strstr(err, "t = 0 s: a pose is not finite"));
+    assert_int_equal(count_frames("nonfinite"), 0);
 }
 
 /* Frames left by an earlier, longer run are removed when a writer opens the directory. */
