@@ -325,6 +325,49 @@ static void frames_follow_simulated_time(void **st)
     }
 }
 
+/* Each frame is drawn from the nearer of the two samples around its time: with samples every
+ * 0.1 s and frames every 0.04 s, frames 0 and 1 (0, 0.04 s) show the sample at 0, frames 2 and 3
+ * (0.08, 0.12 s) the one at 0.1 s, frame 4 (0.16 s) the one at 0.2 s. The close-up without
+ * overlay depends on the state alone (no trails, no smoothing), so equal bytes mean the same
+ * sample; the azimuth changes between samples, so different samples give different bytes. A run
+ * that starts at 0.5 s starts its frames at 0.52 s (the first frame time after it). */
+static void frames_use_the_nearest_sample(void **st)
+{
+    (void)st;
+    rnd_frame_options o = rnd_frame_options_default();
+    o.width = 160;
+    o.height = 90;
+    o.camera = RND_CAMERA_CLOSEUP;
+    o.layers = RND_LAYER_ALL & ~RND_LAYER_HUD;
+    char err[512];
+    rnd_frames *fw = rnd_frames_open("nearest", &o, err, sizeof err);
+    assert_non_null(fw);
+    for (int i = 0; i <= 2; i++) {
+        rnd_frame_state s = level_state(0.1 * i);
+        s.alpha = 0.2 * i; /* a visible turn of the dish between samples */
+        rnd_frame_state_set_poses(&s, 0, 0, 0, s.p_B, s.alpha, 0.05, s.r_S);
+        assert_int_equal(rnd_frames_add(fw, &s), 0);
+    }
+    assert_int_equal(rnd_frames_close(fw, NULL, err, sizeof err), 0);
+    assert_int_equal(count_frames("nearest"), 6); /* 0, 0.04, ..., 0.2 s */
+    char p[6][64];
+    for (int k = 0; k < 6; k++) snprintf(p[k], sizeof p[k], "nearest/frames/frame_%06d.png", k);
+    assert_true(same_bytes(p[0], p[1]));
+    assert_false(same_bytes(p[1], p[2]));
+    assert_true(same_bytes(p[2], p[3]));
+    assert_false(same_bytes(p[3], p[4]));
+    assert_true(same_bytes(p[4], p[5]));
+
+    fw = rnd_frames_open("late_start", &o, err, sizeof err);
+    assert_non_null(fw);
+    for (int i = 5; i <= 10; i++) {
+        rnd_frame_state s = level_state(0.1 * i);
+        assert_int_equal(rnd_frames_add(fw, &s), 0);
+    }
+    assert_int_equal(rnd_frames_close(fw, NULL, err, sizeof err), 0);
+    assert_int_equal(count_frames("late_start"), 13); /* 0.52, 0.56, ..., 1.0 s */
+}
+
 /* Bad options and directories fail at open, naming what is wrong, and leave nothing behind. */
 static void bad_options_and_directories(void **st)
 {
@@ -409,6 +452,7 @@ int main(void)
         cmocka_unit_test(frame_has_sky_ground_aircraft),
         cmocka_unit_test(frame_has_requested_size),
         cmocka_unit_test(frames_follow_simulated_time),
+        cmocka_unit_test(frames_use_the_nearest_sample),
         cmocka_unit_test(bad_options_and_directories),
         cmocka_unit_test(old_frames_are_removed),
     };
