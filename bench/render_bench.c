@@ -5,7 +5,8 @@
  *    buffer, overlay = cairo, encode = PNG + file, the last two in the worker threads);
  * 2. the chase camera with 1, 2 and 3 encoder threads;
  * 3. PNG encoding of the frames just drawn for zlib levels and filters: median ms and size. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* nftw */
+#include <ftw.h>
 #include <math.h>
 #include <png.h>
 #include <stdio.h>
@@ -65,7 +66,7 @@ static int run(const char *dir, rnd_camera cam, int threads, int frames, rnd_fra
     char err[512];
     rnd_frames *w = rnd_frames_open(dir, &o, err, sizeof err);
     if (!w) {
-        fprintf(stderr, "render_bench: %s\n", err);
+        fprintf(stderr, "render_bench_frames: %s\n", err);
         return -1;
     }
     for (int i = 0; i < frames; i++) {
@@ -73,7 +74,7 @@ static int run(const char *dir, rnd_camera cam, int threads, int frames, rnd_fra
         if (rnd_frames_add(w, &s) < 0) break;
     }
     if (rnd_frames_close(w, st, err, sizeof err) < 0) {
-        fprintf(stderr, "render_bench: %s\n", err);
+        fprintf(stderr, "render_bench_frames: %s\n", err);
         return -1;
     }
     last_cpu_ms = 1e3 * (cpu_s() - c0) / frames;
@@ -114,16 +115,28 @@ static long file_size(const char *p)
     return stat(p, &st) == 0 ? (long)st.st_size : -1;
 }
 
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    return remove(path);
+}
+
 int main(int argc, char **argv)
 {
-    int frames = argc > 1 ? atoi(argv[1]) : 250;
+    int frames = 250, keep = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--keep")) keep = 1;
+        else frames = atoi(argv[i]);
+    }
     if (frames < 10) frames = 10;
     char dir[] = "/tmp/scansim_render_bench_XXXXXX";
     if (!mkdtemp(dir)) {
-        perror("render_bench: mkdtemp");
+        perror("render_bench_frames: mkdtemp");
         return 1;
     }
-    printf("render_bench: %d frames of 960x540 per run, default options (2 encoder threads, "
+    printf("render_bench_frames: %d frames of 960x540 per run, default options (2 encoder threads, "
            "zlib level 1, no filter), into %s\n", frames, dir);
     printf("1. end to end (open to close), stage medians\n");
     rnd_frame_stats st;
@@ -152,7 +165,7 @@ int main(int argc, char **argv)
     }
     for (int i = 0; i < n; i++)
         if (!img[i]) {
-            fprintf(stderr, "render_bench: cannot read a frame back\n");
+            fprintf(stderr, "render_bench_frames: cannot read a frame back\n");
             return 1;
         }
     char out[700], err[256];
@@ -164,7 +177,7 @@ int main(int argc, char **argv)
             for (int i = 0; i < n; i++) {
                 double t0 = bench_now();
                 if (rnd_png_write_bgrx(out, img[i], w, h, (size_t)w * 4, levels[li], filters[fi], err, sizeof err) < 0) {
-                    fprintf(stderr, "render_bench: %s\n", err);
+                    fprintf(stderr, "render_bench_frames: %s\n", err);
                     return 1;
                 }
                 ms[i] = 1e3 * (bench_now() - t0);
@@ -175,6 +188,7 @@ int main(int argc, char **argv)
         printf("\n");
     }
     for (int i = 0; i < n; i++) free(img[i]);
-    printf("(frames left in %s; remove with rm -r)\n", dir);
+    if (keep) printf("(frames kept in %s)\n", dir);
+    else nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
     return 0;
 }
