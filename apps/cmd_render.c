@@ -18,14 +18,14 @@ extern char **environ;
 
 static void usage(FILE *to)
 {
-    fprintf(to,
-            "usage: scansim render RUN_DIR [--camera NAME] [--size WxH] [--fps F] [--out DIR] [--video]\n"
-            "  draws the frames of a saved run (RUN_DIR/timeseries.csv, events.csv) again\n"
-            "  --camera NAME  chase (default), closeup, tactical or split\n"
-            "  --size WxH     frame size in pixels (default 960x540)\n"
-            "  --fps F        frames per simulated second (default 25)\n"
-            "  --out DIR      write DIR/frames/ (default RUN_DIR)\n"
-            "  --video        also assemble DIR/<scene>.mp4 with ffmpeg, when installed\n");
+    fprintf(to, "usage: scansim render RUN_DIR [--camera NAME] [--size WxH] [--fps F] [--out DIR] "
+                "[--video]\n"
+                "  draws the frames of a saved run (RUN_DIR/timeseries.csv, events.csv) again\n"
+                "  --camera NAME  chase (default), closeup, tactical or split\n"
+                "  --size WxH     frame size in pixels (default 960x540)\n"
+                "  --fps F        frames per simulated second (default 25)\n"
+                "  --out DIR      write DIR/frames/ (default RUN_DIR)\n"
+                "  --video        also assemble DIR/<scene>.mp4 with ffmpeg, when installed\n");
 }
 
 /* Parses "WxH" (positive integers, nothing else). Returns 0 or -1. */
@@ -74,8 +74,10 @@ static int on_path(const char *name)
 static int make_video(const char *dir, const char *scene, double fps)
 {
     if (!on_path("ffmpeg")) {
-        fprintf(stderr, "scansim render: --video: ffmpeg is not installed; the frames are in %s/frames/ "
-                        "(install ffmpeg, e.g. apt-get install ffmpeg, to assemble a video)\n", dir);
+        fprintf(stderr,
+                "scansim render: --video: ffmpeg is not installed; the frames are in %s/frames/ "
+                "(install ffmpeg, e.g. apt-get install ffmpeg, to assemble a video)\n",
+                dir);
         return 0;
     }
     char rate[32], input[4200], output[4200];
@@ -86,8 +88,8 @@ static int make_video(const char *dir, const char *scene, double fps)
     for (char *c = name; *c; c++) /* a scene name is a file name here */
         if (*c == '/' || *c == '\\') *c = '_';
     snprintf(output, sizeof output, "%s/%s.mp4", dir, name);
-    char *argv[] = {"ffmpeg", "-loglevel", "error", "-y", "-framerate", rate, "-i", input,
-                    "-c:v", "libx264", "-pix_fmt", "yuv420p", output, NULL};
+    char *argv[] = {"ffmpeg", "-loglevel", "error",   "-y",       "-framerate", rate,   "-i",
+                    input,    "-c:v",      "libx264", "-pix_fmt", "yuv420p",    output, NULL};
     pid_t pid;
     if (posix_spawnp(&pid, "ffmpeg", NULL, NULL, argv, environ) != 0) {
         fprintf(stderr, "scansim render: --video: cannot start ffmpeg: %s\n", strerror(errno));
@@ -95,7 +97,8 @@ static int make_video(const char *dir, const char *scene, double fps)
     }
     int status;
     if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        fprintf(stderr, "scansim render: --video: ffmpeg failed; the frames are in %s/frames/\n", dir);
+        fprintf(stderr, "scansim render: --video: ffmpeg failed; the frames are in %s/frames/\n",
+                dir);
         return 1;
     }
     printf("video: %s\n", output);
@@ -123,7 +126,10 @@ int cmd_render(int argc, char **argv)
             }
             const char *v = argv[++i];
             if (!strcmp(a, "--camera") && rnd_camera_from_name(v, &o.camera) < 0) {
-                fprintf(stderr, "scansim render: --camera: unknown camera '%s' (chase, closeup, tactical, split)\n", v);
+                fprintf(stderr,
+                        "scansim render: --camera: unknown camera '%s' (chase, closeup, tactical, "
+                        "split)\n",
+                        v);
                 return 2;
             }
             if (!strcmp(a, "--size") && parse_size(v, &o.width, &o.height) < 0) {

@@ -28,11 +28,12 @@ static rnd_frame_state pursuit_state(int i, double fps)
 {
     static const double r_S[3] = {5.8, 0.0, 0.4};
     double t = i / fps, psi = 0.3 + 0.12 * t;
-    double pos[3] = {2000.0 * sin(0.12 * t) / 0.12 * 0.125, 2000.0 * (1 - cos(0.12 * t)) / 0.12 * 0.125, -5000.0};
+    double pos[3] = {2000.0 * sin(0.12 * t) / 0.12 * 0.125,
+                     2000.0 * (1 - cos(0.12 * t)) / 0.12 * 0.125, -5000.0};
     rnd_frame_state s = rnd_frame_state_default();
     s.t = t;
-    rnd_frame_state_set_poses(&s, psi, 0.05, 0.6 * sin(0.3 * t), pos, 0.9 * sin(2 * M_PI * 0.25 * t),
-                              0.15 * sin(2 * M_PI * 0.5 * t), r_S);
+    rnd_frame_state_set_poses(&s, psi, 0.05, 0.6 * sin(0.3 * t), pos,
+                              0.9 * sin(2 * M_PI * 0.25 * t), 0.15 * sin(2 * M_PI * 0.5 * t), r_S);
     s.alpha_d = 0.9 * sin(2 * M_PI * 0.25 * t);
     s.epsilon_d = 0.15 * sin(2 * M_PI * 0.5 * t);
     s.mode_az = s.mode_el = RND_MODE_POSITION;
@@ -52,7 +53,8 @@ static double cpu_s(void)
 {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+           1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
 static double last_cpu_ms; /* CPU per frame of the last run */
@@ -84,8 +86,9 @@ static int run(const char *dir, rnd_camera cam, int threads, int frames, rnd_fra
 static void print_row(const char *name, const rnd_frame_stats *st)
 {
     printf("  %-10s %6.1f fps  draw %5.2f  read-back %4.2f  overlay %4.2f  encode %5.2f ms;"
-           "  CPU %5.2f ms/frame\n", name, st->frames / st->wall_s, st->draw_ms, st->readback_ms,
-           st->overlay_ms, st->encode_ms, last_cpu_ms);
+           "  CPU %5.2f ms/frame\n",
+           name, st->frames / st->wall_s, st->draw_ms, st->readback_ms, st->overlay_ms,
+           st->encode_ms, last_cpu_ms);
 }
 
 /* Frame k of dir as BGRX (what the encoder gets). */
@@ -127,8 +130,10 @@ int main(int argc, char **argv)
 {
     int frames = 250, keep = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--keep")) keep = 1;
-        else frames = atoi(argv[i]);
+        if (!strcmp(argv[i], "--keep"))
+            keep = 1;
+        else
+            frames = atoi(argv[i]);
     }
     if (frames < 10) frames = 10;
     char dir[] = "/tmp/scansim_render_bench_XXXXXX";
@@ -137,7 +142,8 @@ int main(int argc, char **argv)
         return 1;
     }
     printf("render_bench_frames: %d frames of 960x540 per run, default options (2 encoder threads, "
-           "zlib level 1, no filter), into %s\n", frames, dir);
+           "zlib level 1, no filter), into %s\n",
+           frames, dir);
     printf("1. end to end (open to close), stage medians\n");
     rnd_frame_stats st;
     char sub[600];
@@ -161,7 +167,8 @@ int main(int argc, char **argv)
     int w = 0, h = 0, n = 0;
     for (int c = 0; c < 2; c++) {
         snprintf(sub, sizeof sub, "%s/%s", dir, c ? "tactical" : "chase");
-        for (int k = 0; k < 8; k++) img[n++] = load_bgrx(sub, k * (frames / 8), &w, &h);
+        for (int k = 0; k < 8; k++)
+            img[n++] = load_bgrx(sub, k * (frames / 8), &w, &h);
     }
     for (int i = 0; i < n; i++)
         if (!img[i]) {
@@ -176,7 +183,8 @@ int main(int argc, char **argv)
             double ms[16], kib = 0;
             for (int i = 0; i < n; i++) {
                 double t0 = bench_now();
-                if (rnd_png_write_bgrx(out, img[i], w, h, (size_t)w * 4, levels[li], filters[fi], err, sizeof err) < 0) {
+                if (rnd_png_write_bgrx(out, img[i], w, h, (size_t)w * 4, levels[li], filters[fi],
+                                       err, sizeof err) < 0) {
                     fprintf(stderr, "render_bench_frames: %s\n", err);
                     return 1;
                 }
@@ -187,8 +195,11 @@ int main(int argc, char **argv)
         }
         printf("\n");
     }
-    for (int i = 0; i < n; i++) free(img[i]);
-    if (keep) printf("(frames kept in %s)\n", dir);
-    else nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    for (int i = 0; i < n; i++)
+        free(img[i]);
+    if (keep)
+        printf("(frames kept in %s)\n", dir);
+    else
+        nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
     return 0;
 }

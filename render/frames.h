@@ -38,16 +38,16 @@ typedef struct rnd_frame_state {
     double R_NA[9];        /* antenna attitude */
     double p_S[3];         /* scanner origin in N (gimbal and antenna origin), m */
     double r_S[3];         /* scanner origin in B, m (places the scanner in the aircraft model) */
-    double alpha, epsilon;       /* measured azimuth and elevation, rad */
-    double alpha_d, epsilon_d;   /* demanded azimuth and elevation, rad */
-    int mode_az, mode_el;        /* RND_MODE_*; other values are shown as "?" */
-    int has_target;              /* nonzero: target_N holds the target position (a non-finite
-                                    position is taken as no target) */
-    double target_N[3];          /* target position in N, m */
-    double range;                /* range to the target, m; NaN when unknown */
-    const char *phase;           /* phase name; may be NULL. Copied by rnd_frames_add */
-    double pointing_error;       /* rad; NaN when undefined (shown as "-") */
-    double beam_half_angle;      /* rad; <= 0 draws no beam */
+    double alpha, epsilon; /* measured azimuth and elevation, rad */
+    double alpha_d, epsilon_d; /* demanded azimuth and elevation, rad */
+    int mode_az, mode_el;      /* RND_MODE_*; other values are shown as "?" */
+    int has_target;            /* nonzero: target_N holds the target position (a non-finite
+                                  position is taken as no target) */
+    double target_N[3];        /* target position in N, m */
+    double range;              /* range to the target, m; NaN when unknown */
+    const char *phase;         /* phase name; may be NULL. Copied by rnd_frames_add */
+    double pointing_error;     /* rad; NaN when undefined (shown as "-") */
+    double beam_half_angle;    /* rad; <= 0 draws no beam */
 } rnd_frame_state;
 
 /* Fills the poses of s from the aircraft's Cardan angles psi, theta, phi (rad), CG position
@@ -63,10 +63,10 @@ rnd_frame_state rnd_frame_state_default(void);
 
 /* Camera of a frame. */
 typedef enum rnd_camera {
-    RND_CAMERA_CHASE = 0,   /* behind and above the aircraft, smoothed heading */
-    RND_CAMERA_CLOSEUP,     /* the scanner in the opened radome, from ahead and to the right */
-    RND_CAMERA_TACTICAL,    /* top-down map, north up (the paper's figure 13, live) */
-    RND_CAMERA_SPLIT,       /* chase on the left, tactical on the right */
+    RND_CAMERA_CHASE = 0, /* behind and above the aircraft, smoothed heading */
+    RND_CAMERA_CLOSEUP,   /* the scanner in the opened radome, from ahead and to the right */
+    RND_CAMERA_TACTICAL,  /* top-down map, north up (the paper's figure 13, live) */
+    RND_CAMERA_SPLIT,     /* chase on the left, tactical on the right */
     RND_CAMERA_COUNT
 } rnd_camera;
 
@@ -92,13 +92,13 @@ enum {
 
 /* Options of a frame writer; start from rnd_frame_options_default(). */
 typedef struct rnd_frame_options {
-    int width, height;   /* pixels, 16..8192 each; default 960 x 540 */
-    double fps;          /* frames per simulated second, (0, 1000]; default 25 */
-    rnd_camera camera;   /* default RND_CAMERA_CHASE */
-    unsigned layers;     /* RND_LAYER_* mask; default RND_LAYER_ALL */
-    int threads;         /* encoder threads, 1..16; default 2 */
-    int png_level;       /* zlib level 0..9; default 1 (see docs/render.md for why) */
-    int png_filter;      /* 0 none, 1 sub, 2 up, 3 avg, 4 paeth; default 0 (none) */
+    int width, height; /* pixels, 16..8192 each; default 960 x 540 */
+    double fps;        /* frames per simulated second, (0, 1000]; default 25 */
+    rnd_camera camera; /* default RND_CAMERA_CHASE */
+    unsigned layers;   /* RND_LAYER_* mask; default RND_LAYER_ALL */
+    int threads;       /* encoder threads, 1..16; default 2 */
+    int png_level;     /* zlib level 0..9; default 1 (see docs/render.md for why) */
+    int png_filter;    /* 0 none, 1 sub, 2 up, 3 avg, 4 paeth; default 0 (none) */
 } rnd_frame_options;
 
 /* The defaults listed above. */
@@ -114,8 +114,7 @@ typedef struct rnd_frames rnd_frames;
  * checks that a file can be written there, creates the OSMesa context and starts the encoder
  * threads. o may be NULL (defaults). Returns NULL on failure with a message naming the path or
  * option in err (may be NULL); nothing is left in dir/frames then. */
-rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *err,
-                            size_t errlen);
+rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *err, size_t errlen);
 
 /* One output sample (s->t must not decrease). Draws every frame that falls due and queues it for
  * encoding (blocks while all frame buffers are being encoded). Returns 0, or < 0 after a failure
@@ -126,12 +125,12 @@ int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s);
 
 /* Medians over the frames of one writer, ms, and totals (filled by rnd_frames_close). */
 typedef struct rnd_frame_stats {
-    long frames;          /* frames written */
-    double draw_ms;       /* OpenGL calls until glFinish (llvmpipe rasterises at the finish) */
-    double readback_ms;   /* copy of the finished frame into an encoder buffer */
-    double overlay_ms;    /* cairo heads-up overlay (worker thread) */
-    double encode_ms;     /* PNG encoding and file write (worker thread) */
-    double wall_s;        /* from open to the end of close */
+    long frames;        /* frames written */
+    double draw_ms;     /* OpenGL calls until glFinish (llvmpipe rasterises at the finish) */
+    double readback_ms; /* copy of the finished frame into an encoder buffer */
+    double overlay_ms;  /* cairo heads-up overlay (worker thread) */
+    double encode_ms;   /* PNG encoding and file write (worker thread) */
+    double wall_s;      /* from open to the end of close */
 } rnd_frame_stats;
 
 /* Waits for the encoders and frees everything. Returns 0 when every frame was written, < 0

@@ -13,9 +13,9 @@ extern "C" {
 
 /* What a replay takes from RUN_DIR/scene.resolved.yaml. */
 typedef struct rnd_run_info {
-    char scene[128];       /* the scene's name; the run directory's base name when absent */
-    double r_S[3];         /* scanner.r_S, m in B; (5.8, 0, 0.4) when absent */
-    int r_S_from_file;     /* 1 when r_S was read from the file */
+    char scene[128];        /* the scene's name; the run directory's base name when absent */
+    double r_S[3];          /* scanner.r_S, m in B; (5.8, 0, 0.4) when absent */
+    int r_S_from_file;      /* 1 when r_S was read from the file */
     double beam_half_angle; /* radar.beam_half_angle, rad; 2 deg when absent */
 } rnd_run_info;
 

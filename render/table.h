@@ -13,9 +13,9 @@ extern "C" {
 
 typedef struct rnd_table {
     int ncols;
-    char **names;     /* ncols column names from the header */
+    char **names; /* ncols column names from the header */
     size_t nrows;
-    double *values;   /* nrows * ncols, row-major; "nan" reads as NaN */
+    double *values; /* nrows * ncols, row-major; "nan" reads as NaN */
 } rnd_table;
 
 /* Reads path whole. Every row must have the header's number of fields, each a number, and end

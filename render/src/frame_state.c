@@ -43,8 +43,7 @@ rnd_frame_state rnd_frame_state_default(void)
     return s;
 }
 
-static const char *const camera_names[RND_CAMERA_COUNT] = {"chase", "closeup", "tactical",
-                                                           "split"};
+static const char *const camera_names[RND_CAMERA_COUNT] = {"chase", "closeup", "tactical", "split"};
 
 int rnd_camera_from_name(const char *name, rnd_camera *out)
 {
@@ -63,8 +62,13 @@ const char *rnd_camera_name(rnd_camera c)
 
 rnd_frame_options rnd_frame_options_default(void)
 {
-    rnd_frame_options o = {.width = 960, .height = 540, .fps = 25.0, .camera = RND_CAMERA_CHASE,
-                           .layers = RND_LAYER_ALL, .threads = 2, .png_level = 1,
+    rnd_frame_options o = {.width = 960,
+                           .height = 540,
+                           .fps = 25.0,
+                           .camera = RND_CAMERA_CHASE,
+                           .layers = RND_LAYER_ALL,
+                           .threads = 2,
+                           .png_level = 1,
                            .png_filter = 0};
     return o;
 }
@@ -73,7 +77,8 @@ int rnd_frame_options_check(const rnd_frame_options *o, char *err, size_t errlen
 {
     const char *what = NULL;
     char msg[160];
-    if (!o) what = "options: NULL";
+    if (!o)
+        what = "options: NULL";
     else if (o->width < 16 || o->width > 8192 || o->height < 16 || o->height > 8192) {
         snprintf(msg, sizeof msg, "size: %dx%d is out of range (16..8192 each)", o->width,
                  o->height);
@@ -81,10 +86,14 @@ int rnd_frame_options_check(const rnd_frame_options *o, char *err, size_t errlen
     } else if (!(o->fps > 0.0 && o->fps <= 1000.0)) {
         snprintf(msg, sizeof msg, "fps: %g is out of range (0 < fps <= 1000)", o->fps);
         what = msg;
-    } else if (o->camera < 0 || o->camera >= RND_CAMERA_COUNT) what = "camera: unknown";
-    else if (o->threads < 1 || o->threads > 16) what = "threads: must be 1..16";
-    else if (o->png_level < 0 || o->png_level > 9) what = "png_level: must be 0..9";
-    else if (o->png_filter < 0 || o->png_filter > 4) what = "png_filter: must be 0..4";
+    } else if (o->camera < 0 || o->camera >= RND_CAMERA_COUNT)
+        what = "camera: unknown";
+    else if (o->threads < 1 || o->threads > 16)
+        what = "threads: must be 1..16";
+    else if (o->png_level < 0 || o->png_level > 9)
+        what = "png_level: must be 0..9";
+    else if (o->png_filter < 0 || o->png_filter > 4)
+        what = "png_filter: must be 0..4";
     if (!what) return 0;
     if (err) snprintf(err, errlen, "%s", what);
     return -1;

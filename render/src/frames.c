@@ -117,7 +117,8 @@ static void *encoder_main(void *arg)
     char path[4096], err[512];
     pthread_mutex_lock(&w->mu);
     for (;;) {
-        while (!w->qlen && !w->stopping) pthread_cond_wait(&w->work, &w->mu);
+        while (!w->qlen && !w->stopping)
+            pthread_cond_wait(&w->work, &w->mu);
         if (!w->qlen) break;
         int k = w->queue[w->qhead];
         w->qhead = (w->qhead + 1) % w->nslots;
@@ -130,7 +131,8 @@ static void *encoder_main(void *arg)
         double t0 = now_s(), t1 = t0, t2 = t0;
         if (!skip) {
             err[0] = 0;
-            rc = rnd_hud_draw(sl->pixels, w->o.width, w->o.height, &sl->hud, w->o.layers, err, sizeof err);
+            rc = rnd_hud_draw(sl->pixels, w->o.width, w->o.height, &sl->hud, w->o.layers, err,
+                              sizeof err);
             t1 = now_s();
             snprintf(path, sizeof path, "%s/frame_%06ld.png", w->frames_dir, sl->index);
             if (rc == 0)
@@ -164,7 +166,9 @@ static int mkdir_p(const char *path, char *err, size_t errlen)
             char c = *p;
             *p = 0;
             if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-                if (err) snprintf(err, errlen, "%s: cannot create the directory: %s", buf, strerror(errno));
+                if (err)
+                    snprintf(err, errlen, "%s: cannot create the directory: %s", buf,
+                             strerror(errno));
                 return -1;
             }
             struct stat st;
@@ -193,13 +197,14 @@ static int clear_old_frames(const char *dir, char *err, size_t errlen)
     int rc = 0;
     while ((e = readdir(d))) {
         size_t n = strlen(e->d_name);
-        int ours = !strncmp(e->d_name, "frame_", 6) &&
-                   ((n > 4 && !strcmp(e->d_name + n - 4, ".png")) ||
-                    (n > 8 && !strcmp(e->d_name + n - 8, ".png.tmp")));
+        int ours =
+            !strncmp(e->d_name, "frame_", 6) && ((n > 4 && !strcmp(e->d_name + n - 4, ".png")) ||
+                                                 (n > 8 && !strcmp(e->d_name + n - 8, ".png.tmp")));
         if (!ours) continue;
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
         if (remove(path) != 0 && rc == 0) {
-            if (err) snprintf(err, errlen, "%s: cannot remove an old frame: %s", path, strerror(errno));
+            if (err)
+                snprintf(err, errlen, "%s: cannot remove an old frame: %s", path, strerror(errno));
             rc = -1;
         }
     }
@@ -225,7 +230,8 @@ static void destroy(rnd_frames *w)
 {
     if (!w) return;
     rnd_gl_destroy(w->gl);
-    for (int i = 0; w->slots && i < w->nslots; i++) free(w->slots[i].pixels);
+    for (int i = 0; w->slots && i < w->nslots; i++)
+        free(w->slots[i].pixels);
     free(w->slots);
     free(w->free_list);
     free(w->queue);
@@ -242,8 +248,7 @@ static void destroy(rnd_frames *w)
     free(w);
 }
 
-rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *err,
-                            size_t errlen)
+rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *err, size_t errlen)
 {
     rnd_frame_options opt = o ? *o : rnd_frame_options_default();
     if (rnd_frame_options_check(&opt, err, errlen) < 0) return NULL;
@@ -274,12 +279,15 @@ rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *e
         w->free_list[w->nfree++] = i;
     }
     if (!ok) {
-        if (err) snprintf(err, errlen, "out of memory for %d frames of %dx%d", w->nslots, opt.width, opt.height);
+        if (err)
+            snprintf(err, errlen, "out of memory for %d frames of %dx%d", w->nslots, opt.width,
+                     opt.height);
         destroy(w);
         return NULL;
     }
     snprintf(w->frames_dir, n, "%s/frames", dir);
-    if (mkdir_p(w->frames_dir, err, errlen) < 0 || clear_old_frames(w->frames_dir, err, errlen) < 0 ||
+    if (mkdir_p(w->frames_dir, err, errlen) < 0 ||
+        clear_old_frames(w->frames_dir, err, errlen) < 0 ||
         check_writable(w->frames_dir, err, errlen) < 0 ||
         !(w->gl = rnd_gl_create(opt.width, opt.height, err, errlen))) {
         destroy(w);
@@ -328,7 +336,8 @@ static void strip_copy(const rnd_frames *w, double t, rnd_hud_data *d)
 static int draw_frame(rnd_frames *w, const rnd_frame_state *in, double tk)
 {
     rnd_frame_state copy = *in, *s = &copy;
-    if (s->has_target && !(isfinite(s->target_N[0]) && isfinite(s->target_N[1]) && isfinite(s->target_N[2])))
+    if (s->has_target &&
+        !(isfinite(s->target_N[0]) && isfinite(s->target_N[1]) && isfinite(s->target_N[2])))
         s->has_target = 0; /* a target without a position is not drawn */
     double dt = w->drawn ? tk - w->last_frame_t : 0.0;
     w->last_frame_t = tk;
@@ -340,7 +349,8 @@ static int draw_frame(rnd_frames *w, const rnd_frame_state *in, double tk)
     strip_push(w, s);
 
     pthread_mutex_lock(&w->mu);
-    while (!w->nfree && !w->failed) pthread_cond_wait(&w->freed, &w->mu);
+    while (!w->nfree && !w->failed)
+        pthread_cond_wait(&w->freed, &w->mu);
     int failed = w->failed, k = failed ? -1 : w->free_list[--w->nfree];
     pthread_mutex_unlock(&w->mu);
     if (failed) return -1;
@@ -389,7 +399,8 @@ int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s)
         return -1;
     }
     if (w->started && s->t < w->prev.t) {
-        snprintf(msg, sizeof msg, "frame state: time goes back from %.9g s to %.9g s", w->prev.t, s->t);
+        snprintf(msg, sizeof msg, "frame state: time goes back from %.9g s to %.9g s", w->prev.t,
+                 s->t);
         fail_locked(w, msg);
         return -1;
     }
@@ -430,7 +441,8 @@ int rnd_frames_close(rnd_frames *w, rnd_frame_stats *stats, char *err, size_t er
     w->stopping = 1;
     pthread_cond_broadcast(&w->work);
     pthread_mutex_unlock(&w->mu);
-    for (int i = 0; i < w->nthreads; i++) pthread_join(w->threads[i], NULL);
+    for (int i = 0; i < w->nthreads; i++)
+        pthread_join(w->threads[i], NULL);
     int rc = w->failed ? -1 : 0;
     if (rc && err) snprintf(err, errlen, "%s", w->error);
     if (stats) {
@@ -445,6 +457,12 @@ int rnd_frames_close(rnd_frames *w, rnd_frame_stats *stats, char *err, size_t er
     return rc;
 }
 
-long rnd_frames_count(const rnd_frames *w) { return w ? w->drawn : 0; }
+long rnd_frames_count(const rnd_frames *w)
+{
+    return w ? w->drawn : 0;
+}
 
-const char *rnd_frames_error(const rnd_frames *w) { return w ? w->error : ""; }
+const char *rnd_frames_error(const rnd_frames *w)
+{
+    return w ? w->error : "";
+}

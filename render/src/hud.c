@@ -12,7 +12,10 @@
 
 static const char *mode_name(int m)
 {
-    return m == RND_MODE_POSITION ? "POS" : m == RND_MODE_VELOCITY ? "VEL" : m == RND_MODE_EXTERNAL ? "EXT" : "?";
+    return m == RND_MODE_POSITION   ? "POS"
+           : m == RND_MODE_VELOCITY ? "VEL"
+           : m == RND_MODE_EXTERNAL ? "EXT"
+                                    : "?";
 }
 
 /* A dark translucent panel behind text so it reads on sky and ground alike. */
@@ -32,8 +35,10 @@ static void text_at(cairo_t *cr, double x, double y, const char *s)
 static void fmt_angle(char *buf, size_t n, double rad)
 {
     /* rounded first so that a tiny negative value does not show as -0.00 */
-    if (isfinite(rad)) snprintf(buf, n, "%+7.2f\xc2\xb0", round(rad * RAD2DEG * 100.0) / 100.0 + 0.0);
-    else snprintf(buf, n, "%8s", "-");
+    if (isfinite(rad))
+        snprintf(buf, n, "%+7.2f\xc2\xb0", round(rad * RAD2DEG * 100.0) / 100.0 + 0.0);
+    else
+        snprintf(buf, n, "%8s", "-");
 }
 
 /* Screen boxes the overlay covers (the readout and the strip), so marks avoid them. */
@@ -60,12 +65,16 @@ static void readout(cairo_t *cr, const rnd_hud_data *d, double fs, boxes *bx)
     fmt_angle(a, sizeof a, s->epsilon);
     fmt_angle(b, sizeof b, s->epsilon_d);
     snprintf(line[2], sizeof line[2], "EL %s  DEM %s  %s", a, b, mode_name(s->mode_el));
-    if (isfinite(s->range)) snprintf(a, sizeof a, "%7.2f km", s->range / 1000.0);
-    else snprintf(a, sizeof a, "%10s", "-");
+    if (isfinite(s->range))
+        snprintf(a, sizeof a, "%7.2f km", s->range / 1000.0);
+    else
+        snprintf(a, sizeof a, "%10s", "-");
     snprintf(line[3], sizeof line[3], "RANGE %s", a);
     if (isfinite(s->pointing_error))
-        snprintf(line[4], sizeof line[4], "POINTING ERROR %6.3f\xc2\xb0", s->pointing_error * RAD2DEG);
-    else snprintf(line[4], sizeof line[4], "POINTING ERROR      -");
+        snprintf(line[4], sizeof line[4], "POINTING ERROR %6.3f\xc2\xb0",
+                 s->pointing_error * RAD2DEG);
+    else
+        snprintf(line[4], sizeof line[4], "POINTING ERROR      -");
     double lh = 1.3 * fs, w = 0;
     for (int i = 0; i < 5; i++) {
         cairo_text_extents_t e;
@@ -78,14 +87,16 @@ static void readout(cairo_t *cr, const rnd_hud_data *d, double fs, boxes *bx)
     bx->w[0] = w + 16;
     bx->h[0] = 5 * lh + 10;
     cairo_set_source_rgb(cr, 0.55, 1.0, 0.62);
-    for (int i = 0; i < 5; i++) text_at(cr, 14, 8 + fs + i * lh + 2, line[i]);
+    for (int i = 0; i < 5; i++)
+        text_at(cr, 14, 8 + fs + i * lh + 2, line[i]);
 }
 
 /* Azimuth against time over the last 10 s: measured (green) and demand (white, thin); the
  * vertical scale is the travel, +-60 deg. */
 static void strip(cairo_t *cr, const rnd_hud_data *d, int W, int H, double fs, boxes *b)
 {
-    double sw = fmin(0.3 * W, 300), sh = fmin(0.24 * H, 130);
+    /* sized by the font (which follows the frame height), within a third of the frame */
+    double sw = fmin(0.32 * W, 24.0 * fs), sh = fmin(0.3 * H, 10.5 * fs);
     double x0 = W - sw - 8, y0 = H - sh - 8;
     panel(cr, x0, y0, sw, sh);
     b->x[1] = x0;
@@ -125,8 +136,10 @@ static void strip(cairo_t *cr, const rnd_hud_data *d, int W, int H, double fs, b
                 continue;
             }
             double y = py + ph * (0.5 - 0.5 * v / (60.0 / RAD2DEG));
-            if (pen) cairo_line_to(cr, x, y);
-            else cairo_move_to(cr, x, y);
+            if (pen)
+                cairo_line_to(cr, x, y);
+            else
+                cairo_move_to(cr, x, y);
             pen = 1;
         }
         if (k == 0) {
@@ -141,10 +154,11 @@ static void strip(cairo_t *cr, const rnd_hud_data *d, int W, int H, double fs, b
     }
 }
 
-int rnd_hud_draw(uint8_t *pixels, int w, int h, const rnd_hud_data *d, unsigned layers,
-                 char *err, size_t errlen)
+int rnd_hud_draw(uint8_t *pixels, int w, int h, const rnd_hud_data *d, unsigned layers, char *err,
+                 size_t errlen)
 {
-    cairo_surface_t *sf = cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, w, h, w * 4);
+    cairo_surface_t *sf =
+        cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, w, h, w * 4);
     cairo_t *cr = cairo_create(sf);
     if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
         if (err) snprintf(err, errlen, "cairo: %s", cairo_status_to_string(cairo_status(cr)));
@@ -152,8 +166,9 @@ int rnd_hud_draw(uint8_t *pixels, int w, int h, const rnd_hud_data *d, unsigned 
         cairo_surface_destroy(sf);
         return -1;
     }
-    double fs = fmax(9.0, fmin(15.0, h / 38.0));
-    cairo_select_font_face(cr, "DejaVu Sans Mono", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    double fs = rnd_font_px(h);
+    cairo_select_font_face(cr, "DejaVu Sans Mono", CAIRO_FONT_SLANT_NORMAL,
+                           CAIRO_FONT_WEIGHT_NORMAL);
     boxes b = {{-1, -1}, {-1, -1}, {0, 0}, {0, 0}};
     if (layers & RND_LAYER_HUD) {
         cairo_set_font_size(cr, fs);

@@ -10,8 +10,14 @@ typedef struct vec3 {
     double x, y, z;
 } vec3;
 
-static vec3 v3(double x, double y, double z) { return (vec3){x, y, z}; }
-static vec3 sub(vec3 a, vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static vec3 v3(double x, double y, double z)
+{
+    return (vec3){x, y, z};
+}
+static vec3 sub(vec3 a, vec3 b)
+{
+    return v3(a.x - b.x, a.y - b.y, a.z - b.z);
+}
 
 /* One flat-shaded triangle whose normal is turned away from the point inside. */
 static void tri(vec3 a, vec3 b, vec3 c, vec3 inside)
@@ -67,7 +73,8 @@ static void loft(const section *sec, int n, const float (*colour)[3])
 static void cap(section s, double inside_dx)
 {
     vec3 centre = v3(s.x, 0, s.zc), in = v3(s.x + inside_dx, 0, s.zc);
-    for (int k = 0; k < RING; k++) tri(centre, ring_point(s, k), ring_point(s, k + 1), in);
+    for (int k = 0; k < RING; k++)
+        tri(centre, ring_point(s, k), ring_point(s, k + 1), in);
 }
 
 /* A flat plate of thickness th: outline p[0..n-1] in the plane spanned by axes (i, j) of B at
@@ -125,7 +132,8 @@ static void cylinder_z(double x, double y, double r, double z0, double z1, int s
     vec3 in = v3(x, y, 0.5 * (z0 + z1));
     for (int k = 0; k < seg; k++) {
         double a0 = 2 * M_PI * k / seg, a1 = 2 * M_PI * (k + 1) / seg;
-        vec3 p0 = v3(x + r * cos(a0), y + r * sin(a0), z0), p1 = v3(x + r * cos(a1), y + r * sin(a1), z0);
+        vec3 p0 = v3(x + r * cos(a0), y + r * sin(a0), z0),
+             p1 = v3(x + r * cos(a1), y + r * sin(a1), z0);
         vec3 q0 = v3(p0.x, p0.y, z1), q1 = v3(p1.x, p1.y, z1);
         quad(p0, p1, q1, q0, in);
         tri(v3(x, y, z0), p0, p1, in);
@@ -133,10 +141,10 @@ static void cylinder_z(double x, double y, double r, double z0, double z1, int s
     }
 }
 
-static const section fuselage[] = {
-    {-7.7, 0.42, 0.42, -0.05}, {-7.0, 0.55, 0.55, -0.05}, {-5.5, 0.75, 0.65, -0.05},
-    {-3.0, 0.95, 0.72, 0.0},   {0.0, 1.0, 0.78, 0.05},    {2.5, 0.8, 0.72, 0.1},
-    {4.0, 0.66, 0.62, 0.22},   {5.0, 0.56, 0.56, 0.3}};
+static const section fuselage[] = {{-7.7, 0.42, 0.42, -0.05}, {-7.0, 0.55, 0.55, -0.05},
+                                   {-5.5, 0.75, 0.65, -0.05}, {-3.0, 0.95, 0.72, 0.0},
+                                   {0.0, 1.0, 0.78, 0.05},    {2.5, 0.8, 0.72, 0.1},
+                                   {4.0, 0.66, 0.62, 0.22},   {5.0, 0.56, 0.56, 0.3}};
 static const section radome[] = {
     {5.0, 0.56, 0.56, 0.3}, {6.2, 0.5, 0.5, 0.33}, {7.3, 0.3, 0.3, 0.37}, {8.1, 0.03, 0.03, 0.4}};
 
@@ -147,10 +155,9 @@ static void fighter_body(void)
 {
     glBegin(GL_TRIANGLES);
     /* the nozzle band dark, the rest of the skin grey */
-    static const float cols[7][3] = {{0.22f, 0.22f, 0.24f}, {0.62f, 0.64f, 0.68f},
-                                     {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f},
-                                     {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f},
-                                     {0.62f, 0.64f, 0.68f}};
+    static const float cols[7][3] = {
+        {0.22f, 0.22f, 0.24f}, {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f},
+        {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f}, {0.62f, 0.64f, 0.68f}};
     loft(fuselage, 8, cols);
     glColor3fv(nozzle);
     cap(fuselage[0], 1.0);
@@ -231,7 +238,7 @@ static void gimbal(void)
 {
     glBegin(GL_TRIANGLES);
     glColor3f(0.88f, 0.56f, 0.16f);
-    box(-0.10, 0.0, 0.37, 0.44, -0.07, 0.42);  /* right arm */
+    box(-0.10, 0.0, 0.37, 0.44, -0.07, 0.42);   /* right arm */
     box(-0.10, 0.0, -0.44, -0.37, -0.07, 0.42); /* left arm */
     box(-0.12, 0.02, -0.44, 0.44, 0.38, 0.45);  /* cross bar under the dish */
     glColor3f(0.40f, 0.42f, 0.45f);
@@ -258,7 +265,8 @@ static void dish(void)
             glColor3f(0.92f, 0.92f, 0.90f); /* the face: normals towards the boresight */
             quad(p[0], p[1], p[2], p[3], behind);
             glColor3f(0.45f, 0.46f, 0.50f); /* the back, a hair behind the face */
-            for (int q = 0; q < 4; q++) p[q].x -= 0.015;
+            for (int q = 0; q < 4; q++)
+                p[q].x -= 0.015;
             quad(p[0], p[1], p[2], p[3], ahead);
         }
     glColor3f(0.25f, 0.26f, 0.28f);
@@ -275,10 +283,9 @@ static void sky(void)
 {
     const int seg = 24;
     static const double el[] = {-90, -5, 0, 8, 25, 50, 90};
-    static const float col[][3] = {{0.55f, 0.62f, 0.62f}, {0.62f, 0.70f, 0.74f},
-                                   {0.74f, 0.82f, 0.90f}, {0.58f, 0.72f, 0.88f},
-                                   {0.38f, 0.56f, 0.82f}, {0.24f, 0.42f, 0.74f},
-                                   {0.16f, 0.32f, 0.66f}};
+    static const float col[][3] = {
+        {0.55f, 0.62f, 0.62f}, {0.62f, 0.70f, 0.74f}, {0.74f, 0.82f, 0.90f}, {0.58f, 0.72f, 0.88f},
+        {0.38f, 0.56f, 0.82f}, {0.24f, 0.42f, 0.74f}, {0.16f, 0.32f, 0.66f}};
     for (int j = 0; j + 1 < 7; j++) {
         glBegin(GL_TRIANGLE_STRIP);
         for (int k = 0; k <= seg; k++) {
@@ -297,8 +304,8 @@ GLuint rnd_models_compile(void)
 {
     GLuint base = glGenLists(RND_MODEL_COUNT);
     if (!base) return 0;
-    void (*build[RND_MODEL_COUNT])(void) = {fighter_body, radome_solid, radome_wire, gimbal, dish,
-                                            sky};
+    void (*build[RND_MODEL_COUNT])(void) = {fighter_body, radome_solid, radome_wire,
+                                            gimbal,       dish,         sky};
     for (int i = 0; i < RND_MODEL_COUNT; i++) {
         glNewList(base + i, GL_COMPILE);
         build[i]();

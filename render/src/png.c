@@ -30,10 +30,11 @@ static const int filters[5] = {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, P
                                PNG_FILTER_PAETH};
 
 /* The libpng part, separate so that setjmp's restrictions on locals stay in one frame. */
-static int encode(FILE *f, const uint8_t *bgrx, int w, int h, size_t stride, int level,
-                  int filter, png_job *job, png_bytep *rows)
+static int encode(FILE *f, const uint8_t *bgrx, int w, int h, size_t stride, int level, int filter,
+                  png_job *job, png_bytep *rows)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, job, on_png_error, on_png_warning);
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, job, on_png_error, on_png_warning);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!info) {
         png_destroy_write_struct(&png, NULL);
@@ -45,14 +46,15 @@ static int encode(FILE *f, const uint8_t *bgrx, int w, int h, size_t stride, int
         return -1;
     }
     png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_compression_level(png, level);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, filters[filter]);
     png_write_info(png, info);
     png_set_bgr(png);
     png_set_filler(png, 0, PNG_FILLER_AFTER); /* the input has a 4th byte that is not written */
-    for (int y = 0; y < h; y++) rows[y] = (png_bytep)(bgrx + (size_t)y * stride);
+    for (int y = 0; y < h; y++)
+        rows[y] = (png_bytep)(bgrx + (size_t)y * stride);
     png_write_image(png, rows);
     png_write_end(png, NULL);
     png_destroy_write_struct(&png, &info);

@@ -16,29 +16,29 @@
 void rnd_rot_x(double a, double R[9]);
 void rnd_rot_y(double a, double R[9]);
 void rnd_rot_z(double a, double R[9]);
-void rnd_mat_mul(const double A[9], const double B[9], double C[9]); /* C = A B */
+void rnd_mat_mul(const double A[9], const double B[9], double C[9]);   /* C = A B */
 void rnd_mat_vec(const double A[9], const double v[3], double out[3]); /* out = A v */
 double rnd_norm3(const double v[3]);
 
 /* ---- one camera's view of the scene in a viewport (views.c) */
 typedef struct rnd_view {
-    int x, y, w, h;        /* viewport, pixels, (x, y) the top-left corner of the frame */
-    double eye[3];         /* camera position in N, m */
-    double rot[9];         /* world (N) to camera rotation, rows: right, up, backward */
-    int ortho;             /* 0 perspective, 1 orthographic */
-    double fovy;           /* perspective: vertical field of view, rad */
-    double half_h;         /* orthographic: half the viewport height, m */
-    double znear, zfar;    /* m */
-    double model_scale;    /* aircraft drawn this many times its size (tactical map icon) */
-    int cut_radome;        /* draw the radome as an open wire frame */
-    const char *title;     /* viewport title in a layout, or NULL */
+    int x, y, w, h;     /* viewport, pixels, (x, y) the top-left corner of the frame */
+    double eye[3];      /* camera position in N, m */
+    double rot[9];      /* world (N) to camera rotation, rows: right, up, backward */
+    int ortho;          /* 0 perspective, 1 orthographic */
+    double fovy;        /* perspective: vertical field of view, rad */
+    double half_h;      /* orthographic: half the viewport height, m */
+    double znear, zfar; /* m */
+    double model_scale; /* aircraft drawn this many times its size (tactical map icon) */
+    int cut_radome;     /* draw the radome as an open wire frame */
+    const char *title;  /* viewport title in a layout, or NULL */
 } rnd_view;
 
 /* Smoothed camera state carried from frame to frame. */
 typedef struct rnd_camera_memory {
     int started;
-    double heading;        /* chase: smoothed heading, rad (unwrapped) */
-    double map_half;       /* tactical: half height of the map, m (grows only) */
+    double heading;  /* chase: smoothed heading, rad (unwrapped) */
+    double map_half; /* tactical: half height of the map, m (grows only) */
 } rnd_camera_memory;
 
 /* A trail of points in N (the aircraft's or the target's track). */
@@ -61,10 +61,18 @@ int rnd_views_make(rnd_camera c, const rnd_frame_state *s, const rnd_trail *airc
  * or -1 when p is behind the camera. */
 int rnd_view_project(const rnd_view *v, const double p[3], double *px, double *py);
 
+/* Font size of the overlay, px, for a frame h pixels high (14 px at 540 rows); distance marks
+ * use 0.8 of it. Shared by the drawer (which places marks) and the overlay (which draws them). */
+static inline double rnd_font_px(int h)
+{
+    double fs = h / 38.0;
+    return fs < 8.0 ? 8.0 : fs > 30.0 ? 30.0 : fs;
+}
+
 /* ---- text labels placed by the drawer and drawn by the overlay */
 #define RND_MAX_LABELS 48
 typedef struct rnd_label {
-    float x, y;            /* pixels, top-left origin */
+    float x, y; /* pixels, top-left origin */
     char text[24];
 } rnd_label;
 
@@ -79,27 +87,26 @@ void rnd_gl_destroy(rnd_gl *g);
 /* Draws the views (the given layers) and waits for the pixels (glFinish); labels for the grid
  * distance marks are appended to labels (*nlabels updated). Returns the pixel buffer (w*h*4
  * bytes, owned by g, valid until the next draw). */
-const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
-                           const rnd_frame_state *s, const rnd_trail *aircraft,
-                           const rnd_trail *target, unsigned layers, rnd_label *labels,
-                           int *nlabels);
+const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews, const rnd_frame_state *s,
+                           const rnd_trail *aircraft, const rnd_trail *target, unsigned layers,
+                           rnd_label *labels, int *nlabels);
 
 /* ---- the heads-up overlay through cairo (hud.c) */
 #define RND_STRIP_POINTS 256
 typedef struct rnd_hud_data {
-    rnd_frame_state s;     /* phase points into phase_buf */
+    rnd_frame_state s; /* phase points into phase_buf */
     char phase_buf[64];
     rnd_camera camera;
     int nviews;
     rnd_view views[2];
-    int nstrip;            /* azimuth-time strip: the last frames' t, alpha, alpha_d */
+    int nstrip; /* azimuth-time strip: the last frames' t, alpha, alpha_d */
     float strip_t[RND_STRIP_POINTS], strip_az[RND_STRIP_POINTS], strip_azd[RND_STRIP_POINTS];
     int nlabels;
     rnd_label labels[RND_MAX_LABELS];
 } rnd_hud_data;
 
 /* Draws the overlay onto a w x h ARGB32 image (stride w*4). Returns 0, or -1 with a message. */
-int rnd_hud_draw(uint8_t *pixels, int w, int h, const rnd_hud_data *d, unsigned layers,
-                 char *err, size_t errlen);
+int rnd_hud_draw(uint8_t *pixels, int w, int h, const rnd_hud_data *d, unsigned layers, char *err,
+                 size_t errlen);
 
 #endif

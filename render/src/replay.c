@@ -19,7 +19,8 @@ typedef struct phases {
 
 static void phases_free(phases *p)
 {
-    for (size_t i = 0; i < p->n; i++) free(p->name[i]);
+    for (size_t i = 0; i < p->n; i++)
+        free(p->name[i]);
     free(p->t);
     free(p->name);
     memset(p, 0, sizeof *p);
@@ -59,7 +60,8 @@ static int phases_read(const char *run_dir, phases *ph, char *err, size_t errlen
         line[strcspn(line, "\r\n")] = 0;
         if (lineno == 1 || !line[0]) continue; /* header */
         const char *s = line;
-        for (int i = 0; i < 3; i++) csv_field(&s, field[i], sizeof field[i]);
+        for (int i = 0; i < 3; i++)
+            csv_field(&s, field[i], sizeof field[i]);
         if (strcmp(field[1], "phase")) continue;
         char *end;
         double t = strtod(field[0], &end);
@@ -89,10 +91,24 @@ static int phases_read(const char *run_dir, phases *ph, char *err, size_t errlen
 
 /* Column indices of the quantities a frame shows; -1 for an optional column that is absent. */
 enum { C_T, C_X, C_Y, C_Z, C_PSI, C_THETA, C_PHI, C_ALPHA, C_EPSILON, NREQUIRED = C_EPSILON + 1 };
-enum { O_ALPHA_D, O_EPSILON_D, O_MODE_AZ, O_MODE_EL, O_PE, O_TX, O_TY, O_TZ, O_RANGE, O_PHASE, NOPTIONAL };
-static const char *const required[NREQUIRED] = {"t", "x", "y", "z", "psi", "theta", "phi", "alpha", "epsilon"};
-static const char *const optional[NOPTIONAL] = {"alpha_d", "epsilon_d", "mode_az", "mode_el", "pointing_error",
-                                                "target_x", "target_y", "target_z", "range", "phase"};
+enum {
+    O_ALPHA_D,
+    O_EPSILON_D,
+    O_MODE_AZ,
+    O_MODE_EL,
+    O_PE,
+    O_TX,
+    O_TY,
+    O_TZ,
+    O_RANGE,
+    O_PHASE,
+    NOPTIONAL
+};
+static const char *const required[NREQUIRED] = {"t",     "x",   "y",     "z",      "psi",
+                                                "theta", "phi", "alpha", "epsilon"};
+static const char *const optional[NOPTIONAL] = {
+    "alpha_d",  "epsilon_d", "mode_az",  "mode_el", "pointing_error",
+    "target_x", "target_y",  "target_z", "range",   "phase"};
 
 typedef struct columns {
     int req[NREQUIRED], opt[NOPTIONAL];
@@ -105,8 +121,7 @@ static double opt_value(const rnd_table *t, const columns *c, size_t r, int k)
 }
 
 int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options *o,
-               rnd_progress_fn progress, void *ud, rnd_frame_stats *stats, char *err,
-               size_t errlen)
+               rnd_progress_fn progress, void *ud, rnd_frame_stats *stats, char *err, size_t errlen)
 {
     rnd_frame_options opt = o ? *o : rnd_frame_options_default();
     if (rnd_frame_options_check(&opt, err, errlen) < 0) return -1;
@@ -120,12 +135,15 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
     for (int k = 0; k < NREQUIRED; k++) {
         c.req[k] = rnd_table_column(&tab, required[k], &c.req_si[k]);
         if (c.req[k] < 0) {
-            if (err) snprintf(err, errlen, "%s:1: no column '%s' (nor %s_<unit>)", path, required[k], required[k]);
+            if (err)
+                snprintf(err, errlen, "%s:1: no column '%s' (nor %s_<unit>)", path, required[k],
+                         required[k]);
             rnd_table_free(&tab);
             return -1;
         }
     }
-    for (int k = 0; k < NOPTIONAL; k++) c.opt[k] = rnd_table_column(&tab, optional[k], &c.opt_si[k]);
+    for (int k = 0; k < NOPTIONAL; k++)
+        c.opt[k] = rnd_table_column(&tab, optional[k], &c.opt_si[k]);
     if (tab.nrows == 0) {
         if (err) snprintf(err, errlen, "%s:2: no rows after the header", path);
         rnd_table_free(&tab);
@@ -154,12 +172,14 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
     int rc = 0;
     for (size_t r = 0; r < tab.nrows && rc == 0; r++) {
         double v[NREQUIRED];
-        for (int k = 0; k < NREQUIRED; k++) v[k] = rnd_table_at(&tab, r, c.req[k]) * c.req_si[k];
+        for (int k = 0; k < NREQUIRED; k++)
+            v[k] = rnd_table_at(&tab, r, c.req[k]) * c.req_si[k];
         rnd_frame_state s = rnd_frame_state_default();
         s.t = v[C_T];
         s.beam_half_angle = info.beam_half_angle;
         double pos[3] = {v[C_X], v[C_Y], v[C_Z]};
-        rnd_frame_state_set_poses(&s, v[C_PSI], v[C_THETA], v[C_PHI], pos, v[C_ALPHA], v[C_EPSILON], info.r_S);
+        rnd_frame_state_set_poses(&s, v[C_PSI], v[C_THETA], v[C_PHI], pos, v[C_ALPHA], v[C_EPSILON],
+                                  info.r_S);
         s.alpha_d = opt_value(&tab, &c, r, O_ALPHA_D);
         s.epsilon_d = opt_value(&tab, &c, r, O_EPSILON_D);
         double m_az = opt_value(&tab, &c, r, O_MODE_AZ), m_el = opt_value(&tab, &c, r, O_MODE_EL);
@@ -167,16 +187,21 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
         s.mode_el = isfinite(m_el) ? (int)lround(m_el) : -1;
         s.pointing_error = opt_value(&tab, &c, r, O_PE);
         if (has_target) {
-            for (int i = 0; i < 3; i++) s.target_N[i] = opt_value(&tab, &c, r, O_TX + i);
-            s.has_target = isfinite(s.target_N[0]) && isfinite(s.target_N[1]) && isfinite(s.target_N[2]);
+            for (int i = 0; i < 3; i++)
+                s.target_N[i] = opt_value(&tab, &c, r, O_TX + i);
+            s.has_target =
+                isfinite(s.target_N[0]) && isfinite(s.target_N[1]) && isfinite(s.target_N[2]);
         }
         s.range = opt_value(&tab, &c, r, O_RANGE);
         if (!isfinite(s.range) && s.has_target) {
-            double d[3] = {s.target_N[0] - s.p_S[0], s.target_N[1] - s.p_S[1], s.target_N[2] - s.p_S[2]};
+            double d[3] = {s.target_N[0] - s.p_S[0], s.target_N[1] - s.p_S[1],
+                           s.target_N[2] - s.p_S[2]};
             s.range = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
         }
-        while (next_phase < ph.n && ph.t[next_phase] <= s.t) next_phase++;
-        if (next_phase > 0) s.phase = ph.name[next_phase - 1];
+        while (next_phase < ph.n && ph.t[next_phase] <= s.t)
+            next_phase++;
+        if (next_phase > 0)
+            s.phase = ph.name[next_phase - 1];
         else if (c.opt[O_PHASE] >= 0 && isfinite(opt_value(&tab, &c, r, O_PHASE))) {
             snprintf(phase_num, sizeof phase_num, "phase %g", opt_value(&tab, &c, r, O_PHASE));
             s.phase = phase_num;

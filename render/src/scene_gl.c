@@ -64,7 +64,8 @@ static void load_model(const rnd_view *v, const double R[9], const double t[3], 
     for (int i = 0; i < 3; i++) {
         for (int j = 0; j < 3; j++) {
             double s = 0;
-            for (int k = 0; k < 3; k++) s += v->rot[3 * i + k] * R[3 * k + j];
+            for (int k = 0; k < 3; k++)
+                s += v->rot[3 * i + k] * R[3 * k + j];
             m[4 * j + i] = s * sc;
         }
         m[12 + i] = v->rot[3 * i] * t[0] + v->rot[3 * i + 1] * t[1] + v->rot[3 * i + 2] * t[2];
@@ -105,11 +106,13 @@ static double grid_step(double span)
     return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
 }
 
-static void add_label(rnd_label *labels, int *n, double x, double y, const char *text)
+static void add_label(rnd_label *labels, int *n, double x, double y, const char *text, int frame_h)
 {
     if (*n >= RND_MAX_LABELS) return;
-    for (int i = 0; i < *n; i++) /* keep marks readable: none closer than 80 px to another */
-        if (fabs(labels[i].x - x) < 80 && fabs(labels[i].y - y) < 16) return;
+    /* keep marks readable: none closer than about a mark's length (80 px at 540 rows) */
+    double fs = rnd_font_px(frame_h);
+    for (int i = 0; i < *n; i++)
+        if (fabs(labels[i].x - x) < 5.6 * fs && fabs(labels[i].y - y) < 1.15 * fs) return;
     labels[*n].x = (float)x;
     labels[*n].y = (float)y;
     snprintf(labels[*n].text, sizeof labels[*n].text, "%s", text);
@@ -143,8 +146,10 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
     for (int i = 0; i < tiles; i++)
         for (int j = 0; j < tiles; j++) {
             double x0 = c[0] - half + i * tile, y0 = c[1] - half + j * tile;
-            double q[4][3] = {{x0, y0, 0}, {x0 + tile, y0, 0}, {x0 + tile, y0 + tile, 0}, {x0, y0 + tile, 0}};
-            for (int k = 0; k < 4; k++) vertex_rel(v, q[k]);
+            double q[4][3] = {
+                {x0, y0, 0}, {x0 + tile, y0, 0}, {x0 + tile, y0 + tile, 0}, {x0, y0 + tile, 0}};
+            for (int k = 0; k < 4; k++)
+                vertex_rel(v, q[k]);
         }
     glEnd();
     /* map: one grid; perspective: 1 km lines out to 12 km, 5 km lines out to 60 km */
@@ -183,20 +188,21 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
             rnd_view_project(v, p, &px, &py);
             if (py < v->y + 10 || py > v->y + v->h - 24) continue;
             snprintf(text, sizeof text, "%g km N", k * step / 1000.0);
-            add_label(labels, nlabels, v->x + 4, py - 2, text);
+            add_label(labels, nlabels, v->x + 4, py - 2, text, v->h);
         }
         for (long k = j0; k <= j1; k++) {
             double p[3] = {c[0], k * step, 0}, px, py;
             rnd_view_project(v, p, &px, &py);
             if (px < v->x + 70 || px > v->x + v->w - 50) continue;
             snprintf(text, sizeof text, "%g km E", k * step / 1000.0);
-            add_label(labels, nlabels, px + 2, v->y + 46, text); /* the strip holds the bottom */
+            /* below the title (the strip holds the bottom) */
+            add_label(labels, nlabels, px + 2, v->y + 3.3 * rnd_font_px(v->h), text, v->h);
         }
         return;
     }
     /* perspective: marks on the grid crossings about the point the view centre looks at */
     const double *back = v->rot + 6;
-    if (-back[2] < 0.02) return; /* looking above the horizon: no ground in the middle */
+    if (-back[2] < 0.02) return;       /* looking above the horizon: no ground in the middle */
     double dist = v->eye[2] / back[2]; /* along the view direction to z = 0 */
     if (dist > 60e3) dist = 60e3;
     double g[2] = {v->eye[0] - back[0] * dist, v->eye[1] - back[1] * dist};
@@ -211,7 +217,7 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
             if (px < v->x + 4 || px > v->x + v->w - 60 || py < v->y + 14 || py > v->y + v->h - 4)
                 continue;
             snprintf(text, sizeof text, "%g km %s", p[axis] / 1000.0, axis ? "E" : "N");
-            add_label(labels, nlabels, px + 3, py - 3, text);
+            add_label(labels, nlabels, px + 3, py - 3, text, v->h);
         }
 }
 
@@ -220,7 +226,8 @@ static void draw_trail(const rnd_view *v, const rnd_trail *t, const float rgb[3]
     if (!t || t->n < 2) return;
     glColor3fv(rgb);
     glBegin(GL_LINE_STRIP);
-    for (size_t i = 0; i < t->n; i++) vertex_rel(v, t->p[i]);
+    for (size_t i = 0; i < t->n; i++)
+        vertex_rel(v, t->p[i]);
     glEnd();
 }
 
@@ -242,15 +249,18 @@ static double metres_for_pixels(const rnd_view *v, const double p[3], double n)
 static void draw_target(const rnd_view *v, const rnd_frame_state *s)
 {
     double r = fmax(4.0, metres_for_pixels(v, s->target_N, 5.0)), t[3];
-    for (int i = 0; i < 3; i++) t[i] = s->target_N[i] - v->eye[i];
+    for (int i = 0; i < 3; i++)
+        t[i] = s->target_N[i] - v->eye[i];
     load_model(v, identity, t, r);
     glColor3fv(target_rgb);
-    static const double o[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const double o[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                   {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
     static const int f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
                                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 8; i++)
-        for (int k = 0; k < 3; k++) glVertex3dv(o[f[i][k]]);
+        for (int k = 0; k < 3; k++)
+            glVertex3dv(o[f[i][k]]);
     glEnd();
 }
 
@@ -310,8 +320,10 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
                       rnd_label *labels, int *nlabels)
 {
     set_projection(v, g->h);
-    if (v->ortho || (layers & RND_LAYER_SKY)) glClearColor(haze_rgb[0], haze_rgb[1], haze_rgb[2], 1);
-    else glClearColor(0, 0, 0, 1);
+    if (v->ortho || (layers & RND_LAYER_SKY))
+        glClearColor(haze_rgb[0], haze_rgb[1], haze_rgb[2], 1);
+    else
+        glClearColor(0, 0, 0, 1);
     glColorMask(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glColorMask(1, 1, 1, 0); /* alpha stays 1: the overlay composes onto an opaque image */
@@ -370,14 +382,16 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
 }
 
 /* In a perspective view a distance mark is dropped when a body or trail (which write depth;
- * the background leaves the cleared 1.0) lies under its text, a box of about 64 x 12 px. On
- * the map the marks stay (a track crossing one does not hide it). */
+ * the background leaves the cleared 1.0) lies under its text, a box of about 64 x 12 px at 540
+ * rows. On the map the marks stay (a track crossing one does not hide it). */
 static void drop_hidden_labels(const rnd_gl *g, rnd_label *labels, int *nlabels, int first)
 {
     int kept = 0;
-    float depth[12 * 64];
+    float depth[32 * 160];
+    double fs = rnd_font_px(g->h);
     for (int i = 0; i < *nlabels - first; i++) {
-        int x0 = (int)labels[i].x - 3, y1 = (int)labels[i].y + 3, bw = 64, bh = 12;
+        int x0 = (int)labels[i].x - 3, y1 = (int)labels[i].y + 3;
+        int bw = (int)(4.6 * fs), bh = (int)(0.86 * fs);
         if (x0 < 0) x0 = 0;
         if (x0 + bw > g->w) bw = g->w - x0;
         if (y1 >= g->h) y1 = g->h - 1;
@@ -385,20 +399,21 @@ static void drop_hidden_labels(const rnd_gl *g, rnd_label *labels, int *nlabels,
         int clear = 1;
         if (bw > 0 && bh > 0) {
             glReadPixels(x0, g->h - 1 - y1, bw, bh, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
-            for (int k = 0; k < bw * bh && clear; k++) clear = depth[k] >= 1.0f;
+            for (int k = 0; k < bw * bh && clear; k++)
+                clear = depth[k] >= 1.0f;
         }
         if (clear) labels[kept++] = labels[i];
     }
     *nlabels = first + kept;
 }
 
-const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews,
-                           const rnd_frame_state *s, const rnd_trail *aircraft,
-                           const rnd_trail *target, unsigned layers, rnd_label *labels,
-                           int *nlabels)
+const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews, const rnd_frame_state *s,
+                           const rnd_trail *aircraft, const rnd_trail *target, unsigned layers,
+                           rnd_label *labels, int *nlabels)
 {
     /* another writer in this thread may have made its own context current since */
-    if (OSMesaGetCurrentContext() != g->ctx) OSMesaMakeCurrent(g->ctx, g->pixels, GL_UNSIGNED_BYTE, g->w, g->h);
+    if (OSMesaGetCurrentContext() != g->ctx)
+        OSMesaMakeCurrent(g->ctx, g->pixels, GL_UNSIGNED_BYTE, g->w, g->h);
     glEnable(GL_SCISSOR_TEST);
     glEnable(GL_LIGHT0);
     glEnable(GL_NORMALIZE); /* the map scales the models */

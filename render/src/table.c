@@ -49,7 +49,8 @@ static char *read_all(const char *path, size_t *len, char *err, size_t errlen)
 void rnd_table_free(rnd_table *t)
 {
     if (!t) return;
-    for (int i = 0; t->names && i < t->ncols; i++) free(t->names[i]);
+    for (int i = 0; t->names && i < t->ncols; i++)
+        free(t->names[i]);
     free(t->names);
     free(t->values);
     memset(t, 0, sizeof *t);
@@ -71,12 +72,16 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
     char *buf = read_all(path, &len, err, errlen);
     if (!buf) return -1;
     char *nl = strchr(buf, '\n');
-    if (!nl) return fail(t, buf, err, errlen, path, 1, len ? "the header line has no end (file truncated?)" : "empty file: no header line");
+    if (!nl)
+        return fail(t, buf, err, errlen, path, 1,
+                    len ? "the header line has no end (file truncated?)"
+                        : "empty file: no header line");
     *nl = 0;
     if (nl > buf && nl[-1] == '\r') nl[-1] = 0;
     /* header */
     int ncols = 1;
-    for (char *p = buf; *p; p++) ncols += *p == ',';
+    for (char *p = buf; *p; p++)
+        ncols += *p == ',';
     t->names = calloc((size_t)ncols, sizeof *t->names);
     if (!t->names) return fail(t, buf, err, errlen, path, 1, "out of memory");
     t->ncols = ncols;
@@ -84,7 +89,8 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
     for (int i = 0; i < ncols; i++) {
         char *e = strchr(p, ',');
         if (e) *e = 0;
-        while (*p == ' ') p++;
+        while (*p == ' ')
+            p++;
         if (!*p) return fail(t, buf, err, errlen, path, 1, "an empty column name in the header");
         t->names[i] = strdup(p);
         if (!t->names[i]) return fail(t, buf, err, errlen, path, 1, "out of memory");
@@ -98,7 +104,9 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
     for (p = nl + 1; *p;) {
         line++;
         char *end = strchr(p, '\n');
-        if (!end) return fail(t, buf, err, errlen, path, line, "the last line has no end (file truncated?)");
+        if (!end)
+            return fail(t, buf, err, errlen, path, line,
+                        "the last line has no end (file truncated?)");
         *end = 0;
         if (end > p && end[-1] == '\r') end[-1] = 0;
         if (!*p) { /* a blank line */
@@ -118,8 +126,11 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
             errno = 0;
             double v = strtod(q, &stop);
             if (stop == q || (*stop && *stop != ',')) {
-                if (*q == 0 || *q == ',') snprintf(msg, sizeof msg, "%s: no value (expected %d fields)", t->names[i], ncols);
-                else snprintf(msg, sizeof msg, "%s: not a number: '%.40s'", t->names[i], q);
+                if (*q == 0 || *q == ',')
+                    snprintf(msg, sizeof msg, "%s: no value (expected %d fields)", t->names[i],
+                             ncols);
+                else
+                    snprintf(msg, sizeof msg, "%s: not a number: '%.40s'", t->names[i], q);
                 return fail(t, buf, err, errlen, path, line, msg);
             }
             if (*stop == ',' && i == ncols - 1) {
@@ -127,7 +138,8 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
                 return fail(t, buf, err, errlen, path, line, msg);
             }
             if (*stop != ',' && i < ncols - 1) {
-                snprintf(msg, sizeof msg, "%d fields where the header has %d (%s missing)", i + 1, ncols, t->names[i + 1]);
+                snprintf(msg, sizeof msg, "%d fields where the header has %d (%s missing)", i + 1,
+                         ncols, t->names[i + 1]);
                 return fail(t, buf, err, errlen, path, line, msg);
             }
             row[i] = v;
@@ -143,9 +155,9 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
 static const struct {
     const char *suffix;
     double to_si;
-} units[] = {{"rad", 1.0},  {"deg", M_PI / 180.0}, {"s", 1.0},    {"m", 1.0},
-             {"km", 1000.0}, {"m_s", 1.0},         {"rad_s", 1.0}, {"deg_s", M_PI / 180.0},
-             {"A", 1.0},    {"V", 1.0},            {"N_m", 1.0},  {"1", 1.0}};
+} units[] = {
+    {"rad", 1.0},   {"deg", M_PI / 180.0},   {"s", 1.0}, {"m", 1.0}, {"km", 1000.0}, {"m_s", 1.0},
+    {"rad_s", 1.0}, {"deg_s", M_PI / 180.0}, {"A", 1.0}, {"V", 1.0}, {"N_m", 1.0},   {"1", 1.0}};
 
 /* Factor for a bracketed unit text such as "deg" or "deg/s". */
 static double bracket_factor(const char *u, size_t n)
@@ -163,7 +175,8 @@ int rnd_table_column(const rnd_table *t, const char *name, double *to_si)
         if (strncmp(c, name, n)) continue;
         const char *rest = c + n;
         double f = -1.0;
-        if (!*rest) f = 1.0;
+        if (!*rest)
+            f = 1.0;
         else if (*rest == '_') {
             for (size_t k = 0; k < sizeof units / sizeof units[0]; k++)
                 if (!strcmp(rest + 1, units[k].suffix)) f = units[k].to_si;

@@ -7,18 +7,18 @@
 #define DEG (M_PI / 180.0)
 
 /* rot rows: right, up, backward of a camera at eye looking at target with up direction up. */
-static void look_at(const double eye[3], const double target[3], const double up[3],
-                    double rot[9])
+static void look_at(const double eye[3], const double target[3], const double up[3], double rot[9])
 {
     double f[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]};
     double n = rnd_norm3(f);
-    for (int i = 0; i < 3; i++) f[i] /= n;
+    for (int i = 0; i < 3; i++)
+        f[i] /= n;
     double r[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2],
                    f[0] * up[1] - f[1] * up[0]};
     n = rnd_norm3(r);
-    for (int i = 0; i < 3; i++) r[i] /= n;
-    double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
-                   r[0] * f[1] - r[1] * f[0]};
+    for (int i = 0; i < 3; i++)
+        r[i] /= n;
+    double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
     for (int i = 0; i < 3; i++) {
         rot[i] = r[i];
         rot[3 + i] = u[i];
@@ -26,16 +26,20 @@ static void look_at(const double eye[3], const double target[3], const double up
     }
 }
 
-static double wrap_pi(double a) { return atan2(sin(a), cos(a)); }
+static double wrap_pi(double a)
+{
+    return atan2(sin(a), cos(a));
+}
 
 /* Behind and above the aircraft; the heading follows the aircraft's with a 0.5 s lag so that a
  * turn is seen from outside, while bank and pitch show against the level horizon. */
-static void chase_view(const rnd_frame_state *s, double dt, rnd_camera_memory *mem,
-                       rnd_view *v)
+static void chase_view(const rnd_frame_state *s, double dt, rnd_camera_memory *mem, rnd_view *v)
 {
     double psi = atan2(s->R_NB[3], s->R_NB[0]);
-    if (!mem->started) mem->heading = psi;
-    else mem->heading += wrap_pi(psi - mem->heading) * (1.0 - exp(-dt / 0.5));
+    if (!mem->started)
+        mem->heading = psi;
+    else
+        mem->heading += wrap_pi(psi - mem->heading) * (1.0 - exp(-dt / 0.5));
     double c = cos(mem->heading), sn = sin(mem->heading);
     double eye[3] = {s->p_B[0] - 34.0 * c, s->p_B[1] - 34.0 * sn, s->p_B[2] - 8.0};
     static const double up[3] = {0, 0, -1};
@@ -81,8 +85,10 @@ static void tactical_view(const rnd_frame_state *s, const rnd_trail *ac, const r
 {
     double lo[2] = {s->p_B[0], s->p_B[1]}, hi[2] = {s->p_B[0], s->p_B[1]};
     double zmin = fmin(s->p_B[2], 0.0);
-    for (size_t i = 0; ac && i < ac->n; i++) bbox_add(lo, hi, ac->p[i]);
-    for (size_t i = 0; tg && i < tg->n; i++) bbox_add(lo, hi, tg->p[i]);
+    for (size_t i = 0; ac && i < ac->n; i++)
+        bbox_add(lo, hi, ac->p[i]);
+    for (size_t i = 0; tg && i < tg->n; i++)
+        bbox_add(lo, hi, tg->p[i]);
     if (s->has_target) {
         bbox_add(lo, hi, s->target_N);
         zmin = fmin(zmin, s->target_N[2]);
@@ -117,8 +123,12 @@ int rnd_views_make(rnd_camera c, const rnd_frame_state *s, const rnd_trail *airc
         views[i].h = h;
     }
     switch (c) {
-    case RND_CAMERA_CLOSEUP: closeup_view(s, &views[0]); break;
-    case RND_CAMERA_TACTICAL: tactical_view(s, aircraft, target, mem, &views[0]); break;
+    case RND_CAMERA_CLOSEUP:
+        closeup_view(s, &views[0]);
+        break;
+    case RND_CAMERA_TACTICAL:
+        tactical_view(s, aircraft, target, mem, &views[0]);
+        break;
     case RND_CAMERA_SPLIT:
         n = 2;
         views[0].w = w / 2;
@@ -129,7 +139,9 @@ int rnd_views_make(rnd_camera c, const rnd_frame_state *s, const rnd_trail *airc
         views[0].title = "CHASE";
         views[1].title = "TACTICAL";
         break;
-    default: chase_view(s, dt, mem, &views[0]); break;
+    default:
+        chase_view(s, dt, mem, &views[0]);
+        break;
     }
     mem->started = 1;
     return n;

@@ -23,10 +23,17 @@
 /* R = Rz(psi) Ry(theta) Rx(phi), row-major, written out here rather than taken from render/. */
 static void cardan(double psi, double theta, double phi, double R[9])
 {
-    double cps = cos(psi), sps = sin(psi), ct = cos(theta), st = sin(theta), cf = cos(phi), sf = sin(phi);
-    double m[9] = {cps * ct, cps * st * sf - sps * cf, cps * st * cf + sps * sf,
-                   sps * ct, sps * st * sf + cps * cf, sps * st * cf - cps * sf,
-                   -st,      ct * sf,                  ct * cf};
+    double cps = cos(psi), sps = sin(psi), ct = cos(theta), st = sin(theta), cf = cos(phi),
+           sf = sin(phi);
+    double m[9] = {cps * ct,
+                   cps * st * sf - sps * cf,
+                   cps * st * cf + sps * sf,
+                   sps * ct,
+                   sps * st * sf + cps * cf,
+                   sps * st * cf - cps * sf,
+                   -st,
+                   ct * sf,
+                   ct * cf};
     memcpy(R, m, sizeof m);
 }
 
@@ -43,16 +50,18 @@ static void poses_from_cardan_angles(void **st)
     rnd_frame_state_set_poses(&s, psi, theta, phi, pos, a, e, r_S);
     double xa[3] = {cos(a) * cos(e), sin(a) * cos(e), -sin(e)};
     for (int i = 0; i < 3; i++) {
-        for (int j = 0; j < 3; j++) assert_true(fabs(s.R_NB[3 * i + j] - R[3 * i + j]) < 1e-14);
+        for (int j = 0; j < 3; j++)
+            assert_true(fabs(s.R_NB[3 * i + j] - R[3 * i + j]) < 1e-14);
         double bore = R[3 * i] * xa[0] + R[3 * i + 1] * xa[1] + R[3 * i + 2] * xa[2];
-        assert_true(fabs(s.R_NA[3 * i] - bore) < 1e-14);                 /* first column: x_A */
-        assert_true(fabs(s.R_NG[3 * i + 2] - R[3 * i + 2]) < 1e-14);     /* z_G = z_B */
+        assert_true(fabs(s.R_NA[3 * i] - bore) < 1e-14);             /* first column: x_A */
+        assert_true(fabs(s.R_NG[3 * i + 2] - R[3 * i + 2]) < 1e-14); /* z_G = z_B */
         double pS = pos[i] + R[3 * i] * r_S[0] + R[3 * i + 1] * r_S[1] + R[3 * i + 2] * r_S[2];
         assert_true(fabs(s.p_S[i] - pS) < 1e-9);
         assert_true(s.p_B[i] == pos[i] && s.r_S[i] == r_S[i]);
     }
     /* the elevation axis y_A = y_G (the antenna turns about Y_G) */
-    for (int i = 0; i < 3; i++) assert_true(fabs(s.R_NA[3 * i + 1] - s.R_NG[3 * i + 1]) < 1e-14);
+    for (int i = 0; i < 3; i++)
+        assert_true(fabs(s.R_NA[3 * i + 1] - s.R_NG[3 * i + 1]) < 1e-14);
     assert_true(s.alpha == a && s.epsilon == e);
 }
 
@@ -88,12 +97,16 @@ static rnd_frame_state pointing_state(double az_offset)
     double psi = 30 * DEG, theta = 5 * DEG, phi = 20 * DEG, R[9];
     cardan(psi, theta, phi, R);
     double pS[3], tgt[3], d[3], dS[3];
-    for (int i = 0; i < 3; i++) pS[i] = pos[i] + R[3 * i] * r_S[0] + R[3 * i + 1] * r_S[1] + R[3 * i + 2] * r_S[2];
+    for (int i = 0; i < 3; i++)
+        pS[i] = pos[i] + R[3 * i] * r_S[0] + R[3 * i + 1] * r_S[1] + R[3 * i + 2] * r_S[2];
     /* the target: 2.2 km along a direction 20 deg right and 6 deg up of the nose, in B */
     double b[3] = {cos(6 * DEG) * cos(20 * DEG), cos(6 * DEG) * sin(20 * DEG), -sin(6 * DEG)};
-    for (int i = 0; i < 3; i++) tgt[i] = pS[i] + 2200.0 * (R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2]);
-    for (int i = 0; i < 3; i++) d[i] = tgt[i] - pS[i];
-    for (int i = 0; i < 3; i++) dS[i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2]; /* R^T d */
+    for (int i = 0; i < 3; i++)
+        tgt[i] = pS[i] + 2200.0 * (R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2]);
+    for (int i = 0; i < 3; i++)
+        d[i] = tgt[i] - pS[i];
+    for (int i = 0; i < 3; i++)
+        dS[i] = R[i] * d[0] + R[3 + i] * d[1] + R[6 + i] * d[2]; /* R^T d */
     double alpha = atan2(dS[1], dS[0]), eps = atan2(-dS[2], hypot(dS[0], dS[1]));
     rnd_frame_state s = rnd_frame_state_default();
     rnd_frame_state_set_poses(&s, psi, theta, phi, pos, alpha + az_offset, eps, r_S);
@@ -103,13 +116,19 @@ static rnd_frame_state pointing_state(double az_offset)
     return s;
 }
 
-static int is_target(const unsigned char *p) { return p[0] > 180 && p[1] < 80 && p[2] < 80; }
-static int is_axis(const unsigned char *p) { return p[0] > 200 && p[1] > 150 && p[2] < 100; }
+static int is_target(const unsigned char *p)
+{
+    return p[0] > 180 && p[1] < 80 && p[2] < 80;
+}
+static int is_axis(const unsigned char *p)
+{
+    return p[0] > 200 && p[1] > 150 && p[2] < 100;
+}
 
 typedef struct line_check {
-    double cx, cy;        /* target centroid, px */
-    double nearest;       /* distance from it to the nearest axis pixel, px */
-    double overshoot;     /* how far the axis runs past the target, px (along the axis) */
+    double cx, cy;    /* target centroid, px */
+    double nearest;   /* distance from it to the nearest axis pixel, px */
+    double overshoot; /* how far the axis runs past the target, px (along the axis) */
     int ntarget, naxis;
 } line_check;
 
@@ -259,7 +278,8 @@ static void frame_has_sky_ground_aircraft(void **st)
     rnd_frame_state s = level_state(0.0);
     unsigned scene = RND_LAYER_ALL & ~RND_LAYER_HUD;
     assert_int_equal(draw_one("colours", &s, RND_CAMERA_CHASE, scene, 960, 540), 0);
-    assert_int_equal(draw_one("colours_noac", &s, RND_CAMERA_CHASE, scene & ~RND_LAYER_AIRCRAFT, 960, 540), 0);
+    assert_int_equal(
+        draw_one("colours_noac", &s, RND_CAMERA_CHASE, scene & ~RND_LAYER_AIRCRAFT, 960, 540), 0);
     rgb_image img, bare;
     assert_int_equal(read_png_rgb("colours/frames/frame_000000.png", &img), 0);
     assert_int_equal(read_png_rgb("colours_noac/frames/frame_000000.png", &bare), 0);
@@ -351,7 +371,8 @@ static void frames_use_the_nearest_sample(void **st)
     assert_int_equal(rnd_frames_close(fw, NULL, err, sizeof err), 0);
     assert_int_equal(count_frames("nearest"), 6); /* 0, 0.04, ..., 0.2 s */
     char p[6][64];
-    for (int k = 0; k < 6; k++) snprintf(p[k], sizeof p[k], "nearest/frames/frame_%06d.png", k);
+    for (int k = 0; k < 6; k++)
+        snprintf(p[k], sizeof p[k], "nearest/frames/frame_%06d.png", k);
     assert_true(same_bytes(p[0], p[1]));
     assert_false(same_bytes(p[1], p[2]));
     assert_true(same_bytes(p[2], p[3]));

@@ -30,8 +30,15 @@ typedef struct row {
 static row make_row(int i)
 {
     double t = 0.04 * i;
-    row r = {t, 240.0 * t, 20.0 * t, -4000.0, 0.2 * t, 0.02, 0.3 * t, 0.5 * sin(2.0 * t), 0.05,
-             0.5 * sin(2.0 * t) + 0.01, 0.05, i < 10 ? 0 : 1, 0, 0.001 * i, 9000.0, 3000.0, -4200.0};
+    row r = {t,        240.0 * t,
+             20.0 * t, -4000.0,
+             0.2 * t,  0.02,
+             0.3 * t,  0.5 * sin(2.0 * t),
+             0.05,     0.5 * sin(2.0 * t) + 0.01,
+             0.05,     i < 10 ? 0 : 1,
+             0,        0.001 * i,
+             9000.0,   3000.0,
+             -4200.0};
     return r;
 }
 
@@ -43,30 +50,38 @@ static void write_run(const char *dir, int units, const double r_S[3], int cut_l
     FILE *f = fopen(p, "w");
     assert_non_null(f);
     if (units)
-        fprintf(f, "t_s,x_m,y_m,z_m,psi_deg,theta_deg,phi_deg,alpha_deg,epsilon_rad,alpha_dot_rad_s,"
-                   "alpha_d_rad,epsilon_d_rad,mode_az,mode_el,pointing_error_rad,target_x_m,target_y_m,"
-                   "target_z_m\n");
+        fprintf(
+            f, "t_s,x_m,y_m,z_m,psi_deg,theta_deg,phi_deg,alpha_deg,epsilon_rad,alpha_dot_rad_s,"
+               "alpha_d_rad,epsilon_d_rad,mode_az,mode_el,pointing_error_rad,target_x_m,target_y_m,"
+               "target_z_m\n");
     else
-        fprintf(f, "t,x,y,z,psi,theta,phi,alpha,epsilon,alpha_dot,alpha_d,epsilon_d,mode_az,mode_el,"
-                   "pointing_error,target_x,target_y,target_z\n");
+        fprintf(f,
+                "t,x,y,z,psi,theta,phi,alpha,epsilon,alpha_dot,alpha_d,epsilon_d,mode_az,mode_el,"
+                "pointing_error,target_x,target_y,target_z\n");
     double k = units ? 1.0 / DEG : 1.0;
     for (int i = 0; i < NROWS; i++) {
         row r = make_row(i);
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%g,%g,%.17g,%.17g,%.17g,",
-                r.t, r.x, r.y, r.z, r.psi * k, r.theta * k, r.phi * k, r.alpha * k, r.epsilon, 123.0,
-                r.alpha_d, r.epsilon_d, r.mode_az, r.mode_el, r.pe, r.tx, r.ty);
+        fprintf(f,
+                "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%g,%g,%."
+                "17g,%.17g,%.17g,",
+                r.t, r.x, r.y, r.z, r.psi * k, r.theta * k, r.phi * k, r.alpha * k, r.epsilon,
+                123.0, r.alpha_d, r.epsilon_d, r.mode_az, r.mode_el, r.pe, r.tx, r.ty);
         if (cut_last_line && i == NROWS - 1) break; /* the file ends in the middle of a row */
         fprintf(f, "%.17g\n", r.tz);
     }
     fclose(f);
     snprintf(p, sizeof p, "%s/events.csv", dir);
     f = fopen(p, "w");
-    fprintf(f, "t,kind,detail\n0,phase,\"SEARCH\"\n0.5,step,\"not a phase\"\n0.6,phase,\"TRACK, locked\"\n");
+    fprintf(f, "t,kind,detail\n0,phase,\"SEARCH\"\n0.5,step,\"not a phase\"\n0.6,phase,\"TRACK, "
+               "locked\"\n");
     fclose(f);
     if (r_S) {
         snprintf(p, sizeof p, "%s/scene.resolved.yaml", dir);
         f = fopen(p, "w");
-        fprintf(f, "# Resolved scene\nscene: \"handmade\"\nscanner:\n  r_S: [%.17g, %.17g, %.17g]    # m, in B\n", r_S[0], r_S[1], r_S[2]);
+        fprintf(f,
+                "# Resolved scene\nscene: \"handmade\"\nscanner:\n  r_S: [%.17g, %.17g, %.17g]    "
+                "# m, in B\n",
+                r_S[0], r_S[1], r_S[2]);
         fclose(f);
     }
 }
@@ -142,10 +157,12 @@ static void replay_equals_live(void **st)
         snprintf(units, sizeof units, "replay_units_%d", c);
         write_live(live, (rnd_camera)c, r_S);
         rnd_frame_stats stats;
-        if (rnd_replay("run_bare", bare, &o, NULL, NULL, &stats, err, sizeof err) < 0) fail_msg("%s", err);
+        if (rnd_replay("run_bare", bare, &o, NULL, NULL, &stats, err, sizeof err) < 0)
+            fail_msg("%s", err);
         assert_int_equal(stats.frames, NROWS);
         assert_same_frames(live, bare, NROWS);
-        if (rnd_replay("run_units", units, &o, NULL, NULL, NULL, err, sizeof err) < 0) fail_msg("%s", err);
+        if (rnd_replay("run_units", units, &o, NULL, NULL, NULL, err, sizeof err) < 0)
+            fail_msg("%s", err);
         assert_same_frames(live, units, NROWS);
     }
 }
@@ -161,7 +178,8 @@ static void r_S_is_read_from_the_scene(void **st)
     assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), 0);
     assert_string_equal(info.scene, "handmade");
     assert_true(info.r_S_from_file);
-    for (int i = 0; i < 3; i++) assert_true(info.r_S[i] == r_S[i]);
+    for (int i = 0; i < 3; i++)
+        assert_true(info.r_S[i] == r_S[i]);
     rnd_frame_options o = small_options(RND_CAMERA_CLOSEUP);
     assert_int_equal(rnd_replay("run_rs", "replay_rs", &o, NULL, NULL, NULL, err, sizeof err), 0);
     write_live("live_rs", RND_CAMERA_CLOSEUP, r_S);
@@ -196,7 +214,8 @@ static void truncated_csv_is_refused(void **st)
     write_run("run_cut", 0, NULL, 1);
     char err[512];
     rnd_frame_options o = small_options(RND_CAMERA_CHASE);
-    assert_int_equal(rnd_replay("run_cut", "replay_cut", &o, NULL, NULL, NULL, err, sizeof err), -1);
+    assert_int_equal(rnd_replay("run_cut", "replay_cut", &o, NULL, NULL, NULL, err, sizeof err),
+                     -1);
     char want[64];
     snprintf(want, sizeof want, "run_cut/timeseries.csv:%d:", NROWS + 1);
     if (!strstr(err, want)) fail_msg("'%s' does not name %s", err, want);
@@ -213,8 +232,10 @@ static void malformed_csv_names_line_and_column(void **st)
     } cases[] = {
         {"t,x,y,z,psi,theta,phi,alpha,epsilon\n0,0,0,0,0,0,0,0,0\n0.04,0,0,zz,0,0,0,0,0\n",
          "run_bad/timeseries.csv:3: z: not a number: 'zz"},
-        {"t,x,y,z,psi,theta,phi,alpha,epsilon\n0,0,0,0,0,0,0\n", "run_bad/timeseries.csv:2: 7 fields where the header has 9 (alpha missing)"},
-        {"t,x,y,z,psi,theta,phi,alpha\n0,0,0,0,0,0,0,0\n", "run_bad/timeseries.csv:1: no column 'epsilon'"},
+        {"t,x,y,z,psi,theta,phi,alpha,epsilon\n0,0,0,0,0,0,0\n",
+         "run_bad/timeseries.csv:2: 7 fields where the header has 9 (alpha missing)"},
+        {"t,x,y,z,psi,theta,phi,alpha\n0,0,0,0,0,0,0,0\n",
+         "run_bad/timeseries.csv:1: no column 'epsilon'"},
         {"t,x,y,z,psi,theta,phi,alpha,epsilon\n", "run_bad/timeseries.csv:2: no rows"},
         {"", "run_bad/timeseries.csv:1: empty file"},
         {"t,x,y,z,psi,theta,phi,alpha,epsilon\n1,0,0,0,0,0,0,0,0\n0.5,0,0,0,0,0,0,0,0\n",
@@ -226,11 +247,14 @@ static void malformed_csv_names_line_and_column(void **st)
         FILE *f = fopen("run_bad/timeseries.csv", "w");
         fputs(cases[i].text, f);
         fclose(f);
-        assert_int_equal(rnd_replay("run_bad", "replay_bad", &o, NULL, NULL, NULL, err, sizeof err), -1);
-        if (!strstr(err, cases[i].want)) fail_msg("case %zu: '%s' lacks '%s'", i, err, cases[i].want);
+        assert_int_equal(rnd_replay("run_bad", "replay_bad", &o, NULL, NULL, NULL, err, sizeof err),
+                         -1);
+        if (!strstr(err, cases[i].want))
+            fail_msg("case %zu: '%s' lacks '%s'", i, err, cases[i].want);
         assert_false(file_exists("replay_bad"));
     }
-    assert_int_equal(rnd_replay("no_such_run", "replay_bad", &o, NULL, NULL, NULL, err, sizeof err), -1);
+    assert_int_equal(rnd_replay("no_such_run", "replay_bad", &o, NULL, NULL, NULL, err, sizeof err),
+                     -1);
     assert_non_null(strstr(err, "no_such_run/timeseries.csv"));
 }
 
@@ -239,7 +263,9 @@ static void columns_by_name_and_unit(void **st)
 {
     (void)st;
     FILE *f = fopen("cols.csv", "w");
-    fputs("t_s,alpha_dot,alpha_deg,range_km,epsilon[deg],psi (rad),theta_rad_extra\n0,1,2,3,4,5,6\n", f);
+    fputs(
+        "t_s,alpha_dot,alpha_deg,range_km,epsilon[deg],psi (rad),theta_rad_extra\n0,1,2,3,4,5,6\n",
+        f);
     fclose(f);
     rnd_table t;
     char err[256];
