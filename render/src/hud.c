@@ -103,7 +103,7 @@ static void strip(cairo_t *cr, const rnd_hud_data *d, int W, int H, double fs, b
     b->y[1] = y0;
     b->w[1] = sw;
     b->h[1] = sh;
-    double px = x0 + 30, pw = sw - 38, py = y0 + 1.6 * fs + 6, ph = sh - 2.6 * fs - 14;
+    double px = x0 + 2.5 * fs, pw = sw - 2.5 * fs - 8, py = y0 + 1.6 * fs + 6, ph = sh - 2.6 * fs - 14;
     cairo_set_source_rgb(cr, 0.85, 0.9, 0.9);
     text_at(cr, x0 + 6, y0 + fs + 1, "AZIMUTH, last 10 s");
     cairo_set_line_width(cr, 1.0);

@@ -93,11 +93,16 @@ static void tactical_view(const rnd_frame_state *s, const rnd_trail *ac, const r
         bbox_add(lo, hi, s->target_N);
         zmin = fmin(zmin, s->target_N[2]);
     }
+    /* centred half-way between the tracks' box and the aircraft, so the aircraft stays well
+     * inside the map while it grows the box; everything within 85 % of the half-size */
     double aspect = (double)v->w / v->h;
-    double need = fmax(0.7 * (hi[0] - lo[0]), 0.7 * (hi[1] - lo[1]) / aspect);
+    double c[2] = {0.5 * (0.5 * (lo[0] + hi[0]) + s->p_B[0]),
+                   0.5 * (0.5 * (lo[1] + hi[1]) + s->p_B[1])};
+    double dx = fmax(hi[0] - c[0], c[0] - lo[0]), dy = fmax(hi[1] - c[1], c[1] - lo[1]);
+    double need = fmax(dx, dy / aspect) / 0.85;
     need = fmax(need, 1500.0);
     if (need > mem->map_half) mem->map_half = need;
-    double eye[3] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), zmin - 1000.0};
+    double eye[3] = {c[0], c[1], zmin - 1000.0};
     double tgt[3] = {eye[0], eye[1], 0.0};
     static const double north[3] = {1, 0, 0};
     memcpy(v->eye, eye, sizeof eye);
