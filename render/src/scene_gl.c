@@ -119,20 +119,16 @@ static void add_label(rnd_label *labels, int *n, double x, double y, const char 
     (*n)++;
 }
 
-/* Ground plane and grid, drawn as background (no depth), with km marks where the grid crosses
- * near the aircraft (perspective) or along the map's left and top edges (map). */
-static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *labels,
-                        int *nlabels)
+/* Ground plane and grid about the camera's ground point, drawn as background (no depth), with
+ * km marks about the grid point the view centre looks at (perspective) or along the map's left
+ * and top edges (map). */
+static void draw_ground(const rnd_view *v, rnd_label *labels, int *nlabels)
 {
-    double c[2], half, step;
+    double c[2] = {v->eye[0], v->eye[1]}, half, step;
     if (v->ortho) {
-        c[0] = v->eye[0];
-        c[1] = v->eye[1];
         half = v->half_h * fmax(1.0, (double)v->w / v->h) * 1.05;
         step = grid_step(2.0 * v->half_h);
     } else {
-        c[0] = v->eye[0];
-        c[1] = v->eye[1];
         half = 150e3;
         step = 1000.0;
     }
@@ -208,7 +204,6 @@ static void draw_ground(const rnd_view *v, const rnd_frame_state *s, rnd_label *
     double g[2] = {v->eye[0] - back[0] * dist, v->eye[1] - back[1] * dist};
     step = dist < 12e3 ? 1000.0 : 5000.0;
     double gx = round(g[0] / step) * step, gy = round(g[1] / step) * step;
-    (void)s;
     for (int d = -3; d <= 3; d++)
         for (int axis = 0; axis < 2; axis++) {
             double p[3] = {gx, gy, 0}, px, py;
@@ -342,7 +337,7 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
         glEnable(GL_FOG);
     }
     int first_label = *nlabels;
-    if (layers & RND_LAYER_GROUND) draw_ground(v, s, labels, nlabels);
+    if (layers & RND_LAYER_GROUND) draw_ground(v, labels, nlabels);
     if (v->cut_radome) *nlabels = first_label; /* no marks in the close-up: they are km away */
     glDisable(GL_FOG);
 
