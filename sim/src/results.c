@@ -1,0 +1,375 @@
+/* The results files of a run (scansim.h, "results files"): scene.resolved.yaml, timeseries.csv,
+ * events.csv, summary.json and the plots. Rows are written whole and flushed as they come, so a
+ * run that stops early leaves valid files up to where it stopped; every write is checked. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "error_internal.h"
+#include "render/csv.h"
+#include "results_internal.h"
+#include "samples_internal.h"
+#include "scene/scene.h"
+#include "sim_internal.h"
+
+/* The plots keep at most this many points per column: beyond it every other point is dropped
+ * and the stride doubles, so memory stays bounded on long runs (a plot is ~1000 px wide). */
+#define PLOT_POINTS_MAX 16384
+
+/* The response of one axis to one demand step, followed sample by sample. */
+typedef struct step_track {
+    double t, from, to;       /* step time (s), angle before and after (rad) */
+    double t_end;             /* next step or HUGE_VAL */
+    double over;              /* largest excursion past `to`, towards the move (rad) */
+    double t10, t90;          /* first times 10 % and 90 % of the move were reached (NaN: not yet) */
+    double last_out;          /* last time outside the 2 % band (s) */
+    int seen;                 /* samples inside [t, t_end) */
+} step_track;
+
+/* The response figures of one axis (summary.json "response"). */
+typedef struct axis_response {
+    double peak_error, sum_sq_error, peak_current;
+    long n;
+    int nsteps;
+    step_track steps[MSN_MAX_STEPS];
+} axis_response;
+
+struct scn_results {
+    char dir[512];
+    char scene_file[512];
+    char scene_name[128];
+    scn_outputs outs;
+    rnd_csv *ts;
+    FILE *events;
+    long rows;
+    /* kept columns for the plots */
+    double *col[64];
+    size_t n, stride, skipped;
+    int failed;
+    char error[1700];
+    axis_response resp[2];
+    double peak_pointing;     /* NaN while the pointing error was never defined */
+    double t_last;
+};
+
+/* Prepare the step responses of an axis whose demand is a list of steps. */
+static void response_init(axis_response *r, const msn_axis_demand *d, int steps_demand)
+{
+    memset(r, 0, sizeof *r);
+    if (!steps_demand || d->type != MSN_DEMAND_STEPS) return;
+    r->nsteps = d->nsteps;
+    for (int k = 0; k < d->nsteps; k++) {
+        step_track *st = &r->steps[k];
+        st->t = d->steps[k].t;
+        st->from = k == 0 ? d->angle : d->steps[k - 1].angle;
+        st->to = d->steps[k].angle;
+        st->t_end = k + 1 < d->nsteps ? d->steps[k + 1].t : HUGE_VAL;
+        st->t10 = st->t90 = NAN;
+        st->last_out = st->t;
+    }
+}
+
+static void response_sample(axis_response *r, double t, double theta, double error, double current)
+{
+    if (fabs(error) > r->peak_error) r->peak_error = fabs(error);
+    if (fabs(current) > r->peak_current) r->peak_current = fabs(current);
+    r->sum_sq_error += error * error;
+    r->n++;
+    for (int k = 0; k < r->nsteps; k++) {
+        step_track *st = &r->steps[k];
+        double move = st->to - st->from;
+        if (t < st->t || t >= st->t_end || move == 0) continue;
+        st->seen++;
+        double progress = (theta - st->from) / move;
+        if (isnan(st->t10) && progress >= 0.1) st->t10 = t;
+        if (isnan(st->t90) && progress >= 0.9) st->t90 = t;
+        double past = (theta - st->to) * (move > 0 ? 1.0 : -1.0);
+        if (past > st->over) st->over = past;
+        if (fabs(theta - st->to) > 0.02 * fabs(move)) st->last_out = t;
+    }
+}
+
+static int fail(scn_results *r, const char *path, const char *what)
+{
+    r->failed = 1;
+    snprintf(r->error, sizeof r->error, "%s: %s", path, what);
+    return -1;
+}
+
+/* mkdir -p */
+static int sim_mkdir_p(const char *path)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/') continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
+        *p = '/';
+    }
+    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static void results_free(scn_results *r)
+{
+    if (!r) return;
+    rnd_csv_close(r->ts);
+    if (r->events) fclose(r->events);
+    for (int c = 0; c < sim_sample_count; c++) free(r->col[c]);
+    free(r);
+}
+
+scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!scene) {
+        scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, NULL, "scene is NULL");
+        return NULL;
+    }
+    scn_results *r = calloc(1, sizeof *r);
+    if (!r) {
+        scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+        return NULL;
+    }
+    scn_scene_outputs(scene, &r->outs);
+    snprintf(r->dir, sizeof r->dir, "%s", dir ? dir : r->outs.dir);
+    snprintf(r->scene_file, sizeof r->scene_file, "%s", scene->file);
+    snprintf(r->scene_name, sizeof r->scene_name, "%s", scene->scene);
+    r->stride = 1;
+    r->peak_pointing = NAN;
+    int axes = scene->demand.mode == SCENE_DEMAND_AXES;
+    response_init(&r->resp[0], &scene->demand.azimuth, axes);
+    response_init(&r->resp[1], &scene->demand.elevation, axes);
+    char path[1100];
+    if (sim_mkdir_p(r->dir) != 0) {
+        scn_error_set(err, SCN_ERR_IO, r->dir, 0, NULL, "cannot create directory: %s", strerror(errno));
+        results_free(r);
+        return NULL;
+    }
+    snprintf(path, sizeof path, "%s/scene.resolved.yaml", r->dir);
+    if (scn_scene_write(scene, path, err)) {
+        results_free(r);
+        return NULL;
+    }
+    if (r->outs.timeseries) {
+        const char *names[64];
+        for (int c = 0; c < sim_sample_count; c++) names[c] = sim_sample_table[c].name;
+        char msg[600];
+        snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
+        r->ts = rnd_csv_open(path, names, sim_sample_count, msg, sizeof msg);
+        if (!r->ts) {
+            /* rnd_csv_open says "path: why"; the record names the path already */
+            size_t n = strlen(path);
+            const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
+            results_free(r);
+            return NULL;
+        }
+    }
+    if (r->outs.events) {
+        snprintf(path, sizeof path, "%s/events.csv", r->dir);
+        r->events = fopen(path, "w");
+        if (!r->events || fprintf(r->events, "t,kind,detail\n") < 0 || fflush(r->events) != 0) {
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+            results_free(r);
+            return NULL;
+        }
+    }
+    return r;
+}
+
+const char *scn_results_dir(const scn_results *r) { return r ? r->dir : ""; }
+
+long scn_results_rows(const scn_results *r) { return r ? r->rows : 0; }
+
+int sim_results_failed(const scn_results *r) { return r->failed; }
+
+const char *sim_results_error(const scn_results *r) { return r->error; }
+
+/* Keep one sample for the plots, thinning the kept points when they reach the cap. */
+static int keep_for_plots(scn_results *r, const scn_sensors *s)
+{
+    if (r->skipped + 1 < r->stride && r->n > 0) {
+        r->skipped++;
+        return 0;
+    }
+    r->skipped = 0;
+    if (!r->col[0]) {
+        for (int c = 0; c < sim_sample_count; c++)
+            if (!(r->col[c] = malloc(PLOT_POINTS_MAX * sizeof(double)))) return -1;
+    }
+    if (r->n == PLOT_POINTS_MAX) {
+        for (int c = 0; c < sim_sample_count; c++)
+            for (size_t i = 0; i < PLOT_POINTS_MAX / 2; i++) r->col[c][i] = r->col[c][2 * i];
+        r->n = PLOT_POINTS_MAX / 2;
+        r->stride *= 2;
+    }
+    for (int c = 0; c < sim_sample_count; c++) r->col[c][r->n] = sim_sample_value(s, c);
+    r->n++;
+    return 0;
+}
+
+int sim_results_sample(scn_results *r, const scn_sensors *s)
+{
+    if (r->failed) return -1;
+    if (r->ts) {
+        double v[64];
+        for (int c = 0; c < sim_sample_count; c++) v[c] = sim_sample_value(s, c);
+        if (rnd_csv_row(r->ts, v) < 0) {
+            char path[1100];
+            snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
+            return fail(r, path, strerror(errno ? errno : EIO));
+        }
+    }
+    if (r->outs.plots && keep_for_plots(r, s) < 0) r->outs.plots = 0; /* out of memory: no plots */
+    response_sample(&r->resp[0], s->t, s->alpha, s->alpha_error, s->i_az);
+    response_sample(&r->resp[1], s->t, s->epsilon, s->epsilon_error, s->i_el);
+    if (isfinite(s->pointing_error) && !(s->pointing_error <= r->peak_pointing)) r->peak_pointing = s->pointing_error;
+    r->t_last = s->t;
+    r->rows++;
+    return 0;
+}
+
+int sim_results_event(scn_results *r, double t, const char *kind, const char *detail)
+{
+    if (r->failed) return -1;
+    if (!r->events) return 0;
+    int bad = fprintf(r->events, "%.17g,%s,\"", t, kind) < 0;
+    for (const char *p = detail; *p && !bad; p++) bad = fputs(*p == '"' ? "\"\"" : (char[2]){*p, 0}, r->events) < 0;
+    bad |= fputs("\"\n", r->events) < 0;
+    bad |= fflush(r->events) != 0;
+    if (bad) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/events.csv", r->dir);
+        return fail(r, path, strerror(errno ? errno : EIO));
+    }
+    return 0;
+}
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\') fputc('\\', f);
+        if ((unsigned char)*s < 0x20) fprintf(f, "\\u%04x", *s);
+        else fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+#define R2D (180.0 / 3.14159265358979323846)
+
+/* A number, or null where it is undefined. */
+static void json_number(FILE *f, double v, double scale)
+{
+    if (isfinite(v)) fprintf(f, "%.6g", v * scale);
+    else fputs("null", f);
+}
+
+/* "response": per axis the peak and rms tracking error, the peak current and each step's
+ * overshoot, 10-90 % rise and 2 % settling times (null where the run ended first). */
+static void write_response(FILE *f, const scn_results *r)
+{
+    static const char *const name[2] = {"azimuth", "elevation"};
+    fprintf(f, ",\n  \"response\": {");
+    for (int a = 0; a < 2; a++) {
+        const axis_response *ar = &r->resp[a];
+        fprintf(f, "%s\n    \"%s\": {\"peak_error_deg\": ", a ? "," : "", name[a]);
+        json_number(f, ar->n ? ar->peak_error : NAN, R2D);
+        fprintf(f, ", \"rms_error_deg\": ");
+        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, R2D);
+        fprintf(f, ", \"peak_current_A\": ");
+        json_number(f, ar->n ? ar->peak_current : NAN, 1.0);
+        fprintf(f, ", \"steps\": [");
+        for (int k = 0; k < ar->nsteps; k++) {
+            const step_track *st = &ar->steps[k];
+            double move = st->to - st->from;
+            /* settled: the last time outside the band is followed by samples inside it */
+            int settled = st->seen > 0 && st->last_out < fmin(st->t_end, r->t_last);
+            fprintf(f, "%s\n      {\"t_s\": %.6g, \"from_deg\": %.6g, \"to_deg\": %.6g, \"overshoot_pct\": ",
+                    k ? "," : "", st->t, st->from * R2D, st->to * R2D);
+            json_number(f, st->seen && move != 0 ? 100.0 * st->over / fabs(move) : NAN, 1.0);
+            fprintf(f, ", \"rise_s\": ");
+            json_number(f, st->t90 - st->t10, 1.0);
+            fprintf(f, ", \"settling_s\": ");
+            json_number(f, settled ? st->last_out - st->t : NAN, 1.0);
+            fputc('}', f);
+        }
+        fprintf(f, "%s]}", ar->nsteps ? "\n    " : "");
+    }
+    fprintf(f, ",\n    \"peak_pointing_error_deg\": ");
+    json_number(f, r->peak_pointing, R2D);
+    fprintf(f, "\n  }");
+}
+
+static int write_summary(const scn_results *r, const char *path, scn_sim *sim, int rc,
+                         const char *message, double wall)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) return -1;
+    scn_stats st;
+    scn_energy e;
+    scn_sim_stats(sim, &st);
+    int have_e = scn_sim_energy(sim, &e) == 0;
+    double t = scn_sim_time(sim);
+    fprintf(f, "{\n  \"scene\": ");
+    json_string(f, r->scene_file);
+    fprintf(f, ",\n  \"engine\": ");
+    json_string(f, scn_sim_engine(sim));
+    fprintf(f, ",\n  \"status\": \"%s\",\n", rc ? "failed" : "ok");
+    fprintf(f, "  \"message\": ");
+    json_string(f, message ? message : "");
+    fprintf(f, ",\n  \"simulated_time_s\": %.9g,\n  \"wall_time_s\": %.6g,\n", t, wall);
+    fprintf(f, "  \"real_time_factor\": %.6g,\n  \"output_rows\": %ld,\n", wall > 0 ? t / wall : 0.0, r->rows);
+    fprintf(f, "  \"solver\": {\"integrator\": \"CVODE BDF, dense\", \"steps\": %ld, \"rhs_evals\": %ld, "
+               "\"jacobian_evals\": %ld, \"linear_setups\": %ld, \"error_test_failures\": %ld, "
+               "\"nonlinear_failures\": %ld, \"mode_switches\": %ld, \"time_events\": %ld, "
+               "\"last_step_s\": %.6g}",
+            st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.err_test_fails,
+            st.nonlin_conv_fails, st.root_events, st.time_events, st.last_step);
+    if (have_e) {
+        double in = e.electrical_in + e.control_work + e.drag_work + e.disturbance_work;
+        double change = e.kinetic + e.potential + e.servo_stored - e.initial_total;
+        fprintf(f, ",\n  \"energy_J\": {\"kinetic\": %.9g, \"potential\": %.9g, \"servo_stored\": %.9g, "
+                   "\"electrical_in\": %.9g, \"control_work\": %.9g, \"drag_work\": %.9g, "
+                   "\"disturbance_work\": %.9g, \"dissipated\": %.9g, \"servo_work\": %.9g, "
+                   "\"balance_residual\": %.6g}",
+                e.kinetic, e.potential, e.servo_stored, e.electrical_in, e.control_work, e.drag_work,
+                e.disturbance_work, e.dissipated, e.servo_work, in - e.dissipated - change);
+    }
+    write_response(f, r);
+    fprintf(f, "\n}\n");
+    int bad = ferror(f);
+    return fclose(f) == 0 && !bad ? 0 : -1;
+}
+
+int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *message,
+                      double wall_s, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!r) return SCN_OK;
+    int rc = SCN_OK;
+    char path[1100];
+    snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
+    if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    r->ts = NULL;
+    snprintf(path, sizeof path, "%s/events.csv", r->dir);
+    if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    r->events = NULL;
+    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
+        char perr[600];
+        if (sim_results_plots(r->dir, r->scene_name, r->col, r->n, perr, sizeof perr) && !rc)
+            rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
+    }
+    snprintf(path, sizeof path, "%s/summary.json", r->dir);
+    if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)
+        rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+    /* sim must not write into what is freed here if it runs again */
+    if (sim && sim->results == r) sim->results = NULL;
+    results_free(r);
+    return rc;
+}
