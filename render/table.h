@@ -19,7 +19,7 @@ typedef struct rnd_table {
 } rnd_table;
 
 /* Reads path whole. Every row must have the header's number of fields, each a number, and end
- * with a newline (a last line without one is a truncated file). Returns 0, or -1 with
+ * with a newline (a last line without one is a truncated file); an empty field is NaN. Returns 0, or -1 with
  * "path:line: ..." in err (may be NULL) and *t left empty. */
 int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen);
 

@@ -14,8 +14,27 @@
 typedef struct phases {
     size_t n;
     double *t;
-    char **name;
+    char **name;     /* the phase entered at t[i] */
+    char initial[64]; /* the phase left at the first change (shown before it) */
 } phases;
+
+/* The names in a phase event's detail: "SEARCH -> TRACK: detected at 41914 m" gives from
+ * "SEARCH" and to "TRACK"; a detail without an arrow is the new phase's name (up to a colon)
+ * and from is empty. */
+static void phase_names(const char *detail, char *from, char *to, size_t n)
+{
+    const char *arrow = strstr(detail, "->"), *start = arrow ? arrow + 2 : detail;
+    from[0] = 0;
+    if (arrow) {
+        size_t k = (size_t)(arrow - detail);
+        while (k > 0 && detail[k - 1] == ' ') k--;
+        snprintf(from, n, "%.*s", (int)k, detail);
+    }
+    while (*start == ' ') start++;
+    size_t k = strcspn(start, ":");
+    while (k > 0 && start[k - 1] == ' ') k--;
+    snprintf(to, n, "%.*s", (int)k, start);
+}
 
 static void phases_free(phases *p)
 {
@@ -74,7 +93,10 @@ static int phases_read(const char *run_dir, phases *ph, char *err, size_t errlen
         if (nt) ph->t = nt;
         char **nn = realloc(ph->name, (ph->n + 1) * sizeof *nn);
         if (nn) ph->name = nn;
-        char *name = strdup(field[2]);
+        char from[64], to[64];
+        phase_names(field[2], from, to, sizeof to);
+        if (ph->n == 0) snprintf(ph->initial, sizeof ph->initial, "%s", from);
+        char *name = strdup(to);
         if (!nt || !nn || !name) {
             free(name);
             if (err) snprintf(err, errlen, "%s: out of memory", path);
@@ -202,6 +224,8 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
             next_phase++;
         if (next_phase > 0)
             s.phase = ph.name[next_phase - 1];
+        else if (ph.initial[0])
+            s.phase = ph.initial;
         else if (c.opt[O_PHASE] >= 0 && isfinite(opt_value(&tab, &c, r, O_PHASE))) {
             snprintf(phase_num, sizeof phase_num, "phase %g", opt_value(&tab, &c, r, O_PHASE));
             s.phase = phase_num;

@@ -125,7 +125,9 @@ int rnd_table_read(const char *path, rnd_table *t, char *err, size_t errlen)
             char *stop;
             errno = 0;
             double v = strtod(q, &stop);
-            if (stop == q || (*stop && *stop != ',')) {
+            if (stop == q && (*q == ',' || (*q == 0 && i == ncols - 1))) {
+                v = NAN; /* an empty field is an undefined value */
+            } else if (stop == q || (*stop && *stop != ',')) {
                 if (*q == 0 || *q == ',')
                     snprintf(msg, sizeof msg, "%s: no value (expected %d fields)", t->names[i],
                              ncols);

@@ -72,8 +72,9 @@ static void write_run(const char *dir, int units, const double r_S[3], int cut_l
     fclose(f);
     snprintf(p, sizeof p, "%s/events.csv", dir);
     f = fopen(p, "w");
-    fprintf(f, "t,kind,detail\n0,phase,\"SEARCH\"\n0.5,step,\"not a phase\"\n0.6,phase,\"TRACK, "
-               "locked\"\n");
+    /* as the mission writes them: the phase left and the phase entered, then why */
+    fprintf(f, "t,kind,detail\n0.5,step,\"not a phase\"\n"
+               "0.6,phase,\"SEARCH -> TRACK: detected at 41914 m, \"\"locked\"\"\"\n");
     fclose(f);
     if (r_S) {
         snprintf(p, sizeof p, "%s/scene.resolved.yaml", dir);
@@ -119,7 +120,7 @@ static void write_live(const char *dir, rnd_camera cam, const double r_S[3])
         s.target_N[2] = r.tz;
         double d[3] = {r.tx - s.p_S[0], r.ty - s.p_S[1], r.tz - s.p_S[2]};
         s.range = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        s.phase = r.t < 0.6 - 1e-12 ? "SEARCH" : "TRACK, locked";
+        s.phase = r.t < 0.6 - 1e-12 ? "SEARCH" : "TRACK";
         assert_int_equal(rnd_frames_add(fw, &s), 0);
     }
     assert_int_equal(rnd_frames_close(fw, NULL, err, sizeof err), 0);
@@ -263,9 +264,10 @@ static void columns_by_name_and_unit(void **st)
 {
     (void)st;
     FILE *f = fopen("cols.csv", "w");
-    fputs(
-        "t_s,alpha_dot,alpha_deg,range_km,epsilon[deg],psi (rad),theta_rad_extra\n0,1,2,3,4,5,6\n",
-        f);
+    fputs("t_s,alpha_dot,alpha_deg,range_km,epsilon[deg],psi (rad),theta_rad_extra\n"
+          "0,1,2,3,4,5,6\n"
+          "1,,2,3,nan,5,\n",
+          f);
     fclose(f);
     rnd_table t;
     char err[256];
@@ -283,6 +285,11 @@ static void columns_by_name_and_unit(void **st)
     assert_int_equal(rnd_table_column(&t, "psi", &k), 5);
     assert_int_equal(rnd_table_column(&t, "theta", NULL), -1);
     assert_int_equal(rnd_table_column(&t, "phi", NULL), -1);
+    /* empty fields are undefined values (NaN), "nan" too */
+    assert_int_equal(t.nrows, 2);
+    assert_true(isnan(rnd_table_at(&t, 1, 1)) && isnan(rnd_table_at(&t, 1, 4)) &&
+                isnan(rnd_table_at(&t, 1, 6)));
+    assert_true(rnd_table_at(&t, 1, 2) == 2.0);
     rnd_table_free(&t);
     rnd_table_free(NULL);
 }
