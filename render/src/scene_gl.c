@@ -345,7 +345,10 @@ static void draw_view(const rnd_gl *g, const rnd_view *v, const rnd_frame_state 
     glEnable(GL_DEPTH_TEST);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    static const float sun[4] = {-0.35f, 0.30f, -0.89f, 0.0f}; /* towards the sun, in N */
+    static const float sun[4] = {-0.35f, 0.30f, -0.89f, 0.0f};  /* towards the sun, in N */
+    static const float headlight[4] = {0.0f, 0.3f, 1.0f, 0.0f}; /* from the camera, in eye space */
+    glLoadIdentity();
+    glLightfv(GL_LIGHT1, GL_POSITION, headlight);
     load_model(v, identity, (double[3]){0, 0, 0}, 1.0);
     glLightfv(GL_LIGHT0, GL_POSITION, sun);
     draw_bodies(g, v, s, layers);
@@ -414,7 +417,14 @@ const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews, const r
     glEnable(GL_NORMALIZE); /* the map scales the models */
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-    static const float ambient[4] = {0.38f, 0.38f, 0.40f, 1}, diffuse[4] = {0.75f, 0.74f, 0.70f, 1};
+    /* the sun, and a weak light from the camera so that faces turned from the sun keep their
+     * shape (the dish facing north in a northbound pursuit, for one) */
+    static const float ambient[4] = {0.30f, 0.30f, 0.32f, 1}, diffuse[4] = {0.72f, 0.71f, 0.67f, 1};
+    static const float fill[4] = {0.32f, 0.32f, 0.32f, 1}, none[4] = {0, 0, 0, 1};
+    glEnable(GL_LIGHT1);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, fill);
+    glLightfv(GL_LIGHT1, GL_AMBIENT, none);
+    glLightfv(GL_LIGHT1, GL_SPECULAR, none);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (const float[4]){0, 0, 0, 1});
     glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
