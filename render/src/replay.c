@@ -14,7 +14,7 @@
 typedef struct phases {
     size_t n;
     double *t;
-    char **name;     /* the phase entered at t[i] */
+    char **name;      /* the phase entered at t[i] */
     char initial[64]; /* the phase left at the first change (shown before it) */
 } phases;
 
@@ -27,12 +27,15 @@ static void phase_names(const char *detail, char *from, char *to, size_t n)
     from[0] = 0;
     if (arrow) {
         size_t k = (size_t)(arrow - detail);
-        while (k > 0 && detail[k - 1] == ' ') k--;
+        while (k > 0 && detail[k - 1] == ' ')
+            k--;
         snprintf(from, n, "%.*s", (int)k, detail);
     }
-    while (*start == ' ') start++;
+    while (*start == ' ')
+        start++;
     size_t k = strcspn(start, ":");
-    while (k > 0 && start[k - 1] == ' ') k--;
+    while (k > 0 && start[k - 1] == ' ')
+        k--;
     snprintf(to, n, "%.*s", (int)k, start);
 }
 
@@ -142,6 +145,40 @@ static double opt_value(const rnd_table *t, const columns *c, size_t r, int k)
     return c->opt[k] < 0 ? NAN : rnd_table_at(t, r, c->opt[k]) * c->opt_si[k];
 }
 
+/* Where a replay is in the phase changes. */
+typedef struct phase_cursor {
+    size_t next_event; /* by time: the first event after the last row */
+    size_t changes;    /* by the phase column: changes seen so far */
+    double last;       /* the phase column's last value */
+} phase_cursor;
+
+/* The phase name of row r. With a numeric phase column, its k-th change is the k-th phase
+ * event, so the name changes on exactly the row where the simulation's phase did (an event
+ * time and a sample time may coincide); without one, the last event at or before the row's
+ * time names it. Before the first change: the phase the first event leaves. A column without
+ * events shows "phase N". Returns NULL when nothing names a phase. */
+static const char *phase_at(const phases *ph, const rnd_table *tab, const columns *c, size_t r,
+                            phase_cursor *pc, char *buf, size_t n)
+{
+    double t = rnd_table_at(tab, r, c->req[C_T]);
+    double num = opt_value(tab, c, r, O_PHASE);
+    while (pc->next_event < ph->n && ph->t[pc->next_event] <= t)
+        pc->next_event++;
+    size_t k = pc->next_event;
+    if (c->opt[O_PHASE] >= 0 && ph->n) {
+        if (r > 0 && isfinite(num) && isfinite(pc->last) && num != pc->last) pc->changes++;
+        if (isfinite(num)) pc->last = num;
+        k = pc->changes <= ph->n ? pc->changes : ph->n;
+    }
+    if (k > 0) return ph->name[k - 1];
+    if (ph->initial[0]) return ph->initial;
+    if (isfinite(num)) {
+        snprintf(buf, n, "phase %g", num);
+        return buf;
+    }
+    return NULL;
+}
+
 int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options *o,
                rnd_progress_fn progress, void *ud, rnd_frame_stats *stats, char *err, size_t errlen)
 {
@@ -189,7 +226,7 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
         return -1;
     }
     int has_target = c.opt[O_TX] >= 0 && c.opt[O_TY] >= 0 && c.opt[O_TZ] >= 0;
-    size_t next_phase = 0;
+    phase_cursor phase_state = {0, 0, NAN};
     char phase_num[32];
     int rc = 0;
     for (size_t r = 0; r < tab.nrows && rc == 0; r++) {
@@ -220,16 +257,7 @@ int rnd_replay(const char *run_dir, const char *out_dir, const rnd_frame_options
                            s.target_N[2] - s.p_S[2]};
             s.range = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
         }
-        while (next_phase < ph.n && ph.t[next_phase] <= s.t)
-            next_phase++;
-        if (next_phase > 0)
-            s.phase = ph.name[next_phase - 1];
-        else if (ph.initial[0])
-            s.phase = ph.initial;
-        else if (c.opt[O_PHASE] >= 0 && isfinite(opt_value(&tab, &c, r, O_PHASE))) {
-            snprintf(phase_num, sizeof phase_num, "phase %g", opt_value(&tab, &c, r, O_PHASE));
-            s.phase = phase_num;
-        }
+        s.phase = phase_at(&ph, &tab, &c, r, &phase_state, phase_num, sizeof phase_num);
         rc = rnd_frames_add(w, &s);
         if (progress) progress(r + 1, tab.nrows, ud);
     }

@@ -259,6 +259,43 @@ static void malformed_csv_names_line_and_column(void **st)
     assert_non_null(strstr(err, "no_such_run/timeseries.csv"));
 }
 
+/* With a numeric phase column, the name changes on the row where the column changes, even
+ * when the event's time is a sample's time one row earlier (the simulation's phase at that
+ * sample was still the old one); the live writer fed those names gives the same bytes. */
+static void phase_names_follow_the_phase_column(void **st)
+{
+    (void)st;
+    static const double r_S[3] = {5.8, 0.0, 0.4};
+    mkdir("run_phase", 0777);
+    FILE *f = fopen("run_phase/timeseries.csv", "w");
+    fprintf(f, "t,x,y,z,psi,theta,phi,alpha,epsilon,phase\n");
+    for (int i = 0; i < NROWS; i++)
+        fprintf(f, "%.17g,%.17g,0,-4000,0,0,0,0.1,0,%d\n", 0.04 * i, 240.0 * 0.04 * i,
+                i < 16 ? 0 : 1);
+    fclose(f);
+    f = fopen("run_phase/events.csv", "w");
+    fprintf(f, "t,kind,detail\n%.17g,phase,\"SEARCH -> TRACK: detected\"\n", 0.04 * 15);
+    fclose(f);
+    rnd_frame_options o = small_options(RND_CAMERA_CHASE);
+    char err[512];
+    if (rnd_replay("run_phase", "replay_phase", &o, NULL, NULL, NULL, err, sizeof err) < 0)
+        fail_msg("%s", err);
+    rnd_frames *fw = rnd_frames_open("live_phase", &o, err, sizeof err);
+    assert_non_null(fw);
+    for (int i = 0; i < NROWS; i++) {
+        rnd_frame_state s = rnd_frame_state_default();
+        s.t = 0.04 * i;
+        double pos[3] = {240.0 * 0.04 * i, 0, -4000};
+        rnd_frame_state_set_poses(&s, 0, 0, 0, pos, 0.1, 0, r_S);
+        s.phase = i < 16 ? "SEARCH" : "TRACK";
+        s.alpha_d = s.epsilon_d = NAN; /* the run has no demand and mode columns */
+        s.mode_az = s.mode_el = -1;
+        assert_int_equal(rnd_frames_add(fw, &s), 0);
+    }
+    assert_int_equal(rnd_frames_close(fw, NULL, err, sizeof err), 0);
+    assert_same_frames("live_phase", "replay_phase", NROWS);
+}
+
 /* Column lookup: bare names, unit suffixes with their factors, and no false friends. */
 static void columns_by_name_and_unit(void **st)
 {
@@ -301,6 +338,7 @@ int main(void)
         cmocka_unit_test(r_S_is_read_from_the_scene),
         cmocka_unit_test(truncated_csv_is_refused),
         cmocka_unit_test(malformed_csv_names_line_and_column),
+        cmocka_unit_test(phase_names_follow_the_phase_column),
         cmocka_unit_test(columns_by_name_and_unit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
