@@ -7,5 +7,5 @@ scansim_add_test(NAME render_replay SOURCES render_replay.c LIBS scansim_render 
   TIMEOUT 120)
 # scansim render as a user runs it (exit codes, messages, files).
 add_test(NAME render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh
-  $<TARGET_FILE:scansim_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  $<TARGET_FILE:scansim_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_cli PROPERTIES TIMEOUT 120)

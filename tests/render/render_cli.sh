@@ -2,10 +2,13 @@
 # scansim render as a user runs it: frames from a hand-written saved run, the video message
 # without ffmpeg, and clear errors (naming the file, line or option) with no frames written for
 # a missing run, a truncated timeseries.csv, a bad size, fps or camera, an unwritable output.
-# usage: render_cli.sh SCANSIM WORKDIR
+# Once scansim run draws frames (output.frames), the live frames of a short run must be the
+# replayed frames byte for byte.
+# usage: render_cli.sh SCANSIM WORKDIR [SOURCE_DIR]
 set -u
 scansim=$1
 work=$2
+src=${3:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fails=0
 check() { # check DESCRIPTION COMMAND...: the command must succeed
@@ -97,6 +100,21 @@ if [ "$(id -u)" -ne 0 ]; then # permissions bind only a user other than root
   chmod 755 ro
 fi
 expect_error 2 "usage: scansim render" "" 
+
+# live frames (scansim run with output.frames) against the replay of the same run
+if [ -n "$src" ] && [ -f "$src/scenes/maneuver-hold.yaml" ]; then
+  "$scansim" run "$src/scenes/maneuver-hold.yaml" --set output.frames=true --set output.plots=false \
+    --until 0.4 --out live >/dev/null 2>live_err.txt
+  if [ -d live/frames ]; then
+    check "the live run wrote 11 frames" test "$(ls live/frames | grep -c '^frame_.*\.png$')" -eq 11
+    "$scansim" render live --out replayed >/dev/null 2>&1
+    for f in live/frames/frame_*.png; do
+      check "live $(basename "$f") equals its replay" cmp -s "$f" "replayed/frames/$(basename "$f")"
+    done
+  else
+    echo "render_cli: scansim run does not draw frames yet (output.frames): live check skipped"
+  fi
+fi
 
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
 echo "render_cli: all checks passed"
