@@ -4,7 +4,9 @@
  *    medians of the stages (draw = OpenGL until glFinish, read-back = copy to the encoder's
  *    buffer, overlay = cairo, encode = PNG + file, the last two in the worker threads);
  * 2. the chase camera with 1, 2 and 3 encoder threads;
- * 3. PNG encoding of the frames just drawn for zlib levels and filters: median ms and size. */
+ * 3. PNG encoding of the frames just drawn for zlib levels and filters: median CPU ms of the
+ *    encoding thread (CPU time, not wall time, so that other work on the machine does not
+ *    blur the comparison) and mean size. */
 #define _XOPEN_SOURCE 700 /* nftw */
 #include <ftw.h>
 #include <math.h>
@@ -112,6 +114,14 @@ static uint8_t *load_bgrx(const char *dir, int k, int *w, int *h)
     return px;
 }
 
+/* CPU time of the calling thread, s. */
+static double thread_cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static long file_size(const char *p)
 {
     struct stat st;
@@ -160,7 +170,7 @@ int main(int argc, char **argv)
         snprintf(name, sizeof name, "%d thread%s", th, th > 1 ? "s" : "");
         print_row(name, &st);
     }
-    printf("3. PNG encoding of 8 chase and 8 tactical frames (one thread): median ms, mean KiB\n");
+    printf("3. PNG encoding of 8 chase and 8 tactical frames (one thread): median CPU ms, mean KiB\n");
     printf("  level \\ filter    none         sub          up           paeth\n");
     static const int levels[] = {0, 1, 2, 3, 6, 9}, filters[] = {0, 1, 2, 4};
     uint8_t *img[16];
@@ -182,13 +192,13 @@ int main(int argc, char **argv)
         for (size_t fi = 0; fi < sizeof filters / sizeof filters[0]; fi++) {
             double ms[16], kib = 0;
             for (int i = 0; i < n; i++) {
-                double t0 = bench_now();
+                double t0 = thread_cpu_s();
                 if (rnd_png_write_bgrx(out, img[i], w, h, (size_t)w * 4, levels[li], filters[fi],
                                        err, sizeof err) < 0) {
                     fprintf(stderr, "render_bench_frames: %s\n", err);
                     return 1;
                 }
-                ms[i] = 1e3 * (bench_now() - t0);
+                ms[i] = 1e3 * (thread_cpu_s() - t0);
                 kib += file_size(out) / 1024.0 / n;
             }
             printf(" %5.1f %5.0fK", bench_median(ms, (size_t)n), kib);
