@@ -33,9 +33,7 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML   REQUIRED IMPORTED_TARGET yaml-0.1)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(PNG    REQUIRED IMPORTED_TARGET libpng)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# OSMesa, libpng, PLplot and cairo are looked up in render/, which uses them.
 find_library(MATH_LIBRARY m REQUIRED)
 
 # ---- modules, bottom-up (each folder is one static library with one header door)

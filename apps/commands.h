@@ -9,5 +9,6 @@ int cmd_run(int argc, char **argv);   /* scansim run SCENE ...          (apps/cm
 int cmd_scene(int argc, char **argv); /* scansim scene keys|default     (apps/cmd_scene.c) */
 int cmd_sweep(int argc, char **argv); /* scansim sweep FILE ...         (apps/cmd_sweep.c) */
 int cmd_tune(int argc, char **argv);  /* scansim tune FILE ...          (apps/cmd_tune.c) */
+int cmd_render(int argc, char **argv); /* scansim render RUN_DIR ...    (apps/cmd_render.c) */
 
 #endif

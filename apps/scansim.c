@@ -15,6 +15,7 @@ static const command commands[] = {
     {"run", cmd_run, "run a scene file (--set KEY=VALUE changes a key): timeseries.csv, events.csv, summary.json, plots"},
     {"scene", cmd_scene, "the scene format: list every key (keys), print the default scene (default)"},
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
+    {"render", cmd_render, "draw a saved run's frames again (PNG, optionally a video)"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
     {"sweep", cmd_sweep, "run a sweep of scenes (grid, Latin hypercube, Monte Carlo): results.csv"},
     {"tune", cmd_tune, "tune gains against step, margin and scene constraints (NLopt)"},

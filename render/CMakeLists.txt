@@ -1,4 +1,16 @@
-# Rendering and result files: line plots (PLplot), CSV tables; OSMesa frames and PNG writing come with the renderer issue.
-scansim_module(scansim_render SOURCES src/plot.c src/figure.c src/csv.c
-  DOOR render HEADERS csv.h plot.h figure.h)
-target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT ${MATH_LIBRARY})
+# Rendering and result files: line plots and figures (PLplot), CSV tables, PNG writing (libpng),
+# and the scenario as PNG frame sequences: OpenGL through OSMesa, the overlay through cairo,
+# encoding in worker threads (pthreads); replaying a saved run reads its scene.resolved.yaml with
+# libyaml. The packages are looked up here, where render uses them.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET GLOBAL libpng)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET GLOBAL plplot)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+find_package(Threads REQUIRED)
+scansim_module(scansim_render SOURCES
+  src/plot.c src/figure.c src/csv.c src/png.c
+  src/table.c src/run_info.c src/replay.c
+  src/frame_state.c src/math3.c src/views.c src/models_gl.c src/scene_gl.c src/hud.c src/frames.c
+  DOOR render HEADERS csv.h plot.h figure.h frames.h png.h replay.h table.h)
+target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::OSMESA PkgConfig::CAIRO
+  PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY})
