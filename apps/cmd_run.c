@@ -43,7 +43,8 @@ static double now_s(void)
 
 static void usage(FILE *to)
 {
-    fprintf(to, "usage: scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody]\n"
+    fprintf(to, "usage: scansim run SCENE [--set KEY=VALUE ...] [--frames [--fps F] [--size WxH] [--camera C]]\n"
+                "                   [--out DIR] [--until T] [--engine simbody]\n"
                 "  runs the scene file SCENE and writes into DIR: scene.resolved.yaml (every value used),\n"
                 "  timeseries.csv (one row per output sample), events.csv, summary.json and the plots\n"
                 "  scanner.png, aircraft.png, track.png (each can be turned off in the scene's output)\n"
@@ -51,6 +52,8 @@ static void usage(FILE *to)
                 "                   for more. KEY is dotted: servo.azimuth.K_p=120, scanner.alpha_deg=10,\n"
                 "                   aircraft.initial.position[2]=-3000, demand.azimuth.steps[0].t=0.1,\n"
                 "                   demand.azimuth.type=scan ('scansim scene keys' lists every key)\n"
+                "  --frames         also draw PNG frames into DIR/frames/ (docs/render.md); with\n"
+                "  --fps F, --size WxH, --camera chase|closeup|tactical|split (output.frames_*)\n"
                 "  --out DIR        default: the scene's output.dir\n"
                 "  --until T        simulated end time (s); default: the scene's until\n");
 }
@@ -78,8 +81,10 @@ int cmd_run(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL, *engine = "simbody";
     double until = 0;
-    const char **sets = calloc((size_t)argc, sizeof *sets); /* the --set arguments, in order */
-    int nsets = 0;
+    /* the --set arguments in order; --frames, --fps, --size and --camera become --set too */
+    const char **sets = calloc((size_t)argc + 2, sizeof *sets);
+    char made[16][96];
+    int nsets = 0, nmade = 0;
     if (!sets) return 1;
     int rc_args = 0;
     for (int i = 1; i < argc && !rc_args; i++) {
@@ -89,6 +94,26 @@ int cmd_run(int argc, char **argv)
             return 0;
         } else if (!strcmp(argv[i], "--set") && i + 1 < argc) sets[nsets++] = argv[++i];
         else if (!strncmp(argv[i], "--set=", 6)) sets[nsets++] = argv[i] + 6;
+        else if (!strcmp(argv[i], "--frames") && nmade < 16) {
+            snprintf(made[nmade], sizeof made[0], "output.frames=true");
+            sets[nsets++] = made[nmade++];
+        } else if ((!strcmp(argv[i], "--fps") || !strcmp(argv[i], "--camera")) && i + 1 < argc && nmade < 16) {
+            snprintf(made[nmade], sizeof made[0], "output.frames_%s=%.60s", argv[i] + 2, argv[i + 1]);
+            sets[nsets++] = made[nmade++];
+            i++;
+        } else if (!strcmp(argv[i], "--size") && i + 1 < argc && nmade < 15) {
+            unsigned w = 0, h = 0;
+            char tail;
+            if (sscanf(argv[++i], "%ux%u%c", &w, &h, &tail) != 2) {
+                fprintf(stderr, "scansim run: --size takes WIDTHxHEIGHT in pixels, got '%s'\n", argv[i]);
+                rc_args = 2;
+            } else {
+                snprintf(made[nmade], sizeof made[0], "output.frames_width=%u", w);
+                sets[nsets++] = made[nmade++];
+                snprintf(made[nmade], sizeof made[0], "output.frames_height=%u", h);
+                sets[nsets++] = made[nmade++];
+            }
+        }
         else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "--until") && i + 1 < argc) {
             char *end;
@@ -129,9 +154,6 @@ int cmd_run(int argc, char **argv)
     if (until <= 0) until = scn_scene_until(scene);
     scn_outputs outs;
     scn_scene_outputs(scene, &outs);
-    if (outs.frames)
-        fprintf(stderr, "scansim run: output.frames: PNG frames need the renderer, which is not "
-                        "built yet; no frames are written\n");
     scn_results *res = scn_results_open(scene, out, &err);
     if (!res) {
         fprintf(stderr, "scansim run: %s\n", scn_error_format(&err, msg, sizeof msg));

@@ -100,6 +100,9 @@ typedef struct scene_output {
     char dir[512];            /* output directory; "" = out/<scene name> */
     double rate;              /* output samples per second (Hz) */
     int timeseries, events, summary, plots, frames;
+    int frames_camera;        /* chase, closeup, tactical, split (render/frames.h order) */
+    double frames_width, frames_height; /* pixels */
+    double frames_fps;        /* frames per simulated second */
 } scene_output;
 
 /* Number of derived values (scene/src/derived.c). */

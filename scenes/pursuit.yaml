@@ -25,3 +25,5 @@ solver:
 output:
   dir: out/pursuit
   rate: 50
+  frames: true            # out/pursuit/frames/: chase view beside the live tactical map
+  frames_camera: split

@@ -2,7 +2,8 @@
 # The main job: the pursuit scenario (scenes/pursuit.yaml, the paper's section VI) into
 # OUT/pursuit/: timeseries.csv, events.csv, summary.json, scene.resolved.yaml, the plots and
 # the paper's figures 13 and 14 (fig13_xy.png, fig14_azimuth.png, fig_elevation.png,
-# fig_pointing_error.png).
+# fig_pointing_error.png), and the frames (frames/frame_000000.png ..., 25 per simulated second;
+# `scansim render out/pursuit --camera closeup` draws them again with another camera).
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-out}

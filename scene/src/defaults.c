@@ -49,6 +49,9 @@ void scene_defaults(scn_scene *s)
     s->output.dir[0] = '\0'; /* "" = out/<scene name>, resolved when the scene is loaded */
     s->output.rate = 200.0;
     s->output.timeseries = s->output.events = s->output.summary = s->output.plots = 1;
+    s->output.frames_width = 960;
+    s->output.frames_height = 540;
+    s->output.frames_fps = 25;
 }
 
 void scene_normalize(scn_scene *s)

@@ -157,6 +157,8 @@ static const scene_key solver_keys[] = {
     NUM(scene_solver, max_step, SCENE_F_NONNEG, "s", "largest step (0 = no limit)"),
     END};
 
+/* in render/frames.h's rnd_camera order */
+static const char *const frame_cameras[] = {"chase", "closeup", "tactical", "split", NULL};
 static const scene_key output_keys[] = {
     STR(scene_output, dir, 0, "output directory (default out/<scene>)"),
     NUM(scene_output, rate, SCENE_F_POS, "Hz", "output samples per second"),
@@ -164,7 +166,11 @@ static const scene_key output_keys[] = {
     BOOL(scene_output, events, "write events.csv"),
     BOOL(scene_output, summary, "write summary.json"),
     BOOL(scene_output, plots, "write the PNG plots"),
-    BOOL(scene_output, frames, "render PNG frames"),
+    BOOL(scene_output, frames, "render PNG frames into DIR/frames/ (docs/render.md)"),
+    ENUM(scene_output, frames_camera, frame_cameras, "the frames' camera"),
+    NUM(scene_output, frames_width, SCENE_F_POS, "px", "frame width"),
+    NUM(scene_output, frames_height, SCENE_F_POS, "px", "frame height"),
+    NUM(scene_output, frames_fps, SCENE_F_POS, "1/s", "frames per simulated second"),
     END};
 
 /* ---- the mission (docs/mission.md) */

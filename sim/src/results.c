@@ -10,7 +10,9 @@
 #include <sys/stat.h>
 
 #include "error_internal.h"
+#include "mission/msn_phase.h"
 #include "render/csv.h"
+#include "render/frames.h"
 #include "results_internal.h"
 #include "results_mission.h"
 #include "samples_internal.h"
@@ -56,6 +58,8 @@ struct scn_results {
     double peak_pointing;     /* NaN while the pointing error was never defined */
     sim_mission_stats *mission; /* NULL unless the scene runs the mission */
     double t_last;
+    rnd_frames *frames;       /* output.frames: the PNG frame writer, else NULL */
+    double r_S[3], beam_half_angle;
 };
 
 /* Prepare the step responses of an axis whose demand is a list of steps. */
@@ -120,6 +124,7 @@ static void results_free(scn_results *r)
 {
     if (!r) return;
     rnd_csv_close(r->ts);
+    rnd_frames_close(r->frames, NULL, NULL, 0);
     if (r->events) fclose(r->events);
     for (int c = 0; c < sim_sample_count; c++) free(r->col[c]);
     free(r->mission);
@@ -192,6 +197,29 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
             return NULL;
         }
     }
+    if (r->outs.frames) {
+        rnd_frame_options fo = rnd_frame_options_default();
+        fo.width = (int)scene->output.frames_width;
+        fo.height = (int)scene->output.frames_height;
+        fo.fps = scene->output.frames_fps;
+        fo.camera = (rnd_camera)scene->output.frames_camera;
+        char msg[600] = "";
+        if (rnd_frame_options_check(&fo, msg, sizeof msg) ||
+            fo.width != scene->output.frames_width || fo.height != scene->output.frames_height) {
+            scn_error_set(err, SCN_ERR_PARAMETER, scene->file, 0, "output.frames_*", "%s",
+                          msg[0] ? msg : "the frame size must be whole pixels");
+            results_free(r);
+            return NULL;
+        }
+        r->frames = rnd_frames_open(r->dir, &fo, msg, sizeof msg);
+        if (!r->frames) {
+            scn_error_set(err, SCN_ERR_IO, NULL, 0, "output.frames", "%s", msg);
+            results_free(r);
+            return NULL;
+        }
+        memcpy(r->r_S, scene->scanner.r_S, sizeof r->r_S);
+        r->beam_half_angle = scene->radar.beam_half_angle;
+    }
     return r;
 }
 
@@ -239,6 +267,22 @@ int sim_results_sample(scn_results *r, const scn_sensors *s)
         }
     }
     if (r->outs.plots && keep_for_plots(r, s) < 0) r->outs.plots = 0; /* out of memory: no plots */
+    if (r->frames) {
+        rnd_frame_state f = rnd_frame_state_default();
+        f.t = s->t;
+        rnd_frame_state_set_poses(&f, s->psi, s->theta, s->phi, s->pos, s->alpha, s->epsilon, r->r_S);
+        f.alpha_d = s->alpha_d;
+        f.epsilon_d = s->epsilon_d;
+        f.mode_az = s->mode_az;
+        f.mode_el = s->mode_el;
+        f.pointing_error = s->pointing_error;
+        f.beam_half_angle = r->beam_half_angle;
+        f.has_target = isfinite(s->target[0]) && isfinite(s->target[1]) && isfinite(s->target[2]);
+        memcpy(f.target_N, s->target, sizeof f.target_N);
+        f.range = s->range;
+        f.phase = s->phase >= 0 ? msn_phase_name((msn_phase)s->phase) : NULL;
+        if (rnd_frames_add(r->frames, &f) < 0) return fail(r, r->dir, rnd_frames_error(r->frames));
+    }
     response_sample(&r->resp[0], s->t, s->alpha, s->alpha_error, s->i_az);
     response_sample(&r->resp[1], s->t, s->epsilon, s->epsilon_error, s->i_el);
     if (isfinite(s->pointing_error) && !(s->pointing_error <= r->peak_pointing)) r->peak_pointing = s->pointing_error;
@@ -380,6 +424,10 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     snprintf(path, sizeof path, "%s/events.csv", r->dir);
     if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
     r->events = NULL;
+    char ferr[600];
+    if (r->frames && rnd_frames_close(r->frames, NULL, ferr, sizeof ferr) < 0 && !rc)
+        rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, "output.frames", "%s", ferr);
+    r->frames = NULL;
     if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
         char perr[600];
         if (sim_results_plots(r->dir, r->scene_name, r->col, r->n, perr, sizeof perr) && !rc)

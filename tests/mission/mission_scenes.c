@@ -222,6 +222,7 @@ static void figures_exist_with_their_size_and_are_not_blank(void **st)
     scn_scene *scene = scn_scene_load(SCANSIM_SOURCE_DIR "/scenes/pursuit.yaml", &err);
     if (!scene) fail_msg("%s", scn_error_format(&err, buf, sizeof buf));
     assert_int_equal(scn_scene_set(scene, "until", 30, &err), 0); /* detection and pursuit */
+    assert_int_equal(scn_scene_set(scene, "output.frames", 0, &err), 0); /* render_* test them */
     scn_results *res = scn_results_open(scene, "figures", &err);
     assert_non_null(res);
     scn_sim *sim = scn_sim_create(scene, &err);
