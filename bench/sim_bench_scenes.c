@@ -1,23 +1,118 @@
-/* For each scene: simulated seconds, wall seconds (median of 5 runs), real-time factor and
- * CVODE statistics. Output samples are written nowhere (no observer), so this measures the
- * integration itself. Usage: sim_bench_scenes [SCENE.yaml ...] (default: scenes/ shipped). */
+/* For each shipped scene and both Newton Jacobians (structured, difference): wall time (median
+ * of 7 runs), real-time factor, CVODE's counters, plant evaluations, and where the time goes
+ * (plant, controls and servo, linear algebra, Jacobian forming, the rest: CVODE itself), with
+ * the floor: plant evaluations times the measured cost of one. Then the same runs with the
+ * scene's default outputs written (timeseries.csv, events.csv, summary.json, plots) into a
+ * temporary directory, as `scansim run` writes them, and the 2 kHz PID controller of
+ * examples/pid_2khz.c against the built-in control on the servo-step scene.
+ * Usage: sim_bench_scenes [SCENE.yaml ...] (default: the shipped servo-step and maneuver-hold). */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "bench_clock.h"
 
 #include "scansim/scansim.h"
+
+#define RUNS 7
+
+typedef struct run_figures {
+    double wall; /* median (s) */
+    scn_stats st; /* of the median run */
+} run_figures;
+
+/* A discrete PID on the azimuth axis at 2 kHz: examples/pid_2khz.c's law (16-bit resolver). */
+typedef struct pid {
+    double kp, ki, kd, beta, T, integral;
+} pid;
+
+static int pid_step(const scn_sensors *s, double *u, void *user)
+{
+    pid *c = user;
+    const double q = 2.0 * 3.14159265358979323846 / 65536.0;
+    double a = q * floor(s->alpha / q + 0.5);
+    double v = c->kp * (c->beta * s->alpha_d - a) + c->ki * c->integral - c->kd * s->alpha_tach;
+    if (v > 10.0) v = 10.0;
+    else if (v < -10.0) v = -10.0;
+    else c->integral += (s->alpha_d - a) * c->T;
+    *u = v;
+    return 0;
+}
+
+/* Run scene RUNS times; outputs into dir if dir is not NULL; the PID on azimuth if pid_on.
+ * Returns 0 or 1 (message printed). */
+static int measure(const scn_scene *scene, const char *dir, int pid_on, run_figures *out)
+{
+    double wall[RUNS];
+    scn_stats st[RUNS];
+    for (int r = 0; r < RUNS; r++) {
+        scn_error err;
+        char msg[1024];
+        double t0 = bench_now();
+        scn_sim *sim = scn_sim_create(scene, &err);
+        scn_results *res = sim && dir ? scn_results_open(scene, dir, &err) : NULL;
+        if (!sim || (dir && !res)) {
+            fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
+            scn_sim_destroy(sim);
+            return 1;
+        }
+        pid c = {.kp = 80.0, .ki = 400.0, .kd = 5.0, .beta = 0.5, .T = 1.0 / 2000.0};
+        if (pid_on) scn_sim_set_controller(sim, SCN_AXIS_AZIMUTH, pid_step, 2000.0, &c);
+        scn_sim_set_results(sim, res);
+        int rc = scn_sim_run_until(sim, scn_scene_until(scene), &err);
+        if (res && scn_results_close(res, sim, rc, rc ? err.message : NULL, bench_now() - t0, &err))
+            rc = 1;
+        wall[r] = bench_now() - t0;
+        scn_sim_stats(sim, &st[r]);
+        scn_sim_destroy(sim);
+        if (rc) {
+            fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
+            return 1;
+        }
+    }
+    double sorted[RUNS];
+    memcpy(sorted, wall, sizeof wall);
+    out->wall = bench_median(sorted, RUNS);
+    for (int r = 0; r < RUNS; r++)
+        if (wall[r] == out->wall) out->st = st[r];
+    return 0;
+}
+
+static void print_row(const char *name, const char *jac, double T, const run_figures *f)
+{
+    const scn_stats *s = &f->st;
+    double per_plant = s->plant_evals ? s->time_plant / (double)s->plant_evals : 0.0;
+    double other = f->wall - s->time_plant - s->time_controls - s->time_linear -
+                   (s->time_jacobian > 0 ? s->time_jacobian - 0.0 : 0.0);
+    printf("%-14s %-10s %7.4f %7.0f %6ld %6ld %4ld %4ld %4ld %6ld %5.2f | %6.1f %6.1f %6.1f %6.1f %6.1f | %6.1f\n",
+           name, jac, f->wall, T / f->wall, s->steps, s->rhs_evals, s->jac_evals,
+           s->err_test_fails, s->nonlin_conv_fails, s->plant_evals, 1e6 * per_plant,
+           1e3 * s->time_plant, 1e3 * s->time_controls, 1e3 * s->time_linear,
+           1e3 * s->time_jacobian, 1e3 * other, 1e3 * (double)s->plant_evals * per_plant);
+}
 
 int main(int argc, char **argv)
 {
     const char *defaults[] = {SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml",
                               SCANSIM_SOURCE_DIR "/scenes/maneuver-hold.yaml"};
     int n = argc > 1 ? argc - 1 : 2;
-    printf("%-28s %8s %10s %10s %8s %8s %8s %6s\n", "scene", "sim_s", "wall_s", "RTF", "steps",
-           "rhs", "jac", "fails");
-    for (int i = 0; i < n; i++) {
+    char dir[] = "/tmp/scansim_bench_XXXXXX";
+    if (!mkdtemp(dir)) {
+        perror("mkdtemp");
+        return 1;
+    }
+    printf("median of %d runs; times in ms (plant/controls/linear include the Jacobian's own "
+           "share; jac = forming Jacobians; rest = wall - plant - controls - linear - jac, "
+           "mostly CVODE; floor = plant evaluations x the measured cost of one)\n", RUNS);
+    printf("%-14s %-10s %7s %7s %6s %6s %4s %4s %4s %6s %5s | %6s %6s %6s %6s %6s | %6s\n", "scene",
+           "jacobian", "wall_s", "RTF", "steps", "rhs", "jac", "etf", "ncf", "plant", "us/pl",
+           "plant", "ctrl", "linalg", "jac", "rest", "floor");
+    int bad = 0;
+    for (int i = 0; i < n && !bad; i++) {
         const char *path = argc > 1 ? argv[i + 1] : defaults[i];
         scn_error err;
         char msg[1024];
@@ -26,30 +121,33 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
             return 1;
         }
-        double wall[5];
-        scn_stats st = {0};
-        for (int r = 0; r < 5; r++) {
-            scn_sim *sim = scn_sim_create(scene, &err);
-            if (!sim) {
-                fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
-                return 1;
-            }
-            double t0 = bench_now();
-            int rc = scn_sim_run_until(sim, scn_scene_until(scene), &err);
-            wall[r] = bench_now() - t0;
-            scn_sim_stats(sim, &st);
-            scn_sim_destroy(sim);
-            if (rc) {
-                fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
-                return 1;
-            }
+        const double T = scn_scene_until(scene);
+        run_figures plain, dq, outs;
+        const char *jac_text[2] = {"structured", "difference"};
+        for (int j = 0; j < 2 && !bad; j++) {
+            scn_scene_set_text(scene, "solver.jacobian", jac_text[1 - j], &err);
+            bad = measure(scene, NULL, 0, j ? &plain : &dq);
         }
-        bench_median(wall, 5); /* sorted: wall[2] is the median */
-        double T = scn_scene_until(scene);
-        printf("%-28s %8.2f %10.4f %10.1f %8ld %8ld %8ld %6ld\n", scn_scene_name(scene), T, wall[2],
-               T / wall[2], st.steps, st.rhs_evals, st.jac_evals,
-               st.err_test_fails + st.nonlin_conv_fails);
+        if (bad) break;
+        print_row(scn_scene_name(scene), "difference", T, &dq);
+        print_row(scn_scene_name(scene), "structured", T, &plain);
+        bad = measure(scene, dir, 0, &outs);
+        if (!bad)
+            printf("%-14s with the default outputs: %.4f s (%.0fx real time), outputs %.1f ms\n",
+                   scn_scene_name(scene), outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall));
+        if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step")) {
+            run_figures pidf;
+            bad = measure(scene, NULL, 1, &pidf);
+            if (!bad)
+                printf("%-14s 2 kHz PID on azimuth (examples/pid_2khz.c): %.4f s, %ld steps, %ld rhs, "
+                       "%ld Jacobians: %.2f x the built-in control\n",
+                       scn_scene_name(scene), pidf.wall, pidf.st.steps, pidf.st.rhs_evals,
+                       pidf.st.jac_evals, pidf.wall / plain.wall);
+        }
         scn_scene_free(scene);
     }
-    return 0;
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", dir);
+    return bad;
 }

@@ -459,4 +459,59 @@ int plant_static_joint_torques(plant *pl, const double *y, double tau[2])
     });
 }
 
+int plant_load_response(plant *pl, const double *y, double dydot[PLANT_NLOAD][PLANT_NY])
+{
+    if (!pl) return PLANT_ERR_ARGUMENT;
+    if (!y || !dydot)
+        return set_error(pl, PLANT_ERR_ARGUMENT, "plant_load_response: NULL %s", !y ? "y" : "dydot");
+    return guarded(pl, "plant_load_response", [&]() {
+        double R[9];
+        int rc = enter(pl, y, nullptr, Stage::Position, R);
+        if (rc != 0) return rc;
+        std::memset(dydot, 0, PLANT_NLOAD * sizeof dydot[0]);
+        Matrix M;
+        pl->matter.calcM(pl->s, M);
+        const int joint[2] = {pl->ug, pl->ue};
+        if (pl->par.fixed_aircraft) {
+            // the aircraft's mobilities are locked: only the joints' 2 x 2 block moves
+            const double a = M(joint[0], joint[0]), b = M(joint[0], joint[1]);
+            const double c = M(joint[1], joint[0]), d = M(joint[1], joint[1]);
+            const double det = a * d - b * c;
+            dydot[PLANT_LOAD_TAU_AZ][PLANT_Y_ALPHA_DOT] = d / det;
+            dydot[PLANT_LOAD_TAU_AZ][PLANT_Y_EPSILON_DOT] = -c / det;
+            dydot[PLANT_LOAD_TAU_EL][PLANT_Y_ALPHA_DOT] = -b / det;
+            dydot[PLANT_LOAD_TAU_EL][PLANT_Y_EPSILON_DOT] = a / det;
+            return 0;
+        }
+        FactorLU lu(M);
+        const int ua = pl->ua;
+        for (int k = 0; k < PLANT_NLOAD; k++) {
+            // the generalised force of the unit load: a joint torque on its mobility; a force
+            // f_N or a torque tq_N on the Free mobilizer's u = (P omega_N, P v_N) is (P tq_N, P f_N)
+            Vector f(M.nrow(), 0.0), ud;
+            if (k < 2) {
+                f[joint[k]] = 1.0;
+            } else if (k < PLANT_LOAD_TAU_C) {
+                const int i = k - PLANT_LOAD_F;
+                const Vec3 g = perm(i == 0, i == 1, i == 2);
+                for (int m = 0; m < 3; m++) f[ua + 3 + m] = g[m];
+            } else {
+                const int i = k - PLANT_LOAD_TAU_C; // tq_N = R e_i, column i of R_NB
+                const Vec3 g = perm(R[i], R[3 + i], R[6 + i]);
+                for (int m = 0; m < 3; m++) f[ua + m] = g[m];
+            }
+            lu.solve(f, ud);
+            dydot[k][PLANT_Y_ALPHA_DOT] = ud[pl->ug];
+            dydot[k][PLANT_Y_EPSILON_DOT] = ud[pl->ue];
+            const Vec3 aN = perm(ud[ua + 3], ud[ua + 4], ud[ua + 5]);
+            const Vec3 bN = perm(ud[ua + 0], ud[ua + 1], ud[ua + 2]);
+            for (int i = 0; i < 3; i++) {
+                dydot[k][PLANT_Y_VX + i] = aN[i];
+                dydot[k][PLANT_Y_P + i] = R[i] * bN[0] + R[3 + i] * bN[1] + R[6 + i] * bN[2];
+            }
+        }
+        return 0;
+    });
+}
+
 } // extern "C"

@@ -161,6 +161,23 @@ int plant_query(plant *pl, double t, const double *y, plant_outputs *out);
  * Returns 0 or < 0 with plant_last_error(). */
 int plant_static_joint_torques(plant *pl, const double *y, double tau[2]);
 
+/* The loads of plant_inputs as the columns of plant_load_response(). */
+enum plant_load_index {
+    PLANT_LOAD_TAU_AZ = 0, /* tau_az (N m) */
+    PLANT_LOAD_TAU_EL = 1, /* tau_el (N m) */
+    PLANT_LOAD_F = 2,      /* F_c + d, x, y, z in N (N): 2, 3, 4 */
+    PLANT_LOAD_TAU_C = 5,  /* tau_c, x, y, z in B (N m): 5, 6, 7 */
+    PLANT_NLOAD = 8
+};
+
+/* The response of the accelerations to unit loads in the pose of y, for a Newton Jacobian:
+ * dydot[k][i] = d ydot[i] / d load_k (PLANT_LOAD_* order), the mass matrix's inverse (Simbody's
+ * M from calcM, factorised) applied to the generalised force of a unit load, in the flat
+ * layout of ydot: only the velocity rows (PLANT_NQ and up) are nonzero; with fixed_aircraft
+ * only the joint rows, and the aircraft loads' rows are 0. It depends on the positions only
+ * (M(q)). Returns 0 or < 0 with plant_last_error(). */
+int plant_load_response(plant *pl, const double *y, double dydot[PLANT_NLOAD][PLANT_NY]);
+
 /* The message of the last failure of pl ("" if none; never NULL for a valid pl). */
 const char *plant_last_error(const plant *pl);
 

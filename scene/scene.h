@@ -83,8 +83,12 @@ typedef struct scene_environment {
     double disturbance[3];    /* constant disturbance force d [SE_7] in N (N) */
 } scene_environment;
 
+/* solver.jacobian: the Newton Jacobian of the Simbody engine (sim/src/sb_jacobian.c). */
+typedef enum scene_jacobian { SCENE_JACOBIAN_STRUCTURED = 0, SCENE_JACOBIAN_DIFFERENCE = 1 } scene_jacobian;
+
 typedef struct scene_solver {
     int linear_solver;        /* 0 dense (the only one: docs/scene-format.md) */
+    int jacobian;             /* scene_jacobian */
     double rtol, atol;
     double max_step;          /* s; 0 = no limit */
 } scene_solver;

@@ -156,6 +156,18 @@ int srv_axis_switch(const srv_params *p, srv_mode *mode, srv_mode new_mode, doub
  * is the load angle (not a state of the axis, kept for interface symmetry). */
 void srv_axis_rest_state(const srv_params *p, double theta_L, double tau_L_static, double *x);
 
+/* Absolute tolerances a[SRV_NSTATE] of the axis states for an integrator, in their physical
+ * units, from atol read as the accuracy wanted of the load's angle (rad) and rate (rad/s).
+ * Each state is held to what that accuracy means where it acts: the twist delta and the
+ * motor rate omega_m are motor-side, N_2 times the load-side quantity (delta / N_2 and
+ * omega_m / N_2 are what the load sees), so N_2 atol; the current to the torque that twist
+ * tolerance makes in the spring, k_s N_2 atol / K_t (A); the command voltages u_i and x_b to
+ * that current's voltage at the current sensor, G_cs R_cs (V/A); x_ea (V s) to the same
+ * voltage over the error amplifier's time constant T_ea. A single atol for all would hold a
+ * current of 0.01 A to 1e-8 A and a twist of 1e-4 rad to 1e-8 rad, far tighter than the angle
+ * it serves. */
+void srv_axis_tolerances(const srv_params *p, double atol, double *a);
+
 /* Stored energy of the axis L_a i^2/2 + J_m omega_m^2/2 + k_s delta^2/2 (J). */
 double srv_axis_energy(const srv_params *p, const double *x);
 

@@ -4,7 +4,7 @@
 # It drives CVODE, so it is prelinked with SUNDIALS 6 (cmake/ScansimHelpers.cmake): only the
 # scn_* and sim_* symbols stay global, so no link order binds its calls to libSimTKmath's copy.
 add_library(scansim_sim_objs OBJECT
-  src/sim.c src/controls.c src/engine_simbody.c src/samples.c src/results.c src/results_plots.c
+  src/sim.c src/controls.c src/engine_simbody.c src/sb_jacobian.c src/sb_linsol.c src/samples.c src/results.c src/results_plots.c
   src/status_codes.c)
 target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
 target_link_libraries(scansim_sim_objs PRIVATE SUNDIALS::cvode_static

@@ -146,8 +146,12 @@ static const scene_key environment_keys[] = {
     END};
 
 static const char *const linear_solvers[] = {"dense", NULL};
+static const char *const jacobians[] = {"structured", "difference", NULL};
 static const scene_key solver_keys[] = {
     ENUM(scene_solver, linear_solver, linear_solvers, "CVODE's linear solver"),
+    ENUM(scene_solver, jacobian, jacobians,
+         "Newton Jacobian: structured (servo, coupling and kinematics; slow plant terms left "
+         "out) or difference quotients of the whole model"),
     NUM(scene_solver, rtol, SCENE_F_POS, "1", "relative tolerance"),
     NUM(scene_solver, atol, SCENE_F_POS, "state units", "absolute tolerance"),
     NUM(scene_solver, max_step, SCENE_F_NONNEG, "s", "largest step (0 = no limit)"),

@@ -191,3 +191,16 @@ double srv_axis_energy(const srv_params *p, const double *x)
     double i = x[SRV_I], w = x[SRV_OMEGA_M], d = x[SRV_DELTA];
     return 0.5 * p->L_a * i * i + 0.5 * p->J_m * w * w + 0.5 * p->k_s * d * d;
 }
+
+void srv_axis_tolerances(const srv_params *p, double atol, double *a)
+{
+    const double twist = p->N_2 * atol;            /* rad (motor side) and rad/s */
+    const double current = p->k_s * twist / p->K_t; /* A */
+    const double volt = p->G_cs * p->R_cs * current; /* V */
+    a[SRV_DELTA] = twist;
+    a[SRV_OMEGA_M] = twist;
+    a[SRV_I] = current;
+    a[SRV_U_I] = volt;
+    a[SRV_X_B] = volt;
+    a[SRV_X_EA] = p->T_ea * volt;
+}

@@ -1,60 +1,30 @@
 /* The Simbody engine: the plant (plant_simbody/) and both servo axes (servo/) coupled through
  * their power ports as joint torques, with the flight plan and the energy bookkeeping, on
- * CVODE BDF with a dense direct solver (the coupled Jacobian is full). Mode switches are
+ * CVODE BDF with a dense direct solver (the coupled Jacobian is full). The Newton Jacobian is
+ * the structured one of sb_jacobian.c (the scene's solver.jacobian: structured) or CVODE's
+ * difference quotients of the whole model (solver.jacobian: difference). Mode switches are
  * found by root finding; outputs come from CVODE's dense output (CVodeGetDky), never by
- * shortening steps.
- *
- * The CVODE state y (SB_NY doubles) is
- *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
- *   [SB_Y_AZ, SB_Y_AZ + SRV_NSTATE) the azimuth servo axis (servo/srv_axis.h layout)
- *   [SB_Y_EL, SB_Y_EL + SRV_NSTATE) the elevation servo axis
- *   [SB_Y_PLAN, SB_Y_PLAN + 3)      the flight plan (mission/msn_flight.h: north, east, heading)
- *   [SB_Y_E, SB_NY)                 energy integrals (electrical input, control work, drag
- *                                   work, disturbance work, servo dissipation, work of the
- *                                   servo torques on the bodies) */
+ * shortening steps. The state layout is in sb_internal.h. */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "controls.h"
 #include "error_internal.h"
+#include "sb_internal.h"
 
-enum {
-    SB_Y_AZ = PLANT_NY,
-    SB_Y_EL = PLANT_NY + SRV_NSTATE,
-    SB_Y_PLAN = PLANT_NY + 2 * SRV_NSTATE,
-    SB_Y_E = SB_Y_PLAN + MSN_NPLAN,
-    SB_E_ELECTRICAL = 0, SB_E_CONTROL = 1, SB_E_DRAG = 2, SB_E_DISTURBANCE = 3,
-    SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6,
-    SB_NY = SB_Y_E + SB_NE
-};
-
-typedef struct sb_engine {
-    scn_sim *sim;
-    plant *pl;
-    SUNContext ctx;
-    void *cvode;
-    SUNMatrix A;
-    SUNLinearSolver LS;
-    N_Vector y, atol, scratch;
-    long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
-    double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
-} sb_engine;
-
-/* Everything one model evaluation computes. */
-typedef struct sb_eval {
-    sim_controls c;
-    srv_outputs out[2];
-    plant_inputs loads;
-    double power[SB_NE];
-} sb_eval;
+double sb_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static const int sb_base[2] = {SB_Y_AZ, SB_Y_EL};
 
@@ -63,12 +33,11 @@ static const srv_params *axis_params(const sb_engine *e, int a)
     return a == 0 ? &e->sim->scene.servo.azimuth : &e->sim->scene.servo.elevation;
 }
 
-/* Evaluate the coupled model at (t, y): fills ev and, if ydot is not NULL, the derivatives.
- * Returns 0, > 0 recoverable, < 0 failure (message in the simulation). */
-static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, double *ydot)
+int sb_eval_controls(sb_engine *e, double t, const double *y, sb_eval *ev, double *ydot)
 {
     scn_sim *sim = e->sim;
     const scn_scene *s = &sim->scene;
+    double t0 = sb_now();
     sim_controls_eval(sim, t, y, y + SB_Y_PLAN, &ev->c);
     for (int a = 0; a < 2; a++) {
         int rc = srv_axis_deriv(axis_params(e, a), sim->disc.mode[a], y + sb_base[a], &ev->c.in[a],
@@ -76,6 +45,7 @@ static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, d
         if (rc < 0) {
             snprintf(sim->message, sizeof sim->message, "servo %s: non-finite state at t = %.9g s",
                      a ? "elevation" : "azimuth", t);
+            e->prof.controls += sb_now() - t0;
             return 1; /* recoverable: CVODE retries with a smaller step */
         }
     }
@@ -98,14 +68,28 @@ static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, d
     ev->power[SB_E_DISTURBANCE] = ev->loads.d[0] * v[0] + ev->loads.d[1] * v[1] + ev->loads.d[2] * v[2];
     ev->power[SB_E_DISSIPATED] = ev->out[0].P_diss + ev->out[1].P_diss;
     ev->power[SB_E_LOAD] = ev->out[0].P_load + ev->out[1].P_load; /* tau_L omega_L, bonds 19/119 */
-    if (!ydot) return 0;
-    int rc = plant_deriv(e->pl, t, y, &ev->loads, ydot);
+    if (ydot) {
+        for (int k = 0; k < MSN_NPLAN; k++) ydot[SB_Y_PLAN + k] = ev->c.plan_dot[k];
+        for (int k = 0; k < SB_NE; k++) ydot[SB_Y_E + k] = ev->power[k];
+    }
+    e->prof.controls += sb_now() - t0;
+    return 0;
+}
+
+/* Evaluate the coupled model at (t, y): fills ev and, if ydot is not NULL, the derivatives.
+ * Returns 0, > 0 recoverable, < 0 failure (message in the simulation). */
+static int sb_eval_model(sb_engine *e, double t, const double *y, sb_eval *ev, double *ydot)
+{
+    int rc = sb_eval_controls(e, t, y, ev, ydot);
+    if (rc || !ydot) return rc;
+    double t0 = sb_now();
+    rc = plant_deriv(e->pl, t, y, &ev->loads, ydot);
+    e->prof.plant += sb_now() - t0;
+    e->prof.plant_evals++;
     if (rc != 0) {
-        snprintf(sim->message, sizeof sim->message, "%s", plant_last_error(e->pl));
+        snprintf(e->sim->message, sizeof e->sim->message, "%s", plant_last_error(e->pl));
         return rc;
     }
-    for (int k = 0; k < MSN_NPLAN; k++) ydot[SB_Y_PLAN + k] = ev->c.plan_dot[k];
-    for (int k = 0; k < SB_NE; k++) ydot[SB_Y_E + k] = ev->power[k];
     return 0;
 }
 
@@ -144,6 +128,7 @@ static void sb_destroy(void *self)
     if (!e) return;
     if (e->cvode) CVodeFree(&e->cvode);
     if (e->LS) SUNLinSolFree(e->LS);
+    if (e->dense_LS) SUNLinSolFree(e->dense_LS);
     if (e->A) SUNMatDestroy(e->A);
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);
@@ -168,10 +153,13 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     /* the energy integrals are bookkeeping in joules: an absolute floor of 1 uJ, well below
      * the servo's energy flows (tens to hundreds of J in a manoeuvre) */
     for (int k = 0; k < SB_NE; k++) a[SB_Y_E + k] = fmax(so->atol, 1e-6);
+    /* the servo states in physical units, referred to the load (srv_axis_tolerances) */
+    for (int ax = 0; ax < 2; ax++) srv_axis_tolerances(axis_params(e, ax), so->atol, a + sb_base[ax]);
     memset(N_VGetArrayPointer(e->y), 0, SB_NY * sizeof(double));
     e->cvode = CVodeCreate(CV_BDF, e->ctx);
     e->A = SUNDenseMatrix(SB_NY, SB_NY, e->ctx);
-    e->LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
+    e->dense_LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
+    e->LS = e->dense_LS ? sb_timed_linsol(e->dense_LS, &e->prof.linear, e->ctx) : NULL;
     if (!e->cvode || !e->A || !e->LS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
     int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);
@@ -179,8 +167,16 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     rc |= CVodeSetErrHandlerFn(e->cvode, sb_error_handler, e->sim);
     rc |= CVodeSVtolerances(e->cvode, so->rtol, e->atol);
     rc |= CVodeSetLinearSolver(e->cvode, e->LS, e->A);
+    if (so->jacobian == SCENE_JACOBIAN_STRUCTURED) rc |= CVodeSetJacFn(e->cvode, sb_jacobian);
     rc |= CVodeRootInit(e->cvode, SIM_NROOTS, sb_roots);
     rc |= CVodeSetMaxNumSteps(e->cvode, 100000);
+    /* BDF of order 3 to 5 is not stable near the imaginary axis, and the gearbox modes are
+     * lightly damped (k_s with J_m at 340 to 370 rad/s, zeta ~ 0.003 from c_s alone): once the
+     * servo states' tolerances are in physical units, it is stability and not accuracy that
+     * limits the step there (maneuver-hold took 3219 steps, limited by the motor rate and the
+     * twist at a constant h and order 4). CVODE's stability limit detection lowers the order
+     * instead (1698 steps), docs/solver-speed.md. */
+    rc |= CVodeSetStabLimDet(e->cvode, SUNTRUE);
     if (so->max_step > 0) rc |= CVodeSetMaxStep(e->cvode, so->max_step);
     /* a zero of a switch function at the start of an interval is not a new root */
     rc |= CVodeSetNoInactiveRootWarn(e->cvode);
@@ -207,6 +203,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     srv_axis_rest_state(&s->servo.elevation, y[PLANT_Y_EPSILON], tau_static[1], y + SB_Y_EL);
     memcpy(y + SB_Y_PLAN, sim->plan0, sizeof sim->plan0);
     memset(e->cv_seen, 0, sizeof e->cv_seen);
+    e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
     if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
     return SCN_OK;
@@ -244,6 +241,13 @@ static void sb_harvest(void *self, scn_stats *acc)
         *dst[i] += v[i] - e->cv_seen[i];
         e->cv_seen[i] = v[i];
     }
+    const sb_profile *p = &e->prof, *seen = &e->prof_seen;
+    acc->plant_evals += p->plant_evals - seen->plant_evals;
+    acc->time_plant += p->plant - seen->plant;
+    acc->time_controls += p->controls - seen->controls;
+    acc->time_linear += p->linear - seen->linear;
+    acc->time_jacobian += p->jacobian - seen->jacobian;
+    e->prof_seen = e->prof;
     sunrealtype h = 0;
     if (CVodeGetLastStep(e->cvode, &h) == CV_SUCCESS && h > 0) acc->last_step = h;
 }

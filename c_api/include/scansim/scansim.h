@@ -245,6 +245,13 @@ typedef struct scn_stats {
     long root_events;            /* mode switches found by root finding */
     long time_events;            /* scene events and controller samples (stop times) */
     double last_step;            /* s */
+    long plant_evals;            /* evaluations of the plant (Simbody): right-hand sides and
+                                    the structured Jacobian's mass-matrix solves */
+    double time_plant;           /* wall time in those evaluations (s) */
+    double time_controls;        /* wall time in the shared controls and the servo axes (s) */
+    double time_linear;          /* wall time in the linear solver: LU and solves (s) */
+    double time_jacobian;        /* wall time forming Jacobians, their plant and controls
+                                    evaluations included (s) */
 } scn_stats;
 
 /* A user servo controller: called every 1/rate seconds with the sensors; writes the command

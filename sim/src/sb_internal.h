@@ -1,0 +1,81 @@
+/* The Simbody engine's private parts, shared by its files (engine_simbody.c: the engine and
+ * its CVODE set-up; sb_jacobian.c: the structured Newton Jacobian; sb_linsol.c: the timed
+ * linear solver). Internal to sim/.
+ *
+ * The CVODE state y (SB_NY doubles) is
+ *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
+ *   [SB_Y_AZ, SB_Y_AZ + SRV_NSTATE) the azimuth servo axis (servo/srv_axis.h layout)
+ *   [SB_Y_EL, SB_Y_EL + SRV_NSTATE) the elevation servo axis
+ *   [SB_Y_PLAN, SB_Y_PLAN + 3)      the flight plan (mission/msn_flight.h: north, east, heading)
+ *   [SB_Y_E, SB_NY)                 energy integrals (electrical input, control work, drag
+ *                                   work, disturbance work, servo dissipation, work of the
+ *                                   servo torques on the bodies) */
+#ifndef SCANSIM_SIM_SB_INTERNAL_H
+#define SCANSIM_SIM_SB_INTERNAL_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include "controls.h"
+
+enum {
+    SB_Y_AZ = PLANT_NY,
+    SB_Y_EL = PLANT_NY + SRV_NSTATE,
+    SB_Y_PLAN = PLANT_NY + 2 * SRV_NSTATE,
+    SB_Y_E = SB_Y_PLAN + MSN_NPLAN,
+    SB_E_ELECTRICAL = 0, SB_E_CONTROL = 1, SB_E_DRAG = 2, SB_E_DISTURBANCE = 3,
+    SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6,
+    SB_NY = SB_Y_E + SB_NE
+};
+
+/* Wall time (s) spent in the parts of the engine, and how often the plant was evaluated. */
+typedef struct sb_profile {
+    long plant_evals;   /* plant_deriv and plant_joint_torque_response calls */
+    double plant;       /* in those calls */
+    double controls;    /* in the shared controls and both servo axes (sb_eval_controls) */
+    double linear;      /* in the linear solver's factorisations and solves */
+    double jacobian;    /* in the Jacobian function, its plant and controls parts included */
+} sb_profile;
+
+typedef struct sb_engine {
+    scn_sim *sim;
+    plant *pl;
+    SUNContext ctx;
+    void *cvode;
+    SUNMatrix A;
+    SUNLinearSolver LS;     /* the timed wrapper (sb_linsol.c) around dense_LS */
+    SUNLinearSolver dense_LS;
+    N_Vector y, atol, scratch;
+    long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
+    double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
+    sb_profile prof, prof_seen;
+} sb_engine;
+
+/* Everything one model evaluation computes. */
+typedef struct sb_eval {
+    sim_controls c;
+    srv_outputs out[2];
+    plant_inputs loads;
+    double power[SB_NE];
+} sb_eval;
+
+/* Monotonic wall time (s). */
+double sb_now(void);
+
+/* The model at (t, y) without the plant: the shared controls, both servo axes, the plant's
+ * inputs (ev->loads), the energy integrands; if ydot is not NULL, the rows of ydot from
+ * SB_Y_AZ on (servo, flight plan, energy). Returns 0, or > 0 (a servo state is not finite:
+ * message in the simulation; CVODE may retry a smaller step). */
+int sb_eval_controls(sb_engine *e, double t, const double *y, sb_eval *ev, double *ydot);
+
+/* CVODE's Jacobian function for the structured Jacobian (sb_jacobian.c). */
+int sb_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user_data,
+                N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
+
+/* A linear solver that times inner's setup and solve into *linear_s (s). Returns NULL if
+ * out of memory; freeing it (SUNLinSolFree) frees only the wrapper. */
+SUNLinearSolver sb_timed_linsol(SUNLinearSolver inner, double *linear_s, SUNContext ctx);
+
+#endif
