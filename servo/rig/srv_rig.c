@@ -198,9 +198,22 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     }
     int rc = CVodeInit(mem, cv_rhs, t, y);
     rc |= CVodeSetUserData(mem, &c);
-    rc |= CVodeSStolerances(mem, rtol, atol);
+    /* the axis states' tolerances in physical units (srv_axis_tolerances); the load's angle
+     * and rate and the base angle at atol; the energy integrals (J) at a 1 uJ floor */
+    N_Vector av = N_VClone(y);
+    if (av) {
+        double *a = N_VGetArrayPointer(av);
+        srv_axis_tolerances(cfg->p, atol, a);
+        a[SRV_RIG_THETA_L] = a[SRV_RIG_OMEGA_IN] = a[SRV_RIG_PSI] = atol;
+        for (int k = SRV_RIG_E_IN; k < SRV_RIG_NSTATE; k++) a[k] = fmax(atol, 1e-6);
+    }
+    rc |= av ? CVodeSVtolerances(mem, rtol, av) : -1;
+    N_VDestroy(av); /* CVODE keeps its own copy */
+    /* the gearbox mode is lightly damped: let CVODE lower the BDF order where its stability,
+     * not the accuracy, would limit the step (sim/src/engine_simbody.c) */
+    rc |= CVodeSetStabLimDet(mem, SUNTRUE);
     rc |= CVodeSetLinearSolver(mem, LS, A);
-    rc |= CVodeSetMaxStep(mem, cfg->h_max > 0 ? cfg->h_max : dt_out);
+    if (cfg->h_max > 0) rc |= CVodeSetMaxStep(mem, cfg->h_max);
     rc |= CVodeSetMaxNumSteps(mem, 200000);
     if (cfg->auto_switch) {
         rc |= CVodeRootInit(mem, SRV_NROOT, cv_root);

@@ -69,8 +69,11 @@ typedef struct srv_rig_config {
                                   twist that balances the load torque at t = 0 (docs/model.md 7) */
     double t_end;              /* end time (s) */
     double dt_out;             /* observer interval (s); 0 gives 1e-3 */
-    double rtol, atol;         /* CVODE tolerances; 0 gives 1e-8 and 1e-10 */
-    double h_max;              /* CVODE maximum step (s); 0 gives dt_out */
+    double rtol, atol;         /* CVODE tolerances; 0 gives 1e-8 and 1e-10; atol is that of the
+                                  load's angle (rad) and rate (rad/s), the axis states get
+                                  theirs from it (srv_axis_tolerances) */
+    double h_max;              /* CVODE maximum step (s); 0: no limit (the observer's samples
+                                  come from CVODE's interpolation, not from short steps) */
     srv_rig_demand_fn demand;  /* may be NULL: theta_d = theta0, rate_d = 0, u_ext = 0 */
     srv_rig_rate_fn base_rate; /* may be NULL: r = 0 */
     srv_rig_load_fn load;      /* may be NULL: tau_ext = 0 */

@@ -96,7 +96,10 @@ static void test_end_stop(void **state)
     print_message("end stop: max theta %.5f deg, final %.5f deg, max rate above the ramp limit "
                   "%.4f deg/s\n",
                   r.max_theta / SRV_TEST_DEG, th / SRV_TEST_DEG, r.max_excess / SRV_TEST_DEG);
-    assert_true(r.max_theta <= p.travel);
+    /* the approach to the stop is asymptotic (the permitted rate ramps to 0 there), so the
+     * integrator may overshoot by its own error: the bound is the travel plus the angle's
+     * absolute tolerance (1e-12 rad, c.atol in run()); the overshoot seen is ~1e-13 rad */
+    assert_true(r.max_theta <= p.travel + 1e-12);
     assert_true(fabs(th - p.travel) < 0.1 * SRV_TEST_DEG);
     double J_tot = srv_load_inertia_azimuth() + p.N_2 * p.N_2 * p.J_m;
     double lambda = p.N_2 * p.K_t / (p.G_cs * p.R_cs * J_tot) * p.K_vv;
