@@ -1,3 +1,6 @@
 # Rendering and result files: line plots (PLplot), CSV tables; OSMesa frames and PNG writing come with the renderer issue.
-scansim_module(scansim_render SOURCES src/plot.c src/csv.c)
-target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT ${MATH_LIBRARY})
+# csv_number.cpp wraps double-conversion (C++) behind a C function for csv.c.
+find_package(double-conversion REQUIRED)
+scansim_module(scansim_render SOURCES src/plot.c src/csv.c src/csv_number.cpp)
+target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT ${MATH_LIBRARY}
+  PRIVATE double-conversion::double-conversion)

@@ -11,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev        # off-screen OpenGL frames
   libpng-dev            # PNG writing
   libyaml-dev           # scene and bond-graph files
+  libdouble-conversion-dev  # shortest round-trip numbers in the CSV tables (render/csv.c)
   libplplot-dev plplot-driver-cairo   # plots (PNG through cairo)
   libcmocka-dev         # unit tests
   graphviz              # scansim bg dot | dot -Tpng

@@ -1,6 +1,7 @@
 /* The results files of a run (scansim.h, "results files"): scene.resolved.yaml, timeseries.csv,
- * events.csv, summary.json and the plots. Rows are written whole and flushed as they come, so a
- * run that stops early leaves valid files up to where it stopped; every write is checked. */
+ * events.csv, summary.json and the plots. Rows are written whole (timeseries.csv in blocks of
+ * whole rows, render/csv.h; events.csv flushed as they come), so a run that stops early leaves
+ * valid files up to where it stopped; every write is checked. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
