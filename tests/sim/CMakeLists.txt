@@ -5,3 +5,6 @@ endforeach()
 scansim_add_test(NAME sim_servo_step_vs_rig SOURCES sim_servo_step_vs_rig.c
   LIBS scansim_capi scansim_servo_rig)
 scansim_add_test(NAME sim_pointing_feedforward SOURCES sim_pointing_feedforward.c LIBS scansim_capi)
+# the structured Newton Jacobian against difference quotients (issue 15)
+scansim_add_test(NAME sim_jacobian_agree SOURCES sim_jacobian_agree.c LIBS scansim_capi scansim_servo)
+target_compile_definitions(sim_jacobian_agree PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
