@@ -86,8 +86,7 @@ static void print_row(const char *name, const char *jac, double T, const run_fig
 {
     const scn_stats *s = &f->st;
     double per_plant = s->plant_evals ? s->time_plant / (double)s->plant_evals : 0.0;
-    double other = f->wall - s->time_plant - s->time_controls - s->time_linear -
-                   (s->time_jacobian > 0 ? s->time_jacobian - 0.0 : 0.0);
+    double other = f->wall - s->time_plant - s->time_controls - s->time_linear - s->time_jacobian;
     printf("%-14s %-10s %7.4f %7.0f %6ld %6ld %4ld %4ld %4ld %6ld %5.2f | %6.1f %6.1f %6.1f %6.1f %6.1f | %6.1f\n",
            name, jac, f->wall, T / f->wall, s->steps, s->rhs_evals, s->jac_evals,
            s->err_test_fails, s->nonlin_conv_fails, s->plant_evals, 1e6 * per_plant,
@@ -105,9 +104,11 @@ int main(int argc, char **argv)
         perror("mkdtemp");
         return 1;
     }
-    printf("median of %d runs; times in ms (plant/controls/linear include the Jacobian's own "
-           "share; jac = forming Jacobians; rest = wall - plant - controls - linear - jac, "
-           "mostly CVODE; floor = plant evaluations x the measured cost of one)\n", RUNS);
+    printf("median of %d runs, no outputs; times in ms: plant (Simbody), ctrl (shared controls "
+           "and both servo axes), linalg (dense LU and solves), jac (forming Jacobians, without "
+           "their plant and ctrl calls), rest (wall minus those: CVODE itself, root functions' "
+           "bookkeeping); floor = plant evaluations x the measured cost of one (us/pl); etf, ncf "
+           "= error-test and convergence failures\n", RUNS);
     printf("%-14s %-10s %7s %7s %6s %6s %4s %4s %4s %6s %5s | %6s %6s %6s %6s %6s | %6s\n", "scene",
            "jacobian", "wall_s", "RTF", "steps", "rhs", "jac", "etf", "ncf", "plant", "us/pl",
            "plant", "ctrl", "linalg", "jac", "rest", "floor");
@@ -131,10 +132,19 @@ int main(int argc, char **argv)
         if (bad) break;
         print_row(scn_scene_name(scene), "difference", T, &dq);
         print_row(scn_scene_name(scene), "structured", T, &plain);
-        bad = measure(scene, dir, 0, &outs);
+        /* the outputs as `scansim run` writes them: first without the plots (the CSV tables and
+         * the summary, written while the run goes), then with the scene's defaults */
+        run_figures tables;
+        scn_scene_set(scene, "output.plots", 0, &err);
+        bad = measure(scene, dir, 0, &tables);
+        scn_scene_set(scene, "output.plots", 1, &err);
+        if (!bad) bad = measure(scene, dir, 0, &outs);
         if (!bad)
-            printf("%-14s with the default outputs: %.4f s (%.0fx real time), outputs %.1f ms\n",
-                   scn_scene_name(scene), outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall));
+            printf("%-14s outputs: tables %.4f s (%.0fx real time, +%.1f ms), with the plots "
+                   "%.4f s (%.0fx, plots +%.1f ms)\n",
+                   scn_scene_name(scene), tables.wall, T / tables.wall,
+                   1e3 * (tables.wall - plain.wall), outs.wall, T / outs.wall,
+                   1e3 * (outs.wall - tables.wall));
         if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step")) {
             run_figures pidf;
             bad = measure(scene, NULL, 1, &pidf);

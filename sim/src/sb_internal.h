@@ -36,7 +36,7 @@ typedef struct sb_profile {
     double plant;       /* in those calls */
     double controls;    /* in the shared controls and both servo axes (sb_eval_controls) */
     double linear;      /* in the linear solver's factorisations and solves */
-    double jacobian;    /* in the Jacobian function, its plant and controls parts included */
+    double jacobian;    /* in the Jacobian function, without its plant and controls parts */
 } sb_profile;
 
 typedef struct sb_engine {

@@ -72,7 +72,8 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
 {
     sb_engine *e = user_data;
     (void)fy;
-    const double t_start = sb_now();
+    /* the Jacobian's own time, without its plant and controls evaluations (counted there) */
+    const double t_start = sb_now(), inner0 = e->prof.plant + e->prof.controls;
     const double *y = N_VGetArrayPointer(yv);
     double *yp = N_VGetArrayPointer(tmp1), *c0 = N_VGetArrayPointer(tmp2);
     double *ewt = N_VGetArrayPointer(tmp3);
@@ -132,6 +133,6 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
         for (int k = 0; k < 3; k++) SM_ELEMENT_D(J, PLANT_Y_X + k, PLANT_Y_VX + k) = 1.0;
         cardan_rows(y, J);
     }
-    e->prof.jacobian += sb_now() - t_start;
+    e->prof.jacobian += sb_now() - t_start - (e->prof.plant + e->prof.controls - inner0);
     return 0;
 }

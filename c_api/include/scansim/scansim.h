@@ -250,8 +250,8 @@ typedef struct scn_stats {
     double time_plant;           /* wall time in those evaluations (s) */
     double time_controls;        /* wall time in the shared controls and the servo axes (s) */
     double time_linear;          /* wall time in the linear solver: LU and solves (s) */
-    double time_jacobian;        /* wall time forming Jacobians, their plant and controls
-                                    evaluations included (s) */
+    double time_jacobian;        /* wall time forming Jacobians, without their plant and
+                                    controls evaluations (counted above) (s) */
 } scn_stats;
 
 /* A user servo controller: called every 1/rate seconds with the sensors; writes the command
