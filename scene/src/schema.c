@@ -153,7 +153,9 @@ static const scene_key solver_keys[] = {
          "Newton Jacobian: structured (servo, coupling and kinematics; slow plant terms left "
          "out) or difference quotients of the whole model"),
     NUM(scene_solver, rtol, SCENE_F_POS, "1", "relative tolerance"),
-    NUM(scene_solver, atol, SCENE_F_POS, "state units", "absolute tolerance"),
+    NUM(scene_solver, atol, SCENE_F_POS, "state units",
+        "absolute tolerance; the servo's internal states get theirs from it in their own units "
+        "(docs/solver-speed.md)"),
     NUM(scene_solver, max_step, SCENE_F_NONNEG, "s", "largest step (0 = no limit)"),
     END};
 
