@@ -16,11 +16,63 @@ static void usage(FILE *to)
     fprintf(to,
             "usage: scansim bg analyze FILE [--json]\n"
             "       scansim bg equations FILE\n"
-            "       scansim bg dot FILE            (render with: dot -Tpng -o bg.png)\n"
+            "       scansim bg dot FILE [--power]  (render with: dot -Tpng -o bg.png)\n"
             "       scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
             "simulate writes DIR/bg.csv (t, the outputs, E_stored, P_dissipated) and DIR/bg.png;\n"
             "DIR defaults to out/bg. Every command takes --set NAME=VALUE (repeatable) to\n"
-            "override a parameter of the file.\n");
+            "override a parameter of the file. scansim bg SUBCOMMAND --help says what each does.\n");
+}
+
+/* What each subcommand does and writes (scansim bg SUB --help). */
+static const struct {
+    const char *name, *help;
+} subcommand_help[] = {
+    {"analyze",
+     "usage: scansim bg analyze FILE [--json] [--set NAME=VALUE ...]\n"
+     "Assigns causality (SCAP) to the bond graph in FILE, finds its zero-order causal paths and\n"
+     "chooses break variables. Writes to stdout: elements and bonds, the storage elements in\n"
+     "derivative causality, the ZCPs by class with their ends and bonds, the break variables\n"
+     "and the size of the DAE (differential and algebraic unknowns); with --json one JSON\n"
+     "object with the same content. Warnings (bonds pointing out of an R, C or I) go to\n"
+     "stderr. Exit status 0, or 2 with file:line: element: message on bad input.\n"},
+    {"equations",
+     "usage: scansim bg equations FILE [--set NAME=VALUE ...]\n"
+     "Writes to stdout the sorted causal equations of FILE, one per line with the element that\n"
+     "owns each, then the differential equations d/dt x = rate and the algebraic constraints\n"
+     "0 = z - z* of the break variables.\n"},
+    {"dot",
+     "usage: scansim bg dot FILE [--power] [--set NAME=VALUE ...]\n"
+     "Writes to stdout a Graphviz drawing of FILE: elements, bonds as half-arrows with their\n"
+     "causal strokes, bonds on zero-order causal paths highlighted, signal blocks and\n"
+     "modulations dashed (--power: without them). Render it with\n"
+     "  scansim bg dot FILE | dot -Tpng -o graph.png\n"},
+    {"simulate",
+     "usage: scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
+     "                           [--set NAME=VALUE ...] [--input NAME=VALUE ...]\n"
+     "Solves the bond graph's DAE with SUNDIALS IDA from t = 0 to T seconds (consistent initial\n"
+     "values by IDACalcIC). Writes DIR/bg.csv (column t, one column per output named as in the\n"
+     "file, E_stored in J and P_dissipated in W, one row every D seconds, default T/1000) and\n"
+     "DIR/bg.png (the outputs over time). DIR defaults to out/bg; R and A default to 1e-8 and\n"
+     "1e-10. --input holds the C callback cb(NAME) of the file at VALUE (a model's inputs,\n"
+     "e.g. --input theta_d=0.0873 for servo_axis.yaml).\n"},
+};
+
+/* Prints the help of subcommand sub to stdout and returns 1, or returns 0 if there is none. */
+static int subcommand_usage(const char *sub)
+{
+    for (size_t k = 0; k < sizeof subcommand_help / sizeof subcommand_help[0]; k++)
+        if (!strcmp(sub, subcommand_help[k].name)) {
+            fputs(subcommand_help[k].help, stdout);
+            return 1;
+        }
+    return 0;
+}
+
+static int wants_help(int argc, char **argv)
+{
+    for (int i = 0; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
+    return 0;
 }
 
 #define MAXSET 64
@@ -33,18 +85,18 @@ typedef struct overrides {
     int n;
 } overrides;
 
-/* Parse "NAME=VALUE" into o. Returns 0 or -1 (message printed). */
-static int add_override(overrides *o, const char *arg)
+/* Parse "NAME=VALUE" (of option opt) into o. Returns 0 or -1 (message printed). */
+static int add_pair(overrides *o, const char *opt, const char *arg)
 {
     const char *eq = strchr(arg, '=');
     char *end;
     if (!eq || eq == arg || (size_t)(eq - arg) >= sizeof o->buf[0] || o->n >= MAXSET) {
-        fprintf(stderr, "scansim bg: --set NAME=VALUE (got '%s')\n", arg);
+        fprintf(stderr, "scansim bg: %s NAME=VALUE (got '%s')\n", opt, arg);
         return -1;
     }
     double v = strtod(eq + 1, &end);
     if (end == eq + 1 || *end) {
-        fprintf(stderr, "scansim bg: --set %s: not a number\n", arg);
+        fprintf(stderr, "scansim bg: %s %s: not a number\n", opt, arg);
         return -1;
     }
     memcpy(o->buf[o->n], arg, (size_t)(eq - arg));
@@ -54,7 +106,20 @@ static int add_override(overrides *o, const char *arg)
     return 0;
 }
 
-static bg_model *load(const char *path, const overrides *o)
+static int add_override(overrides *o, const char *arg)
+{
+    return add_pair(o, "--set", arg);
+}
+
+/* A model input held constant (--input): value, derivative 0. */
+static int constant_input(void *user, double t, bg_dual *out)
+{
+    (void)t;
+    *out = (bg_dual){*(const double *)user, 0};
+    return 0;
+}
+
+static bg_model *load(const char *path, const overrides *o, const overrides *inputs)
 {
     char err[512];
     bg_model *m = bg_model_load_with(path, o->names, o->values, o->n, err, sizeof err);
@@ -62,6 +127,13 @@ static bg_model *load(const char *path, const overrides *o)
         fprintf(stderr, "scansim bg: %s\n", err);
         return NULL;
     }
+    for (int k = 0; inputs && k < inputs->n; k++)
+        if (bg_model_set_callback(m, inputs->names[k], constant_input,
+                                  (void *)&inputs->values[k])) {
+            fprintf(stderr, "scansim bg: --input %s: not a name\n", inputs->names[k]);
+            bg_model_destroy(m);
+            return NULL;
+        }
     if (bg_model_analyze(m, err, sizeof err)) {
         fprintf(stderr, "scansim bg: %s\n", err);
         bg_model_destroy(m);
@@ -117,7 +189,7 @@ static int make_dir(const char *dir)
 static int simulate(const char *path, int argc, char **argv)
 {
     bg_sim_options opt = {0};
-    overrides set = {0};
+    overrides set = {0}, inputs = {0};
     const char *dir = "out/bg";
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
@@ -127,8 +199,8 @@ static int simulate(const char *path, int argc, char **argv)
         }
         char *end;
         double v = 0;
-        if (!strcmp(a, "--set")) {
-            if (add_override(&set, argv[i + 1])) return 2;
+        if (!strcmp(a, "--set") || !strcmp(a, "--input")) {
+            if (add_pair(a[2] == 's' ? &set : &inputs, a, argv[i + 1])) return 2;
             i++;
             continue;
         }
@@ -159,7 +231,7 @@ static int simulate(const char *path, int argc, char **argv)
         fprintf(stderr, "scansim bg simulate: --until T (s, > 0) is required\n");
         return 2;
     }
-    bg_model *m = load(path, &set);
+    bg_model *m = load(path, &set, &inputs);
     if (!m) return 2;
     int n = bg_model_output_count(m);
     const char **names = malloc(sizeof(char *) * (size_t)(n + 1));
@@ -233,17 +305,25 @@ int cmd_bg(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const char *sub = argv[1];
+    if (wants_help(argc - 2, argv + 2)) {
+        if (subcommand_usage(sub)) return 0;
+        fprintf(stderr, "scansim bg: unknown subcommand '%s'\n", sub);
+        usage(stderr);
+        return 2;
+    }
     if (argc < 3) {
         usage(stderr);
         return 2;
     }
     const char *path = argv[2];
     if (!strcmp(sub, "simulate")) return simulate(path, argc - 3, argv + 3);
-    int json = 0;
+    int json = 0, power_only = 0;
     overrides set = {0};
     for (int i = 3; i < argc; i++) {
         if (!strcmp(argv[i], "--json") && !strcmp(sub, "analyze")) {
             json = 1;
+        } else if (!strcmp(argv[i], "--power") && !strcmp(sub, "dot")) {
+            power_only = 1;
         } else if (!strcmp(argv[i], "--set") && i + 1 < argc) {
             if (add_override(&set, argv[++i])) return 2;
         } else {
@@ -256,11 +336,13 @@ int cmd_bg(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    bg_model *m = load(path, &set);
+    bg_model *m = load(path, &set, NULL);
     if (!m) return 2;
     int rc = !strcmp(sub, "analyze")     ? bg_model_write_analysis(m, stdout, json)
              : !strcmp(sub, "equations") ? bg_model_write_equations(m, stdout)
-                                         : bg_model_write_dot(m, stdout);
+                                         : bg_model_write_dot_options(m, stdout,
+                                                                     power_only ? BG_DOT_POWER_ONLY
+                                                                                : 0);
     bg_model_destroy(m);
     return rc ? 1 : 0;
 }

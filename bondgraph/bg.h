@@ -56,7 +56,8 @@ typedef enum bg_type {
     BG_MGY,
     BG_ZERO,
     BG_ONE,
-    BG_INT, /* signal integrator: y' = u, state y */
+    BG_SPLIT, /* one multibond and the bonds of its components (their causalities may differ) */
+    BG_INT,   /* signal integrator: y' = u, state y */
     BG_FUN, /* signal function: y = expression (gain, sum, product are written as one) */
     BG_NTYPES
 } bg_type;
@@ -99,7 +100,7 @@ void bg_model_destroy(bg_model *m);
  * (may be NULL). */
 bg_model *bg_model_load(const char *path, char *err, size_t errlen);
 
-/* Load a YAML bond graph with n (<= 64) parameters overridden: names[k] takes values[k]
+/* Load a YAML bond graph with n parameters overridden: names[k] takes values[k]
  * instead of the file's value (later parameters and expressions use the new value). A name
  * the file does not define is an error. Returns NULL on failure with a message in err. */
 bg_model *bg_model_load_with(const char *path, const char *const *names, const double *values,
@@ -143,8 +144,14 @@ int bg_model_fix_causality(bg_model *m, const char *element, bg_fixed c, char *e
 int bg_model_add_bond(bg_model *m, const char *from, const char *to, const char *name, char *err,
                       size_t errlen);
 
-/* Add an output expression (its text names its CSV column). Returns its index or < 0. */
+/* Add an output expression (its text names its CSV column); an earlier analysis is discarded
+ * (analyse again). Returns its index or < 0. */
 int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen);
+
+/* Add an output column called name (letters, digits, _) with the value of expression text.
+ * Returns its index or < 0 with a message. */
+int bg_model_add_named_output(bg_model *m, const char *name, const char *text, char *err,
+                              size_t errlen);
 
 /* A C callback usable in expressions as cb(name): returns the value and its time derivative
  * at time t through *out. Returns 0 ok, > 0 recoverable, < 0 stop. It is called at IDA's
@@ -152,9 +159,32 @@ int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
  * what the caller set between steps, with no state of its own that assumes time moves on. */
 typedef int (*bg_callback)(void *user, double t, bg_dual *out);
 
-/* Register callback fn under name (for cb(name) in expressions added afterwards). Returns 0
- * or < 0. */
+/* Register callback fn under name, for cb(name) in expressions: before bg_model_analyze (a
+ * file may be loaded first; analysis works without callbacks, a simulation needs every one
+ * and names the missing one). Returns 0 or < 0. */
 int bg_model_set_callback(bg_model *m, const char *name, bg_callback fn, void *user);
+
+/* Declare a discrete variable name with its initial value: expressions read it as d(name)
+ * (value, derivative 0); it is constant during integration and changed between steps with
+ * bg_sim_set_discrete() (a mode, a sampled controller output, a switch). Declare it before
+ * the expressions that use it are analysed. Returns its index (>= 0) or < 0 (bad or duplicate
+ * name) with a message. */
+int bg_model_add_discrete(bg_model *m, const char *name, double value, char *err, size_t errlen);
+
+/* Add an event: when expression `when` (of t and the model's variables) crosses zero rising
+ * (direction +1), falling (-1) or either way (0), the simulation stops there, applies the
+ * event's assignments (bg_model_event_action) and restarts; initially != 0 also fires it at
+ * t = 0 when `when` is already past the crossing (> 0 for +1, < 0 for -1). Returns its index
+ * or < 0 with a message. */
+int bg_model_add_event(bg_model *m, const char *when, int direction, int initially, char *err,
+                       size_t errlen);
+
+/* Assignment of event k: target, a discrete variable or an element with a state (component
+ * comp: an integrator's output, a storage element's q or p in integral causality), takes the
+ * value of expression text, evaluated with all of the event's values before any is assigned.
+ * Returns 0 or < 0 with a message. */
+int bg_model_event_action(bg_model *m, int event, const char *target, int comp, const char *text,
+                          char *err, size_t errlen);
 
 /* ---- analysis ---------------------------------------------------------------------- */
 
@@ -188,6 +218,22 @@ int bg_model_zcp(const bg_model *m, int k, bg_zcp_class *cls, const char **end1,
 /* Index of element name, or -1. */
 int bg_model_find_element(const bg_model *m, const char *name);
 
+/* Number of elements (0 for NULL). */
+int bg_model_element_count(const bg_model *m);
+
+/* Element k (0 <= k < count): its name and type (either may be NULL). Returns 0 or
+ * BG_ERR_ARGUMENT. */
+int bg_model_element(const bg_model *m, int k, const char **name, bg_type *type);
+
+/* Number of bonds (0 for NULL). */
+int bg_model_bond_count(const bg_model *m);
+
+/* Bond k (0 <= k < count) as written in the model: its name, the element names it runs from
+ * and to (the half-arrow points to "to") and its dimension; any pointer may be NULL. Returns 0
+ * or BG_ERR_ARGUMENT. */
+int bg_model_bond(const bg_model *m, int k, const char **name, const char **from, const char **to,
+                  int *dim);
+
 /* Nonzero when the element is a storage element put in derivative causality by analysis. */
 int bg_model_is_derivative(const bg_model *m, const char *element);
 
@@ -205,7 +251,23 @@ int bg_model_write_equations(const bg_model *m, FILE *out);
 /* Graphviz DOT of the graph: half-arrows, causal strokes, ZCP bonds highlighted. */
 int bg_model_write_dot(const bg_model *m, FILE *out);
 
+/* Options of bg_model_write_dot_options. */
+enum {
+    BG_DOT_POWER_ONLY = 1 /* leave out the signal blocks and the modulation edges */
+};
+
+/* bg_model_write_dot with flags (BG_DOT_*). Returns 0 or < 0. */
+int bg_model_write_dot_options(const bg_model *m, FILE *out, int flags);
+
 /* ---- simulation -------------------------------------------------------------------- */
+
+/* Jacobian of the DAE for IDA's Newton iteration. */
+enum {
+    BG_JAC_COLORED = 0, /* difference quotients over groups of structurally independent
+                         * unknowns (the pattern from the sorted equations): one residual per
+                         * group instead of one per unknown */
+    BG_JAC_DENSE_DQ = 1 /* IDA's own dense difference quotient (one residual per unknown) */
+};
 
 /* Options of bg_simulate(); zero fields take the defaults shown. */
 typedef struct bg_sim_options {
@@ -214,6 +276,7 @@ typedef struct bg_sim_options {
     double rtol;     /* 0: 1e-8 */
     double atol;     /* 0: 1e-10 */
     double max_step; /* 0: no limit */
+    int jacobian;    /* BG_JAC_*: 0 (BG_JAC_COLORED) the default */
 } bg_sim_options;
 
 /* Number of output columns written per sample: outputs, then total stored energy (J) and
@@ -260,7 +323,15 @@ int bg_sim_reset(bg_sim *s, char *err, size_t errlen);
 /* Current time (s); NaN for NULL. */
 double bg_sim_time(const bg_sim *s);
 
-/* IDA steps taken so far (0 for a model without unknowns or NULL). */
+/* Residual evaluations so far, over all resets: IDA's own, those of its difference-quotient
+ * Jacobian, and those of the grouped Jacobian (0 for NULL). */
+long bg_sim_residual_evals(const bg_sim *s);
+
+/* Residual evaluations per Jacobian: the number of column groups with BG_JAC_COLORED, the
+ * number of unknowns with IDA's dense difference quotient (0 for NULL or no unknowns). */
+int bg_sim_jacobian_groups(const bg_sim *s);
+
+/* IDA steps taken so far, over all resets (0 for a model without unknowns or NULL). */
 long bg_sim_steps(const bg_sim *s);
 
 /* Copy the unknowns y and y' (either may be NULL). Returns their number, or < 0. */
@@ -268,6 +339,47 @@ int bg_sim_state(const bg_sim *s, double *y, double *yp);
 
 /* Free; safe on NULL. */
 void bg_sim_destroy(bg_sim *s);
+
+/* Number of the model's events applied so far (its section events; 0 for NULL). */
+long bg_sim_event_count(const bg_sim *s);
+
+/* Status of bg_sim_advance when it stopped at a root of a root function (information, > 0). */
+#define BG_ROOT 1
+
+/* Root functions: fill g[0..nroots-1] at time t from the output columns (outputs[0..n-1], as
+ * bg_sim_outputs gives them, at IDA's trial point). Return 0, or < 0 to stop the run. Called
+ * at IDA's trial times, not in increasing order: a function of its arguments only. */
+typedef int (*bg_root_fn)(void *user, double t, const double *outputs, int n, double *g);
+
+/* Find roots of fn's nroots functions during bg_sim_advance: it then stops at the first root
+ * and returns BG_ROOT. direction (may be NULL: both) gives per function +1 (only rising
+ * zero-crossings), -1 (only falling) or 0 (both). nroots 0 removes the root functions.
+ * Returns 0 or < 0 (BG_ERR_ARGUMENT; a model without unknowns cannot find roots). */
+int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn, void *user,
+                     char *err, size_t errlen);
+
+/* After bg_sim_advance returned BG_ROOT: found[k] = +1 where function k crossed rising, -1
+ * falling, 0 not (nroots entries). Returns 0 or < 0. */
+int bg_sim_roots_found(const bg_sim *s, int *found);
+
+/* A time IDA must not step beyond (s): the next scheduled discontinuity (an event, a
+ * controller sample), so that bg_sim_advance(s, t_stop) ends exactly there without having
+ * integrated through the change. 0 clears it (back to the options' t_end). Returns 0 or < 0. */
+int bg_sim_set_stop_time(bg_sim *s, double t_stop);
+
+/* Set discrete variable name to value from the current time on. The change is a
+ * discontinuity: call bg_sim_reset() before advancing again. Returns 0 or < 0
+ * (BG_ERR_ARGUMENT: no such discrete variable). */
+int bg_sim_set_discrete(bg_sim *s, const char *name, double value);
+
+/* Set component comp (0-based) of the state of element (an integrator's output, or the q/p of a
+ * storage element in integral causality) to value, e.g. an integral reset at a mode switch; a
+ * discontinuity: call bg_sim_reset() before advancing. Returns 0 or BG_ERR_ARGUMENT (no such
+ * state). */
+int bg_sim_set_state(bg_sim *s, const char *element, int comp, double value);
+
+/* Current value of discrete variable name (NaN if there is none). */
+double bg_sim_discrete(const bg_sim *s, const char *name);
 
 /* Evaluate the residual F(t, y, y') once (for benchmarks and tests): n unknowns in y, yp,
  * res (n from bg_model_summary: differential + algebraic). Returns 0 or < 0. */

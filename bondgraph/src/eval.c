@@ -25,6 +25,8 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
         v[m->state_var[i]] = (bg_dual){y[i], yp[i]};
     for (int k = 0; k < m->nbreaks; k++)
         v[m->break_var[k]] = (bg_dual){y[m->nstates + k], yp[m->nstates + k]};
+    for (int k = 0; k < m->ndiscs; k++)
+        v[m->discs[k].slot] = (bg_dual){m->discs[k].value, 0};
     for (int i = 0; i < m->neqs; i++) {
         const bg_eq *q = &m->eqs[i];
         const int *s = m->srcs + q->src0;
@@ -78,6 +80,11 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
     return m->cb_failed;
 }
 
+double bg_eval_expr(bg_model *m, const bg_expr *x, double t)
+{
+    return x ? bg_expr_eval(x, t, m->vals, cb_eval, m).v : NAN;
+}
+
 void bg_residual_from_vals(const bg_model *m, const double *yp, const double *y, double *res)
 {
     const bg_dual *v = m->vals;
@@ -118,7 +125,7 @@ void bg_outputs_from_vals(bg_model *m, double t, double *out)
                 P += v[b->e_var + c].v * v[b->f_var + c].v * bg_bond_sign(m, el->bonds[0], e);
         }
         if (el->type == BG_ZERO || el->type == BG_ONE || el->type == BG_TF || el->type == BG_GY ||
-            el->type == BG_MTF || el->type == BG_MGY) {
+            el->type == BG_MTF || el->type == BG_MGY || el->type == BG_SPLIT) {
             double sum = 0, big = 0;
             for (int k = 0; k < el->nbonds; k++) {
                 const bg_bond *b = &m->bonds[el->bonds[k]];

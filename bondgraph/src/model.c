@@ -1,5 +1,6 @@
 /* Building a bond-graph model: parameters, elements, fields, bonds, outputs, callbacks. */
 #include "bondgraph/src/bg_internal.h"
+#include "bondgraph/src/vexpr.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -8,7 +9,8 @@
 
 static const char *const type_names[BG_NTYPES] = {"Se",  "Sf", "MSe", "MSf",        "R",
                                                   "C",   "I",  "TF",  "GY",         "MTF",
-                                                  "MGY", "0",  "1",   "integrator", "function"};
+                                                  "MGY", "0",  "1",   "split",      "integrator",
+                                                  "function"};
 
 const char *bg_type_name(bg_type t)
 {
@@ -109,12 +111,91 @@ void bg_model_destroy(bg_model *m)
     free(m->outputs);
     free(m->params);
     free(m->cbs);
+    free(m->discs);
+    for (int k = 0; k < m->nevents; k++) {
+        bg_expr_free(m->events[k].when);
+        for (int a = 0; a < m->events[k].nact; a++)
+            bg_expr_free(m->events[k].value[a]);
+    }
+    free(m->events);
     free(m);
+}
+
+/* A name of the file of scope s in the model's terms: replaced (a name of the including file)
+ * or prefixed, then through the including file's own scope; NULL when left out. */
+static const char *scope_name(const bg_scope *s, const char *name, char *buf, size_t n)
+{
+    if (!s || !s->active || !name) return name;
+    const char *mid = NULL;
+    char tmp[2 * BG_NAME];
+    int replaced = 0;
+    for (int k = 0; k < s->n && !replaced; k++)
+        if (!strcmp(s->from[k], name)) {
+            mid = s->to[k];
+            replaced = 1;
+        }
+    if (!replaced) {
+        snprintf(tmp, sizeof tmp, "%.63s%.63s", s->prefix, name);
+        mid = tmp;
+    }
+    if (!mid) return NULL;
+    if (!s->parent) {
+        if (mid != buf) snprintf(buf, n, "%s", mid);
+        return buf;
+    }
+    char up[2 * BG_NAME];
+    snprintf(up, sizeof up, "%s", mid);
+    return scope_name(s->parent, up, buf, n);
+}
+
+const char *bg_scoped_name(const bg_model *m, const char *name, char *buf, size_t n)
+{
+    return m->scope.active ? scope_name(&m->scope, name, buf, n) : name;
+}
+
+/* Nonzero when the file of scope s, or one including it, replaces name. */
+static int scope_replaced(const bg_scope *s, const char *name)
+{
+    if (!s || !s->active) return 0;
+    for (int k = 0; k < s->n; k++)
+        if (!strcmp(s->from[k], name)) return 1;
+    char mid[2 * BG_NAME];
+    snprintf(mid, sizeof mid, "%.63s%.63s", s->prefix, name);
+    return scope_replaced(s->parent, mid);
+}
+
+int bg_scope_replaced(const bg_model *m, const char *name)
+{
+    return scope_replaced(&m->scope, name);
+}
+
+/* Inside an include, the references of x are renamed to the model's names. Returns 0 or
+ * BG_ERR_INPUT (a reference to an element the include leaves out). */
+static int scope_expr(bg_model *m, bg_expr *x, const char *who, char *err, size_t errlen)
+{
+    if (!m->scope.active) return 0;
+    for (int k = 0; k < bg_expr_nrefs(x); k++) {
+        const char *nm;
+        bg_expr_ref(x, k, &nm);
+        char buf[2 * BG_NAME];
+        const char *to = bg_scoped_name(m, nm, buf, sizeof buf);
+        if (!to)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who,
+                           "refers to %s, which the include leaves out", nm);
+        if (strlen(to) >= BG_NAME)
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who,
+                           "%s: name too long with the include's prefix", nm);
+        bg_expr_rename_ref(x, k, to);
+    }
+    return 0;
 }
 
 int bg_param_lookup_model(void *ctx, const char *name, double *value)
 {
     const bg_model *m = ctx;
+    char buf[2 * BG_NAME];
+    if (m->scope.active) name = bg_scoped_name(m, name, buf, sizeof buf); /* its own only */
+    if (!name) return 0;
     for (int i = 0; i < m->nparams; i++)
         if (!strcmp(m->params[i].name, name)) {
             *value = m->params[i].value;
@@ -235,23 +316,17 @@ static const char *init_field(bg_type t)
     }
 }
 
-/* Bind the cb(name) references of x to registered callbacks. Returns NULL, or the name of
- * the first callback that is not registered. */
-static const char *bind_callbacks(const bg_model *m, bg_expr *x)
+/* Parse one entry of field (scalar or matrix) of element i; checks what the type allows. */
+/* References to the model's variables, not counting discrete variables d(name) (constant
+ * between events, like a parameter: an Se or Sf may use them). */
+static int model_refs(const bg_expr *x)
 {
-    for (int k = 0; k < bg_expr_nrefs(x); k++) {
-        const char *nm;
-        if (bg_expr_ref(x, k, &nm) != BG_REF_CB) continue;
-        int found = -1;
-        for (int c = 0; c < m->ncbs; c++)
-            if (!strcmp(m->cbs[c].name, nm)) found = c;
-        if (found < 0) return nm;
-        bg_expr_set_slot(x, k, found);
-    }
-    return NULL;
+    int n = 0;
+    for (int k = 0; k < bg_expr_nrefs(x); k++)
+        n += bg_expr_ref(x, k, NULL) != BG_REF_D;
+    return n;
 }
 
-/* Parse one entry of field (scalar or matrix) of element i; checks what the type allows. */
 static int parse_entry(bg_model *m, int i, const char *field, const char *text, int is_init,
                        bg_expr **out, char *err, size_t errlen)
 {
@@ -264,24 +339,22 @@ static int parse_entry(bg_model *m, int i, const char *field, const char *text, 
         return bg_fail(err, errlen, BG_ERR_INPUT, m, line, element,
                        "%s: bad expression \"%.60s%s\": %s", field, text,
                        strlen(text) > 60 ? "..." : "", msg);
+    int src = scope_expr(m, x, element, err, errlen);
+    if (src) {
+        bg_expr_free(x);
+        return src;
+    }
     const char *why = NULL;
     if (is_init && !bg_expr_is_const(x))
         why = "an initial value must be a number or an expression of parameters";
     else if (!is_init && (e->type == BG_TF || e->type == BG_GY) && !bg_expr_is_const(x))
         why = "a TF or GY ratio is constant (use MTF or MGY for a modulated one)";
-    else if (!is_init && (e->type == BG_SE || e->type == BG_SF) && bg_expr_nrefs(x) > 0)
+    else if (!is_init && (e->type == BG_SE || e->type == BG_SF) && model_refs(x) > 0)
         why =
             "an Se or Sf depends on t and parameters only (use MSe or MSf for a modulated source)";
     if (why) {
         bg_expr_free(x);
         return bg_fail(err, errlen, BG_ERR_INPUT, m, line, element, "%s: %s", field, why);
-    }
-    const char *missing = bind_callbacks(m, x);
-    if (missing) {
-        int rc = bg_fail(err, errlen, BG_ERR_INPUT, m, line, element,
-                         "%s: no C callback registered as '%s'", field, missing);
-        bg_expr_free(x); /* after the message: missing points into x */
-        return rc;
     }
     *out = x;
     return 0;
@@ -294,9 +367,20 @@ static int field_kind(bg_model *m, int i, const char *field, char *err, size_t e
     const char *pf = par_field(e->type), *inf = init_field(e->type);
     if (inf && !strcmp(field, inf)) return 1;
     if (pf && !strcmp(field, pf)) return 0;
+    /* every field the element takes, the loader's own (causality, orthogonal) included */
+    char takes[96] = "";
+    const char *all[] = {pf, inf,
+                         (e->type == BG_R || e->type == BG_C || e->type == BG_I) ? "causality"
+                                                                                 : NULL,
+                         (e->type == BG_MTF || e->type == BG_MGY) ? "orthogonal" : NULL};
+    for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
+        if (all[k]) {
+            if (takes[0]) strncat(takes, ", ", sizeof takes - strlen(takes) - 1);
+            strncat(takes, all[k], sizeof takes - strlen(takes) - 1);
+        }
     bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line ? m->cur_line : e->line, e->name,
-            "field '%s' does not belong to a %s element%s%s%s%s", field, bg_type_name(e->type),
-            pf ? " (it takes " : "", pf ? pf : "", inf ? ", " : "", inf ? inf : (pf ? ")" : ""));
+            "field '%s' does not belong to element type %s (%s%s)", field,
+            bg_type_name(e->type), takes[0] ? "it takes " : "it takes no fields", takes);
     return -1;
 }
 
@@ -312,12 +396,28 @@ int bg_model_set_field(bg_model *m, const char *element, const char *field, cons
                        char *err, size_t errlen)
 {
     if (!m || !element || !field || !text) return BG_ERR_ARGUMENT;
+    if (bg_vexpr_is_vector(text)) { /* cross(...), Rzyx(...): a vector or matrix field */
+        char **entries, msg[200];
+        int rows, cols;
+        if (bg_vexpr_expand(text, &entries, &rows, &cols, msg, sizeof msg))
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element,
+                           "%s: bad vector expression \"%s\": %s", field, text, msg);
+        int e = bg_find_elem(m, element);
+        if (e >= 0 && (m->elems[e].type == BG_FUN || m->elems[e].type == BG_INT) && cols > 1) {
+            rows *= cols; /* a signal block holds a matrix as its entries, row-major */
+            cols = 1;
+        }
+        int rc = bg_model_set_matrix(m, element, field, rows, cols, (const char *const *)entries,
+                                     err, errlen);
+        bg_vexpr_free(entries, rows * cols);
+        return rc;
+    }
     int i = bg_find_elem(m, element);
     if (i < 0)
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, element, "unknown element");
     int kind = field_kind(m, i, field, err, errlen);
     if (kind < 0) return BG_ERR_INPUT;
-    bg_expr *x;
+    bg_expr *x = NULL;
     int rc = parse_entry(m, i, field, text, kind, &x, err, errlen);
     if (rc) return rc;
     bg_elem *e = &m->elems[i];
@@ -467,23 +567,26 @@ int bg_model_add_bond(bg_model *m, const char *from, const char *to, const char 
 int bg_model_add_output(bg_model *m, const char *text, char *err, size_t errlen)
 {
     if (!m || !text) return BG_ERR_ARGUMENT;
+    bg_clear_analysis(m); /* the columns change: analyse again */
     char msg[200];
     bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, m, msg, sizeof msg);
     if (!x)
         return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
                        "bad expression \"%.60s%s\": %s", text, strlen(text) > 60 ? "..." : "", msg);
-    const char *missing = bind_callbacks(m, x);
-    if (missing) {
-        int rc = bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
-                         "no C callback registered as '%s'", missing);
-        bg_expr_free(x); /* after the message: missing points into x */
-        return rc;
+    if (scope_expr(m, x, "outputs", err, errlen)) {
+        bg_expr_free(x);
+        return BG_ERR_INPUT;
     }
+
     if (grow((void **)&m->outputs, &m->capoutputs, m->noutputs + 1, sizeof *m->outputs)) {
         bg_expr_free(x);
         return BG_ERR_NOMEM;
     }
     m->outputs[m->noutputs].x = x;
+    m->outputs[m->noutputs].name[0] = 0;
+    if (m->scope.active) /* an included file's column: its text under the prefix */
+        snprintf(m->outputs[m->noutputs].name, sizeof m->outputs[0].name, "%.31s%.32s",
+                 m->scope.full_prefix, text);
     m->outputs[m->noutputs].line = m->cur_line;
     m->analyzed = 0;
     return m->noutputs++;
@@ -524,4 +627,164 @@ int bg_elem_sets_effort(const bg_model *m, int e, int b)
     const bg_bond *bd = &m->bonds[b];
     if (bd->eset == BG_END_NONE) return 0;
     return (bd->eset == BG_END_FROM ? bd->from : bd->to) == e;
+}
+
+int bg_bond_outward(const bg_model *m, int b)
+{
+    const bg_bond *bd = &m->bonds[b];
+    bg_type t = m->elems[bd->from].type;
+    return (t == BG_R || t == BG_C || t == BG_I) && bd->from != bd->to;
+}
+
+int bg_model_element_count(const bg_model *m)
+{
+    return m ? m->nelems : 0;
+}
+
+int bg_model_element(const bg_model *m, int k, const char **name, bg_type *type)
+{
+    if (!m || k < 0 || k >= m->nelems) return BG_ERR_ARGUMENT;
+    if (name) *name = m->elems[k].name;
+    if (type) *type = m->elems[k].type;
+    return 0;
+}
+
+int bg_model_bond_count(const bg_model *m)
+{
+    return m ? m->nbonds : 0;
+}
+
+int bg_model_bond(const bg_model *m, int k, const char **name, const char **from, const char **to,
+                  int *dim)
+{
+    if (!m || k < 0 || k >= m->nbonds) return BG_ERR_ARGUMENT;
+    const bg_bond *b = &m->bonds[k];
+    if (name) *name = b->name;
+    if (from) *from = m->elems[b->from].name;
+    if (to) *to = m->elems[b->to].name;
+    if (dim) *dim = b->dim;
+    return 0;
+}
+
+int bg_model_add_discrete(bg_model *m, const char *name, double value, char *err, size_t errlen)
+{
+    if (!m || !name) return BG_ERR_ARGUMENT;
+    if (!valid_name(name))
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "discrete",
+                       "'%s' is not a name (letters, digits, _)", name);
+    for (int k = 0; k < m->ndiscs; k++)
+        if (!strcmp(m->discs[k].name, name))
+            return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "discrete",
+                           "'%s' is declared twice", name);
+    if (m->ndiscs == m->capdiscs) {
+        int c = m->capdiscs ? 2 * m->capdiscs : 8;
+        bg_discrete *d = realloc(m->discs, sizeof *d * (size_t)c);
+        if (!d) return BG_ERR_NOMEM;
+        m->discs = d;
+        m->capdiscs = c;
+    }
+    bg_discrete *d = &m->discs[m->ndiscs];
+    memset(d, 0, sizeof *d);
+    snprintf(d->name, sizeof d->name, "%s", name);
+    d->initial = d->value = value;
+    d->slot = -1;
+    return m->ndiscs++;
+}
+
+int bg_find_discrete(const bg_model *m, const char *name)
+{
+    for (int k = 0; k < m->ndiscs; k++)
+        if (!strcmp(m->discs[k].name, name)) return k;
+    return -1;
+}
+
+int bg_find_callback(const bg_model *m, const char *name)
+{
+    for (int c = 0; c < m->ncbs; c++)
+        if (!strcmp(m->cbs[c].name, name)) return c;
+    return -1;
+}
+
+int bg_model_add_named_output(bg_model *m, const char *name, const char *text, char *err,
+                              size_t errlen)
+{
+    if (!m || !name || !text) return BG_ERR_ARGUMENT;
+    if (!valid_name(name))
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "outputs",
+                       "'%s' is not a column name (letters, digits, _)", name);
+    int o = bg_model_add_output(m, text, err, errlen);
+    if (o >= 0)
+        snprintf(m->outputs[o].name, sizeof m->outputs[o].name, "%s%s",
+                 m->scope.active ? m->scope.full_prefix : "", name);
+    return o;
+}
+
+/* An expression of the model's variables (an event's condition or value), renamed inside an
+ * include; NULL with a message naming who. */
+static bg_expr *model_expr(bg_model *m, const char *text, const char *who, char *err,
+                           size_t errlen)
+{
+    char msg[200];
+    bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, m, msg, sizeof msg);
+    if (!x) {
+        bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, who, "bad expression \"%.60s%s\": %s",
+                text, strlen(text) > 60 ? "..." : "", msg);
+        return NULL;
+    }
+    if (scope_expr(m, x, who, err, errlen)) {
+        bg_expr_free(x);
+        return NULL;
+    }
+    return x;
+}
+
+int bg_model_add_event(bg_model *m, const char *when, int direction, int initially, char *err,
+                       size_t errlen)
+{
+    if (!m || !when || direction < -1 || direction > 1) return BG_ERR_ARGUMENT;
+    bg_expr *x = model_expr(m, when, "events", err, errlen);
+    if (!x) return BG_ERR_INPUT;
+    bg_event *n = realloc(m->events, sizeof *n * (size_t)(m->nevents + 1));
+    if (!n) {
+        bg_expr_free(x);
+        return BG_ERR_NOMEM;
+    }
+    m->events = n;
+    bg_event *e = &m->events[m->nevents];
+    memset(e, 0, sizeof *e);
+    e->when = x;
+    e->direction = direction;
+    e->initially = initially != 0;
+    e->line = m->cur_line;
+    bg_clear_analysis(m);
+    return m->nevents++;
+}
+
+int bg_model_event_action(bg_model *m, int event, const char *target, int comp, const char *text,
+                          char *err, size_t errlen)
+{
+    if (!m || event < 0 || event >= m->nevents || !target || !text || comp < 0)
+        return BG_ERR_ARGUMENT;
+    bg_event *e = &m->events[event];
+    if (e->nact == BG_EVENT_MAXACT)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events",
+                       "at most %d assignments per event", BG_EVENT_MAXACT);
+    char buf[2 * BG_NAME];
+    const char *name = bg_scoped_name(m, target, buf, sizeof buf);
+    if (!name || strlen(name) >= BG_NAME)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events", "%s: not a name here",
+                       target);
+    int disc = bg_find_discrete(m, name) >= 0, elem = bg_find_elem(m, name) >= 0;
+    if (!disc && !elem)
+        return bg_fail(err, errlen, BG_ERR_INPUT, m, m->cur_line, "events",
+                       "%s: neither a discrete variable nor an element", name);
+    bg_expr *x = model_expr(m, text, "events", err, errlen);
+    if (!x) return BG_ERR_INPUT;
+    int a = e->nact++;
+    e->is_state[a] = !disc;
+    snprintf(e->target[a], sizeof e->target[a], "%s", name);
+    e->comp[a] = comp;
+    e->value[a] = x;
+    bg_clear_analysis(m);
+    return 0;
 }

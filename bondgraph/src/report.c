@@ -94,7 +94,16 @@ int bg_model_write_analysis(const bg_model *m, FILE *out, int json)
             fprintf(out, " (not free initial values: they set the start of the loop's break "
                          "variables, or must equal the value the model fixes at t = 0; checked "
                          "when the simulation starts)");
-        fprintf(out, "\nzero-order causal paths (%d%s):\n", m->nzcps,
+        fprintf(out, "\nzero-order causal paths (%d", m->nzcps);
+        int by_class[5] = {0}, sep = 0;
+        for (int k = 0; k < m->nzcps; k++)
+            if (m->zcps[k].cls >= 1 && m->zcps[k].cls <= 4) by_class[m->zcps[k].cls]++;
+        for (int c = 1; c <= 4; c++)
+            if (by_class[c]) {
+                fprintf(out, "%s class %d: %d", sep ? "," : ";", c, by_class[c]);
+                sep = 1;
+            }
+        fprintf(out, "%s):\n",
                 m->zcp_truncated ? ", enumeration stopped at a bound: more exist" : "");
         for (int k = 0; k < m->nzcps; k++) {
             const bg_zcp *z = &m->zcps[k];
@@ -181,13 +190,6 @@ int bg_model_write_analysis(const bg_model *m, FILE *out, int json)
     fprintf(out, "],\n \"dae\": {\"differential\": %d, \"algebraic\": %d}}\n", s.differential,
             s.algebraic);
     return ferror(out) ? BG_ERR_IO : 0;
-}
-
-int bg_bond_outward(const bg_model *m, int b)
-{
-    const bg_bond *bd = &m->bonds[b];
-    bg_type t = m->elems[bd->from].type;
-    return (t == BG_R || t == BG_C || t == BG_I) && bd->from != bd->to;
 }
 
 int bg_model_write_warnings(const bg_model *m, FILE *out)
@@ -278,6 +280,11 @@ int bg_model_write_equations(const bg_model *m, FILE *out)
 
 int bg_model_write_dot(const bg_model *m, FILE *out)
 {
+    return bg_model_write_dot_options(m, out, 0);
+}
+
+int bg_model_write_dot_options(const bg_model *m, FILE *out, int flags)
+{
     if (!m || !out) return BG_ERR_ARGUMENT;
     if (!m->analyzed) return BG_ERR_STATE;
     fprintf(out,
@@ -308,7 +315,8 @@ int bg_model_write_dot(const bg_model *m, FILE *out)
                 : bd->dim > 1 ? ", penwidth=3" /* a multibond: a heavy line */
                               : "");
     }
-    for (int e = 0; e < m->nelems; e++) { /* signals: blocks and modulations, dashed */
+    for (int e = 0; e < m->nelems && !(flags & BG_DOT_POWER_ONLY); e++) {
+        /* signals: blocks and modulations, dashed */
         const bg_elem *el = &m->elems[e];
         if (el->type >= BG_INT)
             fprintf(out, "  \"%s\" [shape=box, label=\"%s:%s\"];\n", el->name,

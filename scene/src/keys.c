@@ -53,6 +53,7 @@ int scn_scene_set(scn_scene *s, const char *key, double value, scn_error *err)
     } else
         rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "takes a name or text: use scn_scene_set_text");
     if (rc == 0) {
+        scene_mark_explicit(c, key);
         scene_normalize(c);
         rc = commit(s, c, err);
     }
@@ -122,6 +123,17 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
             return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "expected a number, got '%s'", text);
         return scn_scene_set(s, key, x, err);
     }
+    if (k->kind == SCENE_K_STRING) { /* text is the value itself, not YAML to parse */
+        if (strlen(text) >= k->size)
+            return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "longer than %zu characters", k->size - 1);
+        scn_scene *c = scn_scene_copy(s);
+        if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+        snprintf((char *)c + ((char *)v - (char *)s), k->size, "%s", text);
+        scene_normalize(c);
+        int rc = commit(s, c, err);
+        free(c);
+        return rc;
+    }
     if (strchr(text, '\n'))
         return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "a value on one line, please");
     char yaml[1024];
@@ -162,11 +174,26 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
         }
         break;
     case SCENE_K_STEPS:
+    case SCENE_K_LIST:
+    case SCENE_K_POINTS:
         if (comp < 0) {
-            snprintf(buf, len, "%d steps", *(int *)v);
+            /* v is the count at k->offset inside its section */
+            if (scene_flow_text(k, (const char *)v - k->offset, buf, len))
+                return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "too long for the buffer");
             return SCN_OK;
         }
         break;
+    case SCENE_K_DERIVED: {
+        size_t n = (size_t)snprintf(buf, len, "[");
+        const char *key_i;
+        for (int i = 0, first = 1; (key_i = scene_derived_key(i)) && n < len; i++)
+            if (scene_derived_from(s, key_i)) {
+                n += (size_t)snprintf(buf + n, len - n, "%s%s", first ? "" : ", ", key_i);
+                first = 0;
+            }
+        if (n < len) snprintf(buf + n, len - n, "]");
+        return SCN_OK;
+    }
     default: break;
     }
     int rc = scn_scene_get(s, key, &x, err);
@@ -185,7 +212,8 @@ static int visit_nth(const char *path, const scene_key *k, void *value, void *ud
     (void)value;
     nth *n = ud;
     if (n->at++ != n->want) return 0;
-    static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps"};
+    static const char *const kinds[] = {"number", "vector", "bool", "name", "text", "section", "steps",
+                                        "list", "list", "points"};
     scn_key_info *o = n->out;
     memset(o, 0, sizeof *o);
     snprintf(o->key, sizeof o->key, "%s", path);

@@ -18,6 +18,8 @@
 typedef struct loader {
     ydoc d;
     scene_keylines kl;
+    scn_scene *s;      /* the scene being filled */
+    unsigned derived;  /* the derived values the `derived:` list names */
 } loader;
 
 static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const scene_key *table,
@@ -62,9 +64,9 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
     if ((size_t)n > k->size)
         return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu steps", k->size);
     static const scene_key step_keys[] = {
-        {"t", SCENE_K_NUMBER, offsetof(msn_step, t), SCENE_F_NONNEG, "s", "", NULL, 0, 0, NULL},
-        {"angle", SCENE_K_NUMBER, offsetof(msn_step, angle), SCENE_F_ANGLE, "rad", "", NULL, 0, 0, NULL},
-        {NULL, 0, 0, 0, NULL, NULL, NULL, 0, 0, NULL}};
+        {.name = "t", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, t), .flags = SCENE_F_NONNEG, .unit = "s"},
+        {.name = "angle", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, angle), .flags = SCENE_F_ANGLE, .unit = "rad"},
+        {.name = NULL}};
     msn_step *steps = (msn_step *)(base + k->aux);
     for (int i = 0; i < n; i++) {
         char ipath[200];
@@ -78,6 +80,50 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
         if (i > 0 && !(st.t > steps[i - 1].t))
             return ydoc_fail(&L->d, item, SCN_ERR_INPUT, ipath, "step times must increase");
         steps[i] = st;
+    }
+    *(int *)(base + k->offset) = n;
+    return SCN_OK;
+}
+
+/* A list of sections: every element back at its default, then the file's elements. */
+static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
+{
+    int n = ydoc_seq_len(seq);
+    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list");
+    if ((size_t)n > k->size)
+        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu entries", k->size);
+    /* the defaults sit at the same place in a default scene */
+    scn_scene *def = malloc(sizeof *def);
+    if (!def) return ydoc_fail(&L->d, seq, SCN_ERR_NOMEM, path, "out of memory");
+    scene_defaults(def);
+    size_t at = (size_t)(base - (char *)L->s);
+    memcpy(base + k->aux, (char *)def + at + k->aux, k->size * k->elem);
+    free(def);
+    for (int i = 0; i < n; i++) {
+        char ipath[200];
+        snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+        yaml_node_t *item = ydoc_seq_item(&L->d, seq, i);
+        scene_keylines_add(&L->kl, ipath, ydoc_line(item));
+        int rc = scene_load_map(L, item, ipath, k->keys, base + k->aux + (size_t)i * k->elem);
+        if (rc) return rc;
+    }
+    *(int *)(base + k->offset) = n;
+    return SCN_OK;
+}
+
+/* A list of points [x, y, z]. */
+static int load_points(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
+{
+    int n = ydoc_seq_len(seq);
+    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list of [x, y, z]");
+    if ((size_t)n > k->size)
+        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu points", k->size);
+    double (*pts)[3] = (double (*)[3])(base + k->aux);
+    for (int i = 0; i < n; i++) {
+        char ipath[200];
+        snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+        int rc = ydoc_vector(&L->d, ydoc_seq_item(&L->d, seq, i), ipath, pts[i], 3);
+        if (rc) return rc;
     }
     *(int *)(base + k->offset) = n;
     return SCN_OK;
@@ -126,6 +172,23 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         break;
     }
     case SCENE_K_STEPS: rc = load_steps(L, vn, path, k, base); break;
+    case SCENE_K_LIST: rc = load_list(L, vn, path, k, base); break;
+    case SCENE_K_POINTS: rc = load_points(L, vn, path, k, base); break;
+    case SCENE_K_DERIVED: {
+        int n = ydoc_seq_len(vn);
+        if (n < 0) return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "expected a list of keys");
+        for (int i = 0; i < n; i++) {
+            char ipath[200];
+            snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
+            yaml_node_t *item = ydoc_seq_item(d, vn, i);
+            const char *key = ydoc_string(d, item, ipath);
+            if (!key) return SCN_ERR_INPUT;
+            int bit = scene_derived_bit(key);
+            if (bit < 0) return ydoc_fail(d, item, SCN_ERR_INPUT, ipath, "'%s' is not a derived value", key);
+            L->derived |= 1u << bit;
+        }
+        break;
+    }
     case SCENE_K_SECTION: rc = scene_load_map(L, vn, path, k->keys, (char *)dst); break;
     }
     return rc;
@@ -159,6 +222,7 @@ static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const s
         snprintf(canon, sizeof canon, "%s%s%s", path, path[0] ? "." : "", k->name);
         /* a section is located at its first key, as the checks' messages read best there */
         scene_keylines_add(&L->kl, canon, ydoc_line(k->kind == SCENE_K_SECTION ? vn : kn));
+        scene_mark_explicit(L->s, canon);
     }
     return SCN_OK;
 }
@@ -167,8 +231,10 @@ int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_err
 {
     loader *L = calloc(1, sizeof *L);
     if (!L) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
+    L->s = s;
     int rc = ydoc_load_buffer(&L->d, name, yaml, strlen(yaml), err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
+    s->derived_explicit &= ~L->derived;
     ydoc_free(&L->d);
     free(L);
     if (rc == 0) scene_normalize(s);
@@ -193,9 +259,11 @@ static scn_scene *load(const char *path, const char *text, size_t len, scn_error
     }
     scene_defaults(s);
     snprintf(s->file, sizeof s->file, "%s", path);
+    L->s = s;
     int rc = text ? ydoc_load_buffer(&L->d, path, text, len, err) : ydoc_load(&L->d, path, err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     if (rc == 0) {
+        s->derived_explicit &= ~L->derived; /* listed values follow their base again */
         scene_normalize(s);
         rc = scene_validate(s, &L->kl, err);
         if (rc && err && !err->file[0]) snprintf(err->file, sizeof err->file, "%s", path);

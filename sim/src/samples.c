@@ -31,6 +31,8 @@ const sim_sample_column sim_sample_table[] = {
     D("epsilon_tach", epsilon_tach, "rad/s", "elevation tachometer omega_m / N_2"),
     D("alpha_d", alpha_d, "rad", "azimuth position demand"),
     D("epsilon_d", epsilon_d, "rad", "elevation position demand"),
+    D("alpha_error", alpha_error, "rad", "azimuth tracking error alpha_d - alpha"),
+    D("epsilon_error", epsilon_error, "rad", "elevation tracking error epsilon_d - epsilon"),
     D("alpha_rate_d", alpha_rate_d, "rad/s", "azimuth rate demand (inertial about the axis)"),
     D("epsilon_rate_d", epsilon_rate_d, "rad/s", "elevation rate demand (inertial about the axis)"),
     D("i_az", i_az, "A", "azimuth winding current"),
@@ -45,7 +47,16 @@ const sim_sample_column sim_sample_table[] = {
     I("mode_el", mode_el, "1", "elevation servo mode (0 position, 1 velocity, 2 external)"),
     D("g_az", g_az, "rad/s", "azimuth disturbance estimate (aircraft rate about the axis)"),
     D("g_el", g_el, "rad/s", "elevation disturbance estimate (aircraft rate about the axis)"),
-    D("pointing_error", pointing_error, "rad", "angle between boresight and the held direction"),
+    D("pointing_error", pointing_error, "rad",
+      "angle between boresight and the held direction or the line of sight (empty where undefined)"),
+    I("phase", phase, "1", "mission phase (0 SEARCH, 1 TRACK, 2 PURSUIT, 3 SHOOT, 4 BREAK_AWAY, 5 ORBIT)"),
+    D("target_x", target[0], "m", "target north (N)"),
+    D("target_y", target[1], "m", "target east (N)"),
+    D("target_z", target[2], "m", "target down (N)"),
+    D("range", range, "m", "range from the scanner to the target"),
+    D("los_azimuth", los_azimuth, "rad", "line-of-sight azimuth in S"),
+    D("los_elevation", los_elevation, "rad", "line-of-sight elevation in S"),
+    D("sideslip", sideslip, "rad", "aircraft sideslip"),
 };
 
 const int sim_sample_count = (int)(sizeof sim_sample_table / sizeof sim_sample_table[0]);
@@ -54,7 +65,9 @@ double sim_sample_value(const scn_sensors *s, int i)
 {
     const sim_sample_column *c = &sim_sample_table[i];
     const char *p = (const char *)s + c->offset;
-    return c->is_int ? (double)*(const int *)p : *(const double *)p;
+    if (!c->is_int) return *(const double *)p;
+    int v = *(const int *)p;
+    return v < 0 ? NAN : (double)v; /* -1: undefined (no mission) */
 }
 
 int scn_sensor_count(void) { return sim_sample_count; }

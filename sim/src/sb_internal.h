@@ -2,14 +2,17 @@
  * its CVODE set-up; sb_jacobian.c: the structured Newton Jacobian; sb_linsol.c: the timed
  * linear solver). Internal to sim/.
  *
- * The CVODE state y (SB_NY doubles) is
+ * The CVODE state y (e->ny doubles) is
  *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
  *   [SB_Y_AZ, SB_Y_AZ + SRV_NSTATE) the azimuth servo axis (servo/srv_axis.h layout)
  *   [SB_Y_EL, SB_Y_EL + SRV_NSTATE) the elevation servo axis
- *   [SB_Y_PLAN, SB_Y_PLAN + 3)      the flight plan (mission/msn_flight.h: north, east, heading)
- *   [SB_Y_E, SB_NY)                 energy integrals (electrical input, control work, drag
+ *   [SB_Y_C, e->y_e)                the controls' states (controls.h): the flight plan's
+ *                                   (north, east, heading), then the mission guidance's
+ *   [e->y_e, e->ny)                 energy integrals (electrical input, control work, drag
  *                                   work, disturbance work, servo dissipation, work of the
- *                                   servo torques on the bodies) */
+ *                                   servo torques on the bodies)
+ * (This order is deliberate: with the energy integrals last, maneuver-hold takes 2089 steps;
+ * with them before the plan's states, 2201, the dense LU pivoting in another order.) */
 #ifndef SCANSIM_SIM_SB_INTERNAL_H
 #define SCANSIM_SIM_SB_INTERNAL_H
 
@@ -23,11 +26,10 @@
 enum {
     SB_Y_AZ = PLANT_NY,
     SB_Y_EL = PLANT_NY + SRV_NSTATE,
-    SB_Y_PLAN = PLANT_NY + 2 * SRV_NSTATE,
-    SB_Y_E = SB_Y_PLAN + MSN_NPLAN,
+    SB_Y_C = PLANT_NY + 2 * SRV_NSTATE,
     SB_E_ELECTRICAL = 0, SB_E_CONTROL = 1, SB_E_DRAG = 2, SB_E_DISTURBANCE = 3,
     SB_E_DISSIPATED = 4, SB_E_LOAD = 5, SB_NE = 6,
-    SB_NY = SB_Y_E + SB_NE
+    SB_MAX_NY = SB_Y_C + SIM_MAX_CSTATES + SB_NE /* the largest e->ny */
 };
 
 /* Wall time (s) spent in the parts of the engine, and how often the plant was evaluated. */
@@ -48,6 +50,9 @@ typedef struct sb_engine {
     SUNLinearSolver LS;     /* the timed wrapper (sb_linsol.c) around dense_LS */
     SUNLinearSolver dense_LS;
     N_Vector y, atol, scratch;
+    int y_e;                  /* SB_Y_C + the controls' states: where the energy integrals start */
+    int ny;                   /* y_e + SB_NE */
+    int nroots;               /* SIM_NROOTS + the controls' root functions */
     long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
     double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
     sb_profile prof, prof_seen;

@@ -88,10 +88,10 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
     double load0[PLANT_NLOAD];
     loads_vector(&ev.loads, load0);
     const double srur = sqrt(SUN_UNIT_ROUNDOFF);
-    double dload[PLANT_NLOAD][SB_Y_E];
-    memcpy(yp, y, SB_NY * sizeof *yp);
-    double c1[SB_NY];
-    for (int j = 0; j < SB_Y_E; j++) {
+    double dload[PLANT_NLOAD][SB_MAX_NY];
+    memcpy(yp, y, (size_t)e->ny * sizeof *yp);
+    double c1[SB_MAX_NY];
+    for (int j = 0; j < e->y_e; j++) {
         if (fixed && ((j >= PLANT_Y_X && j < PLANT_Y_ALPHA) || (j >= PLANT_Y_VX && j < PLANT_Y_ALPHA_DOT))) {
             for (int k = 0; k < PLANT_NLOAD; k++) dload[k][j] = 0.0; /* the aircraft is held */
             continue;
@@ -102,7 +102,7 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
         int rc = sb_eval_controls(e, t, yp, &ev1, c1);
         yp[j] = y[j];
         if (rc != 0) return 1;
-        for (int i = SB_Y_AZ; i < SB_NY; i++) SM_ELEMENT_D(J, i, j) = (c1[i] - c0[i]) / inc;
+        for (int i = SB_Y_AZ; i < e->ny; i++) SM_ELEMENT_D(J, i, j) = (c1[i] - c0[i]) / inc;
         double load1[PLANT_NLOAD];
         loads_vector(&ev1.loads, load1);
         for (int k = 0; k < PLANT_NLOAD; k++) dload[k][j] = (load1[k] - load0[k]) / inc;
@@ -120,7 +120,7 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
     if (rc != 0) return rc > 0 ? 1 : -1;
     const int nload = fixed ? 2 : PLANT_NLOAD;
     for (int i = PLANT_NQ; i < PLANT_NY; i++)
-        for (int j = 0; j < SB_Y_E; j++) {
+        for (int j = 0; j < e->y_e; j++) {
             double sum = 0.0;
             for (int k = 0; k < nload; k++) sum += resp[k][i] * dload[k][j];
             SM_ELEMENT_D(J, i, j) = sum;

@@ -183,6 +183,7 @@ typedef struct scn_sensors {
     double alpha_tach, epsilon_tach; /* tachometer rates omega_m / N_2 (rad/s) */
     double alpha_dot, epsilon_dot;   /* true joint rates (rad/s) */
     double alpha_d, epsilon_d;       /* position demands (rad) */
+    double alpha_error, epsilon_error; /* tracking errors: demand minus resolver angle (rad) */
     double alpha_rate_d, epsilon_rate_d; /* rate demands, inertial about the axis (rad/s) */
     double i_az, i_el;           /* winding currents (A) */
     double u_az, u_el;           /* command voltages to the current amplifiers (V) */
@@ -195,8 +196,15 @@ typedef struct scn_sensors {
     double psi, theta, phi;      /* aircraft Cardan angles (rad) */
     double pqr[3];               /* aircraft body rates (rad/s) */
     double boresight[3];         /* antenna boresight +X_A as a unit vector in N */
-    double pointing_error;       /* angle between boresight and the held direction (rad);
-                                    0 unless the scene holds an inertial direction */
+    double pointing_error;       /* angle between boresight and the held direction, or in a
+                                    mission the line of sight while tracking (rad); NaN where
+                                    undefined */
+    /* the mission (demand.mode: mission); NaN (phase -1) in other scenes */
+    int phase;                   /* 0 SEARCH, 1 TRACK, 2 PURSUIT, 3 SHOOT, 4 BREAK_AWAY, 5 ORBIT */
+    double target[3];            /* target position in N (m) */
+    double range;                /* scanner origin to target (m) */
+    double los_azimuth, los_elevation; /* line-of-sight angles in the scanner frame S (rad) */
+    double sideslip;             /* aircraft sideslip (rad), > 0 with the air from the right */
 } scn_sensors;
 
 /* ---- the sample table ----------------------------------------------------------------
@@ -362,8 +370,8 @@ SCN_API const char *scn_results_dir(const scn_results *res);
 SCN_API long scn_results_rows(const scn_results *res);
 
 /* Write summary.json (status "ok" when run_status is 0, else "failed" with message) and the
- * plots of what was computed, close every file and free res (safe on NULL). wall_s is the
- * wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
+ * plots of what was computed, close every file and free res (safe on NULL); if sim (may be
+ * NULL: no summary) feeds res, it is detached. wall_s is the wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
 SCN_API int scn_results_close(scn_results *res, scn_sim *sim, int run_status, const char *message,
                               double wall_s, scn_error *err);
 
