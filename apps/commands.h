@@ -7,5 +7,7 @@ int cmd_servo(int argc, char **argv); /* scansim servo step|bode ...   (apps/cmd
 int cmd_bg(int argc, char **argv);    /* scansim bg analyze|equations|dot|simulate ... (apps/cmd_bg.c) */
 int cmd_run(int argc, char **argv);   /* scansim run SCENE ...          (apps/cmd_run.c) */
 int cmd_scene(int argc, char **argv); /* scansim scene keys|default     (apps/cmd_scene.c) */
+int cmd_sweep(int argc, char **argv); /* scansim sweep FILE ...         (apps/cmd_sweep.c) */
+int cmd_tune(int argc, char **argv);  /* scansim tune FILE ...          (apps/cmd_tune.c) */
 
 #endif

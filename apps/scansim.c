@@ -16,6 +16,8 @@ static const command commands[] = {
     {"scene", cmd_scene, "the scene format: list every key (keys), print the default scene (default)"},
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
+    {"sweep", cmd_sweep, "run a sweep of scenes (grid, Latin hypercube, Monte Carlo): results.csv"},
+    {"tune", cmd_tune, "tune gains against step, margin and scene constraints (NLopt)"},
 };
 
 static void usage(FILE *to)

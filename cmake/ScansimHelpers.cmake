@@ -2,7 +2,9 @@
 
 # Warnings for one target (C or C++); -Werror when SCANSIM_WERROR is on.
 function(scansim_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra
+  # -Wno-missing-field-initializers: a partial aggregate initializer zero-fills the rest by the
+  # standard, and {.a = 1} / {"name", y} are how this code fills option structs
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers
     $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes -Wmissing-prototypes>)
   if(SCANSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)

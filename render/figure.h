@@ -41,6 +41,12 @@ typedef struct rnd_hline {
     const char *label;
 } rnd_hline;
 
+/* A vertical marker at x (for example a crossover frequency), its label written beside it. */
+typedef struct rnd_vline {
+    double x;
+    const char *label;
+} rnd_vline;
+
 typedef struct rnd_axes {
     const char *title, *xlabel, *ylabel;
     int equal;              /* nonzero: the same scale on x and y (a map) */
@@ -50,6 +56,11 @@ typedef struct rnd_axes {
     int nbands;
     const rnd_hline *hlines;
     int nhlines;
+    const rnd_vline *vlines;
+    int nvlines;
+    int log_x;              /* nonzero: logarithmic x (x values must be > 0) */
+    int shared_x;           /* nonzero: this axes takes the x window of the first axes (a
+                               column of panels over the same time or frequency) */
 } rnd_axes;
 
 /* The palette: 0 blue, 1 red, 2 green, 3 purple, 4 orange, 5 cyan, 6 grey, 7 olive. */

@@ -1,7 +1,8 @@
 /* Line plots to PNG through PLplot's cairo driver (rnd_ prefix).
  *
  * One figure is a column of panels that share the x axis (time, or frequency for a
- * Bode plot); each panel holds one or more named curves and has its own y label.
+ * Bode plot); each panel holds one or more named curves and has its own y label. Drawn by
+ * rnd_plot_axes (render/figure.h), which has the general form.
  * PLplot keeps a global stream table, so plot from one thread at a time.
  */
 #ifndef SCANSIM_RENDER_PLOT_H
@@ -13,17 +14,22 @@
 extern "C" {
 #endif
 
+#include "render/figure.h"
+
 /* One curve: a legend name and n y values (n given by the figure). */
 typedef struct rnd_series {
     const char *name;
     const double *y;
+    int dashed;          /* nonzero: a dashed line (a demand over its measurement) */
 } rnd_series;
 
-/* One panel: a y-axis label and its curves. */
+/* One panel: a y-axis label and its curves, with optional horizontal reference lines. */
 typedef struct rnd_panel {
     const char *ylabel;
     const rnd_series *series;
     int nseries;
+    const rnd_hline *hlines;
+    int nhlines;
 } rnd_panel;
 
 /* Options of a figure; zero-initialise and set what you need. */
@@ -32,6 +38,8 @@ typedef struct rnd_figure {
     const char *xlabel;  /* shown below the last panel; may be NULL */
     int log_x;           /* nonzero: logarithmic x axis (x values must be > 0) */
     int width, height;   /* pixels; 0 takes 1000 x (260 per panel + 80) */
+    const rnd_vline *vlines; /* vertical markers drawn on every panel (crossovers) */
+    int nvlines;
 } rnd_figure;
 
 /* Write png_path with the panels over x[0..n-1]. Returns 0 on success; on failure
