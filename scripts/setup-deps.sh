@@ -13,6 +13,7 @@ PACKAGES=(
   fonts-dejavu-core     # the overlay's font (DejaVu Sans Mono, found through fontconfig)
   libpng-dev            # PNG writing
   libyaml-dev           # scene and bond-graph files
+  libdouble-conversion-dev  # shortest round-trip numbers in the CSV tables (render/csv.c)
   libplplot-dev plplot-driver-cairo   # plots (PNG through cairo)
   libcmocka-dev         # unit tests
   graphviz              # scansim bg dot | dot -Tpng

@@ -32,11 +32,14 @@ static void csv_round_trips(void **st)
         assert_non_null(fgets(line, sizeof line, f));
         double v[3];
         char *p = line;
-        for (int k = 0; k < 3; k++) {
-            v[k] = strtod(p, &p);
+        int empty[3];
+        for (int k = 0; k < 3; k++) { /* an empty field is an undefined value */
+            empty[k] = *p == ',' || *p == '\n';
+            v[k] = empty[k] ? NAN : strtod(p, &p);
             if (*p == ',') p++;
         }
         for (int k = 0; k < 3; k++) {
+            assert_int_equal(empty[k], isnan(rows[i][k]) != 0); /* NaN, and only NaN, left empty */
             if (isnan(rows[i][k])) assert_true(isnan(v[k]));
             else assert_memory_equal(&v[k], &rows[i][k], sizeof v[k]); /* %.17g is exact */
         }
