@@ -9,6 +9,8 @@
 #include "commands.h"
 #include "render/csv.h"
 #include "render/plot.h"
+#include "scansim/scansim.h"
+#include "scene/scene.h"
 #include "servo/rig/srv_bode.h"
 #include "servo/rig/srv_metrics.h"
 #include "servo/rig/srv_rig.h"
@@ -26,10 +28,18 @@ static void usage(FILE *to)
 {
     fprintf(to,
             "usage: scansim servo step --axis az|el --deg D [--mode position|velocity]\n"
-            "                          [--t-end T] [--out DIR]\n"
-            "       scansim servo bode --axis az|el --loop current|velocity|position [--out DIR]\n"
+            "                          [--t-end T] [--scene FILE] [--set KEY=VALUE ...] [--out DIR]\n"
+            "       scansim servo bode --axis az|el --loop current|velocity|position\n"
+            "                          [--scene FILE] [--set KEY=VALUE ...] [--out DIR]\n"
+            "One servo axis on the rigid load of the scanner's bodies (docs/servo.md).\n"
             "step: position mode steps the position demand by D deg; velocity mode steps the\n"
-            "      rate demand by D deg/s. T is the simulated time in s (default 1).\n"
+            "      rate demand by D deg/s. T is the simulated time in s (default 1). Writes\n"
+            "      DIR/step.csv and DIR/step.png, prints overshoot, rise and settling.\n"
+            "bode: the linearised loop: DIR/bode.csv and DIR/bode.png (the margins marked),\n"
+            "      prints the margins, crossover, bandwidth and closed-loop peak.\n"
+            "--scene FILE takes the axis' parameters (servo.<axis>.*) and the load inertia (the\n"
+            "      gimbal's and antenna's mass properties) from a scene; --set KEY=VALUE changes\n"
+            "      any scene key first, with the scene file's checks (servo.azimuth.K_p=120).\n"
             "Default DIR: out/servo-<step|bode>-<axis>.\n");
 }
 
@@ -124,12 +134,59 @@ static int step_observer(const srv_rig_sample *s, void *user)
 
 /* Options of both subcommands; a NULL string or NAN number means not given. */
 typedef struct servo_opts {
-    const char *axis, *mode, *loop, *out;
+    const char *axis, *mode, *loop, *out, *scene;
+    const char *sets[64];
+    int nsets;
     double deg, t_end;
     srv_params p; /* the axis defaults */
     double J_L;   /* the axis load inertia (kg m^2) */
     char dir[1024];
 } servo_opts;
+
+/* The load inertia of an axis from the bodies' mass properties (parallel-axis theorem about
+ * the axis through the scanner origin): azimuth, the gimbal box and the antenna about Z_S at
+ * epsilon = 0; elevation, the antenna about Y_G. */
+static double load_inertia(const scn_scene *s, int azimuth)
+{
+    const plant_body *g = &s->gimbal, *a = &s->antenna;
+    if (azimuth)
+        return g->Izz + g->mass * (g->cg[0] * g->cg[0] + g->cg[1] * g->cg[1]) + a->Izz +
+               a->mass * (a->cg[0] * a->cg[0] + a->cg[1] * a->cg[1]);
+    return a->Iyy + a->mass * (a->cg[0] * a->cg[0] + a->cg[2] * a->cg[2]);
+}
+
+/* --scene FILE (default: the default scene) and --set KEY=VALUE: the axis' parameters and
+ * load from the scene. Returns 0 or -1 after a message naming the file, line and key. */
+static int axis_from_scene(const char *cmd, servo_opts *o)
+{
+    scn_error err;
+    char msg[1024];
+    scn_scene *s = o->scene ? scn_scene_load(o->scene, &err) : scn_scene_create_default();
+    if (!s) {
+        fprintf(stderr, "scansim servo %s: %s\n", cmd, scn_error_format(&err, msg, sizeof msg));
+        return -1;
+    }
+    for (int i = 0; i < o->nsets; i++) {
+        char key[256];
+        const char *eq = strchr(o->sets[i], '=');
+        if (!eq || eq == o->sets[i] || (size_t)(eq - o->sets[i]) >= sizeof key) {
+            fprintf(stderr, "scansim servo %s: --set takes KEY=VALUE, got '%s'\n", cmd, o->sets[i]);
+            scn_scene_free(s);
+            return -1;
+        }
+        snprintf(key, sizeof key, "%.*s", (int)(eq - o->sets[i]), o->sets[i]);
+        if (scn_scene_set_text(s, key, eq + 1, &err)) {
+            fprintf(stderr, "scansim servo %s: --set %s: %s\n", cmd, o->sets[i], scn_error_format(&err, msg, sizeof msg));
+            scn_scene_free(s);
+            return -1;
+        }
+    }
+    int az = !strcmp(o->axis, "az");
+    o->p = az ? s->servo.azimuth : s->servo.elevation;
+    o->J_L = load_inertia(s, az);
+    scn_scene_free(s);
+    return 0;
+}
 
 static int parse_double(const char *s, double *v)
 {
@@ -152,8 +209,15 @@ static int parse_opts(const char *cmd, int argc, char **argv, servo_opts *o)
             usage(stdout);
             return 1;
         }
+        if (!strcmp(a, "--set") && v && o->nsets < 64) {
+            o->sets[o->nsets++] = v;
+            k++;
+            continue;
+        }
         if (!strcmp(a, "--axis"))
             str = &o->axis;
+        else if (!strcmp(a, "--scene"))
+            str = &o->scene;
         else if (!strcmp(a, "--out"))
             str = &o->out;
         else if (step && !strcmp(a, "--mode"))
@@ -186,6 +250,7 @@ static int parse_opts(const char *cmd, int argc, char **argv, servo_opts *o)
         fprintf(stderr, "scansim servo %s: --axis must be az or el\n", cmd);
         return 2;
     }
+    if ((o->scene || o->nsets) && axis_from_scene(cmd, o)) return 2;
     if (o->out)
         snprintf(o->dir, sizeof o->dir, "%s", o->out);
     else
@@ -354,13 +419,33 @@ static int cmd_bode(int argc, char **argv)
            m.gain_margin_db, m.bandwidth_hz);
     printf("crossover_hz=%.4f\ngain_margin_low_db=%.3f\nclosed_loop_peak_db=%.3f\n",
            m.f_crossover_hz, m.gain_margin_low_db, m.T_peak_db);
+    /* both phases continuous, as L's already is (the sweep unwraps it): T's unwrapped too,
+     * from its value in (-180, 180] at the lowest frequency */
+    for (int k = 1; k < N; k++) {
+        double *tp = &cols[4 * N + k], prev = cols[4 * N + k - 1];
+        while (*tp - prev > 180.0) *tp -= 360.0;
+        while (*tp - prev < -180.0) *tp += 360.0;
+    }
     rnd_series mag[2] = {{"open loop L", cols + 1 * N}, {"closed loop T", cols + 3 * N}};
     rnd_series ph[2] = {{"open loop L", cols + 2 * N}, {"closed loop T", cols + 4 * N}};
-    rnd_panel panels[2] = {{"magnitude (dB)", mag, 2}, {"phase (deg)", ph, 2}};
+    const rnd_hline zero_db = {0.0, "0 dB"}, minus_180 = {-180.0, "-180 deg"};
+    rnd_panel panels[2] = {{"magnitude (dB)", mag, 2, &zero_db, 1}, {"phase (deg)", ph, 2, &minus_180, 1}};
+    /* the margins, marked where they are read */
+    char pm_text[96], gm_text[96];
+    rnd_vline marks[2];
+    int nmarks = 0;
+    if (isfinite(m.phase_margin_deg)) {
+        snprintf(pm_text, sizeof pm_text, "PM %.1f deg at %.3g Hz", m.phase_margin_deg, m.f_crossover_hz);
+        marks[nmarks++] = (rnd_vline){m.f_crossover_hz, pm_text};
+    }
+    if (isfinite(m.gain_margin_db) && isfinite(m.f_gain_margin_hz)) {
+        snprintf(gm_text, sizeof gm_text, "GM %.1f dB at %.3g Hz", m.gain_margin_db, m.f_gain_margin_hz);
+        marks[nmarks++] = (rnd_vline){m.f_gain_margin_hz, gm_text};
+    }
     char title[128];
     snprintf(title, sizeof title, "%s servo, %s loop",
              !strcmp(axis, "az") ? "azimuth" : "elevation", srv_loop_name(loop));
-    rnd_figure fig = {title, "frequency (Hz)", 1, 0, 0};
+    rnd_figure fig = {title, "frequency (Hz)", 1, 0, 0, marks, nmarks};
     snprintf(path, sizeof path, "%s/bode.png", dir);
     if (rnd_plot_panels(path, &fig, cols, N, panels, 2, err, sizeof err) < 0) {
         fprintf(stderr, "scansim servo bode: %s\n", err);

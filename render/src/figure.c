@@ -145,7 +145,7 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         y -= dy;
     }
     for (int h = 0; h < a->nhlines; h++) {
-        plcol0(2 + 1);
+        plcol0(1);
         plwidth(2.0);
         PLINT mark = 600, space = 400;
         plstyl(1, &mark, &space);
@@ -239,8 +239,8 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
         int numbers = !(shared && i < naxes - 1);
         plbox(a->log_x ? (numbers ? "bcnstgl" : "bcstgl") : (numbers ? "bcnstg" : "bcstg"), 0, 0, "bcnstvg", 0, 0);
         pllab(a->xlabel ? a->xlabel : "", ylabel, a->title ? a->title : "");
-        for (int hl = 0; hl < a->nhlines; hl++) { /* reference lines: red, dashed */
-            plcol0(2 + 1);
+        for (int hl = 0; hl < a->nhlines; hl++) { /* reference lines: black, dashed */
+            plcol0(1);
             plwidth(2.0);
             PLINT mark = 600, space = 400;
             plstyl(1, &mark, &space);
@@ -260,9 +260,10 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
             plline(2, lx, ly);
             plstyl(0, NULL, NULL);
             plcol0(1);
-            plschr(0.0, 0.65);
-            plptex(xv, w[3] - 0.04 * (w[3] - w[2]) * (1 + v % 3), 0, 1, xv > 0.5 * (w[0] + w[1]) ? 1.02 : -0.02,
-                   a->vlines[v].label ? a->vlines[v].label : "");
+            plschr(0.0, 0.65); /* the label level, beside the line, one line lower per marker */
+            double right_half = xv > 0.5 * (w[0] + w[1]);
+            plptex(xv + (right_half ? -1 : 1) * 0.005 * (w[1] - w[0]), w[3] - 0.08 * (w[3] - w[2]) * (1 + v % 4),
+                   1, 0, right_half ? 1.0 : 0.0, a->vlines[v].label ? a->vlines[v].label : "");
             plschr(0.0, 0.8);
         }
         for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, bx, by);
