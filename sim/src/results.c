@@ -188,6 +188,19 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
             results_free(r);
             return NULL;
         }
+        /* its units, from the same table: timeseries.units.csv (column, unit, description) */
+        snprintf(path, sizeof path, "%s/timeseries.units.csv", r->dir);
+        FILE *u = fopen(path, "w");
+        int bad = !u || fprintf(u, "column,unit,description\n") < 0;
+        for (int c = 0; !bad && c < sim_sample_count; c++)
+            bad = fprintf(u, "%s,%s,\"%s\"\n", sim_sample_table[c].name, sim_sample_table[c].unit,
+                          sim_sample_table[c].description) < 0;
+        if (u && fclose(u) != 0) bad = 1;
+        if (bad) {
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno ? errno : EIO));
+            results_free(r);
+            return NULL;
+        }
     }
     if (r->outs.events) {
         snprintf(path, sizeof path, "%s/events.csv", r->dir);
