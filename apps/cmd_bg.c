@@ -9,6 +9,7 @@
 
 #include "bondgraph/bg.h"
 #include "render/csv.h"
+#include "render/files.h"
 #include "render/plot.h"
 
 static void usage(FILE *to)
@@ -173,18 +174,6 @@ static int observe(void *user, double t, const double *out, int n)
     return rnd_csv_row(r->csv, row) < 0 ? -1 : 0;
 }
 
-static int make_dir(const char *dir)
-{
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", dir);
-    for (char *p = buf + 1; *p; p++)
-        if (*p == '/') {
-            *p = 0;
-            if (mkdir(buf, 0777) && errno != EEXIST) return -1;
-            *p = '/';
-        }
-    return (mkdir(buf, 0777) && errno != EEXIST) ? -1 : 0;
-}
 
 static int simulate(const char *path, int argc, char **argv)
 {
@@ -241,7 +230,7 @@ static int simulate(const char *path, int argc, char **argv)
     rows r = {0};
     r.ncols = n;
     int rc = 0;
-    if (!names || make_dir(dir)) {
+    if (!names || rnd_mkdir_p(dir, NULL, 0)) {
         fprintf(stderr, "scansim bg simulate: cannot create %s\n", dir);
         rc = 1;
         goto done;

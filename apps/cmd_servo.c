@@ -8,6 +8,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "commands.h"
 #include "render/csv.h"
+#include "render/files.h"
 #include "render/plot.h"
 #include "scansim/scansim.h"
 #include "scene/scene.h"
@@ -43,26 +44,6 @@ static void usage(FILE *to)
             "Default DIR: out/servo-<step|bode>-<axis>.\n");
 }
 
-/* mkdir -p; returns 0 or -1 with errno set. */
-static int mkdir_p(const char *path)
-{
-    char buf[1024];
-    size_t n = strlen(path);
-    if (n == 0 || n >= sizeof buf) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
-    memcpy(buf, path, n + 1);
-    for (size_t k = 1; k <= n; k++) {
-        if (buf[k] == '/' || buf[k] == '\0') {
-            char c = buf[k];
-            buf[k] = '\0';
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-            buf[k] = c;
-        }
-    }
-    return 0;
-}
 
 typedef struct step_data {
     int velocity;  /* 1: rate step */
@@ -261,7 +242,7 @@ static int parse_opts(const char *cmd, int argc, char **argv, servo_opts *o)
 /* Create the output directory; returns 0 or the exit code 1 after a message. */
 static int make_dir(const char *cmd, const char *dir)
 {
-    if (mkdir_p(dir) == 0) return 0;
+    if (rnd_mkdir_p(dir, NULL, 0) == 0) return 0;
     fprintf(stderr, "scansim servo %s: %s: cannot create directory: %s\n", cmd, dir,
             strerror(errno));
     return 1;

@@ -2,6 +2,7 @@
  * caller's thread and hands each finished image to worker threads that add the overlay and
  * encode the PNG, so that drawing and encoding overlap. */
 #define _POSIX_C_SOURCE 200809L
+#include "render/files.h"
 #include "render/frames.h"
 #include "render/png.h"
 #include "render_internal.h"
@@ -154,34 +155,6 @@ static void *encoder_main(void *arg)
     return NULL;
 }
 
-static int mkdir_p(const char *path, char *err, size_t errlen)
-{
-    char buf[4096];
-    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) {
-        if (err) snprintf(err, errlen, "%s: path too long", path);
-        return -1;
-    }
-    for (char *p = buf + 1;; p++) {
-        if (*p == '/' || *p == 0) {
-            char c = *p;
-            *p = 0;
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-                if (err)
-                    snprintf(err, errlen, "%s: cannot create the directory: %s", buf,
-                             strerror(errno));
-                return -1;
-            }
-            struct stat st;
-            if (stat(buf, &st) != 0 || !S_ISDIR(st.st_mode)) {
-                if (err) snprintf(err, errlen, "%s: exists and is not a directory", buf);
-                return -1;
-            }
-            *p = c;
-            if (!c) break;
-        }
-    }
-    return 0;
-}
 
 /* Removes frame_*.png (and leftover .tmp files) of an earlier run, so the directory holds only
  * this run's frames. */
@@ -286,7 +259,7 @@ rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *e
         return NULL;
     }
     snprintf(w->frames_dir, n, "%s/frames", dir);
-    if (mkdir_p(w->frames_dir, err, errlen) < 0 ||
+    if (rnd_mkdir_p(w->frames_dir, err, errlen) < 0 ||
         clear_old_frames(w->frames_dir, err, errlen) < 0 ||
         check_writable(w->frames_dir, err, errlen) < 0 ||
         !(w->gl = rnd_gl_create(opt.width, opt.height, err, errlen))) {

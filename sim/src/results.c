@@ -13,6 +13,7 @@
 #include "error_internal.h"
 #include "mission/msn_phase.h"
 #include "render/csv.h"
+#include "render/files.h"
 #include "render/frames.h"
 #include "results_internal.h"
 #include "results_mission.h"
@@ -107,19 +108,6 @@ static int fail(scn_results *r, const char *path, const char *what)
     return -1;
 }
 
-/* mkdir -p */
-static int sim_mkdir_p(const char *path)
-{
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/') continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
 
 static void results_free(scn_results *r)
 {
@@ -164,7 +152,7 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         r->mission->beam_half_angle = scene->radar.beam_half_angle;
     }
     char path[1100];
-    if (sim_mkdir_p(r->dir) != 0) {
+    if (rnd_mkdir_p(r->dir, NULL, 0) != 0) {
         scn_error_set(err, SCN_ERR_IO, r->dir, 0, NULL, "cannot create directory: %s", strerror(errno));
         results_free(r);
         return NULL;

@@ -5,6 +5,7 @@
  * keeps a line only if it ends in '\n' and has the right number of fields. */
 #define _POSIX_C_SOURCE 200809L
 #include "journal.h"
+#include "render/files.h"
 #include "study/std_run.h"
 
 #include <errno.h>
@@ -14,22 +15,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-int std_mkdir_p(const char *path)
-{
-    char buf[1024];
-    if (strlen(path) >= sizeof buf) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/') continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
 
 /* Fields of a CSV line (quotes respected), or -1 when a quote is left open. */
 static int field_count(const char *line)
@@ -125,7 +110,7 @@ int std_journal_open(const std_sweep *sw, const char *dir, std_journal *j, char 
     j->rows = std_sweep_rows(sw);
     snprintf(j->dir, sizeof j->dir, "%s", dir);
     snprintf(j->path, sizeof j->path, "%s/journal.csv", dir);
-    if (std_mkdir_p(dir)) {
+    if (rnd_mkdir_p(dir, NULL, 0)) {
         snprintf(err, len, "%s: cannot create directory: %s", dir, strerror(errno));
         return -1;
     }

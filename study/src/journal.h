@@ -31,7 +31,5 @@ int std_journal_results(const std_sweep *sw, std_journal *j, long *failed, char 
 /* Close the journal (safe on a zeroed one). */
 void std_journal_close(std_journal *j);
 
-/* mkdir -p. Returns 0 or -1 with errno set. */
-int std_mkdir_p(const char *path);
 
 #endif

@@ -4,6 +4,7 @@
  * time, so the parallelism is over the judges of that point. */
 #define _POSIX_C_SOURCE 200809L
 #include "journal.h"
+#include "render/files.h"
 #include "runner_internal.h"
 #include "study/std_run.h"
 #include "study/std_tune.h"
@@ -249,7 +250,7 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
         goto out;
     }
     snprintf(path, sizeof path, "%s/results.csv", opt->out_dir);
-    if (std_mkdir_p(opt->out_dir) || !(tn.csv = fopen(path, "w")) || write_header(&tn)) {
+    if (rnd_mkdir_p(opt->out_dir, NULL, 0) || !(tn.csv = fopen(path, "w")) || write_header(&tn)) {
         snprintf(err, errlen, "%s: cannot write", path);
         goto out;
     }
