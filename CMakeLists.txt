@@ -36,6 +36,10 @@ pkg_check_modules(YAML   REQUIRED IMPORTED_TARGET yaml-0.1)
 # OSMesa, libpng, PLplot and cairo are looked up in render/, which uses them.
 find_library(MATH_LIBRARY m REQUIRED)
 
+# The angle constants every module shares: the header c_api/include/scansim/units.h alone.
+add_library(scansim_units INTERFACE)
+scansim_door(scansim_units NAME scansim HEADERS c_api/include/scansim/units.h)
+
 # ---- modules, bottom-up (each folder is one static library with one header door)
 add_subdirectory(servo)
 add_subdirectory(mission)

@@ -6,6 +6,7 @@
  * bode: the linearised open- and closed-loop responses, DIR/bode.csv and DIR/bode.png, and
  * the margins. Default DIR: out/servo-<cmd>-<axis>. */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include "commands.h"
 #include "render/csv.h"
 #include "render/files.h"
@@ -23,7 +24,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 static void usage(FILE *to)
 {
@@ -90,10 +90,10 @@ static int step_observer(const srv_rig_sample *s, void *user)
     const srv_outputs *o = s->out;
     double row[18] = {s->t,
                       (double)s->mode,
-                      s->in->theta_d / DEG,
-                      s->x[SRV_RIG_THETA_L] / DEG,
-                      s->in->rate_d / DEG,
-                      o->theta_m_dot / DEG,
+                      s->in->theta_d / SCN_DEG,
+                      s->x[SRV_RIG_THETA_L] / SCN_DEG,
+                      s->in->rate_d / SCN_DEG,
+                      o->theta_m_dot / SCN_DEG,
                       o->u,
                       o->i,
                       o->v_m,
@@ -273,9 +273,9 @@ static int cmd_step(int argc, char **argv)
         fprintf(stderr, "scansim servo step: --mode must be position or velocity\n");
         return 2;
     }
-    if (!velocity && fabs(deg * DEG) > p.travel) {
+    if (!velocity && fabs(deg * SCN_DEG) > p.travel) {
         fprintf(stderr, "scansim servo step: --deg %g is beyond the travel limit %g deg\n", deg,
-                p.travel / DEG);
+                p.travel / SCN_DEG);
         return 2;
     }
     char path[1100], err[512];
@@ -283,7 +283,7 @@ static int cmd_step(int argc, char **argv)
     if (make_dir("step", dir)) return 1;
     step_data d = {0};
     d.velocity = velocity;
-    d.target = deg * DEG;
+    d.target = deg * SCN_DEG;
     snprintf(path, sizeof path, "%s/step.csv", dir);
     d.csv = rnd_csv_open(path, step_names, 18, err, sizeof err);
     if (!d.csv) {

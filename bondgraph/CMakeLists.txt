@@ -11,7 +11,7 @@ set(BG_SOURCES src/expr.c src/model.c src/load_yaml.c src/causality.c src/equati
 add_library(scansim_bg_objs OBJECT ${BG_SOURCES})
 # its sources name their private headers "bondgraph/src/...": the folder's parent, privately
 target_include_directories(scansim_bg_objs PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(scansim_bg_objs PRIVATE PkgConfig::YAML SUNDIALS::ida_static)
+target_link_libraries(scansim_bg_objs PRIVATE PkgConfig::YAML SUNDIALS::ida_static scansim_units)
 scansim_warnings(scansim_bg_objs)
 scansim_prelink_sundials(NAME scansim_bg OBJECTS scansim_bg_objs KEEP "bg_*" OUTPUT_VAR BG_PRELINKED)
 add_library(scansim_bg STATIC ${BG_PRELINKED})

@@ -17,6 +17,7 @@
 #ifndef SCANSIM_PLANT_SIMBODY_PLANT_H
 #define SCANSIM_PLANT_SIMBODY_PLANT_H
 
+#include "scansim/units.h"
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -53,7 +54,7 @@ enum plant_y_index {
 };
 
 /* Largest |theta| (rad) the plant accepts: 89 deg (docs/model.md section 7). */
-#define PLANT_THETA_MAX (89.0 * 3.14159265358979323846 / 180.0)
+#define PLANT_THETA_MAX (89.0 * SCN_PI / 180.0)
 
 /* Mass properties of one body: mass (kg), CG in the body frame (m), central inertia in the
  * body frame (kg m^2), as tensor entries (the xz entry of the aircraft is -Jxz). */

@@ -1,5 +1,6 @@
 /* The expression language: a recursive-descent parser to a stack program, evaluated over
  * dual numbers (value, d/dt) so that derivative causality is exact. See expr.h. */
+#include "scansim/units.h"
 #include "bondgraph/src/expr.h"
 
 #include <ctype.h>
@@ -277,7 +278,7 @@ static void parse_primary(parser *p)
             return;
         }
         if (!strcmp(name, "pi")) {
-            emit(p, OP_CONST, 0, 3.14159265358979323846, 1);
+            emit(p, OP_CONST, 0, SCN_PI, 1);
             return;
         }
         double v;

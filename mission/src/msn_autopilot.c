@@ -1,15 +1,15 @@
 /* The aircraft's controls (see msn_autopilot.h). */
+#include "scansim/units.h"
 #include "mission/msn_autopilot.h"
 
 #include <math.h>
 
-#define PI 3.14159265358979323846
 
 double msn_wrap_pi(double a)
 {
-    a = fmod(a + PI, 2.0 * PI);
-    if (a < 0) a += 2.0 * PI;
-    return a - PI;
+    a = fmod(a + SCN_PI, 2.0 * SCN_PI);
+    if (a < 0) a += 2.0 * SCN_PI;
+    return a - SCN_PI;
 }
 
 void msn_autopilot_loads(const msn_autopilot *ap, const msn_aircraft_state *s,

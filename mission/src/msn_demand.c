@@ -1,9 +1,9 @@
 /* The scanner's demand generators (see msn_demand.h). */
+#include "scansim/units.h"
 #include "mission/msn_demand.h"
 
 #include <math.h>
 
-#define PI 3.14159265358979323846
 
 void msn_axis_demand_at(const msn_axis_demand *d, int taken, double t, double *theta_d,
                         double *rate)
@@ -13,10 +13,10 @@ void msn_axis_demand_at(const msn_axis_demand *d, int taken, double t, double *t
     case MSN_DEMAND_FIXED: *theta_d = d->angle; break;
     case MSN_DEMAND_STEPS: *theta_d = taken == 0 ? d->angle : d->steps[taken - 1].angle; break;
     case MSN_DEMAND_SCAN: {
-        double w = 2.0 * PI * d->frequency, env = 1.0, env_dot = 0.0;
+        double w = 2.0 * SCN_PI * d->frequency, env = 1.0, env_dot = 0.0;
         if (d->ramp > 0 && t < d->ramp) { /* half-cosine envelope: smooth in rate */
-            env = 0.5 * (1.0 - cos(PI * t / d->ramp));
-            env_dot = 0.5 * PI / d->ramp * sin(PI * t / d->ramp);
+            env = 0.5 * (1.0 - cos(SCN_PI * t / d->ramp));
+            env_dot = 0.5 * SCN_PI / d->ramp * sin(SCN_PI * t / d->ramp);
         }
         double sn = sin(w * t + d->phase), cs = cos(w * t + d->phase);
         *theta_d = d->center + env * d->amplitude * sn;

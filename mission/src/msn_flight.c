@@ -1,10 +1,10 @@
 /* The scene's flight plan (see msn_flight.h). */
+#include "scansim/units.h"
 #include "mission/msn_flight.h"
 
 #include <math.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 
 void msn_flight_plan_make(msn_flight_plan *plan, double x0[MSN_NPLAN], const double pos[3],
                           const double vel[3], double psi0, int turn, double turn_start,
@@ -31,7 +31,7 @@ void msn_flight_plan_make(msn_flight_plan *plan, double x0[MSN_NPLAN], const dou
 double msn_flight_ramp_time(const msn_flight_plan *plan)
 {
     double rr = plan->roll_rate_max;
-    return rr > 0 ? PI * plan->bank_final / (2.0 * rr) : 0.0;
+    return rr > 0 ? SCN_PI * plan->bank_final / (2.0 * rr) : 0.0;
 }
 
 double msn_flight_next_event(const msn_flight_plan *plan, const msn_flight_phase *ph)
@@ -78,7 +78,7 @@ void msn_flight_bank(const msn_flight_plan *plan, const msn_flight_phase *ph, do
         *phi = sg * pf;
         return;
     }
-    const double w = PI / msn_flight_ramp_time(plan);
+    const double w = SCN_PI / msn_flight_ramp_time(plan);
     const double tau = t - ph->ramp_start;
     /* rolling in: pf (1 - cos w tau) / 2; rolling out: pf (1 + cos w tau) / 2 */
     const double dir = ph->turning == 1 ? 1.0 : -1.0;

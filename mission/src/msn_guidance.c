@@ -7,7 +7,7 @@
 
 void msn_guidance_params_default(msn_guidance_params *p)
 {
-    const double deg = MSN_PI / 180.0;
+    const double deg = SCN_PI / 180.0;
     memset(p, 0, sizeof *p);
     p->speed_cruise = 250.0;
     p->speed_pursuit = 320.0;
@@ -59,7 +59,7 @@ double msn_guidance_load_bound(const msn_guidance_params *p)
 
 int msn_guidance_params_check(const msn_guidance_params *p, char *err, size_t len)
 {
-    const double deg = MSN_PI / 180.0;
+    const double deg = SCN_PI / 180.0;
     if (!p) return msn_fail(err, len, "guidance", "no parameters");
     POSITIVE(speed_min, "m/s");
     POSITIVE(accel_max, "m/s^2");
@@ -90,7 +90,7 @@ int msn_guidance_params_check(const msn_guidance_params *p, char *err, size_t le
     if (!(p->gamma_max > p->gamma_rate_max * p->gamma_tau && p->gamma_max <= 80 * deg))
         return msn_fail(err, len, "guidance.gamma_max",
                         "must be in (gamma_rate_max gamma_tau, 80 deg] (the Cardan limit)");
-    if (!(p->break_offset > 0 && p->break_offset < MSN_PI / 2))
+    if (!(p->break_offset > 0 && p->break_offset < SCN_PI / 2))
         return msn_fail(err, len, "guidance.break_offset", "must be in (0, 90) deg");
     if (!(p->n_max <= 9.0)) return msn_fail(err, len, "guidance.n_max", "must be <= 9 g");
     const double n = msn_guidance_load_bound(p);
@@ -147,7 +147,7 @@ static double bank_to_heading(const msn_guidance_params *p, double aim, double c
                               double bank_cmd_max)
 {
     const double e = msn_wrap_pi(aim - chi);
-    const double f = fabs(e) <= MSN_PI / 2 ? e : (MSN_PI / 2) * sin(e);
+    const double f = fabs(e) <= SCN_PI / 2 ? e : (SCN_PI / 2) * sin(e);
     return msn_clamp(atan(p->heading_gain * V * f / MSN_G0), -bank_cmd_max, bank_cmd_max);
 }
 

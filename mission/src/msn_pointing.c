@@ -11,7 +11,7 @@
 
 void msn_pointing_params_default(msn_pointing_params *p)
 {
-    const double deg = MSN_PI / 180.0;
+    const double deg = SCN_PI / 180.0;
     memset(p, 0, sizeof *p);
     p->scan[0] = (msn_scan_axis){0.0, 55.0 * deg, 0.25, 0.0};
     /* elevation nods slowly (2.6 deg/s peak) so successive azimuth sweeps, 2 s apart, lie
@@ -38,7 +38,7 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t le
     for (int a = 0; a < 2; a++) {
         const msn_scan_axis *s = &p->scan[a];
         snprintf(f, sizeof f, "scan.travel[%d]", a);
-        if (!(p->travel[a] > 0 && p->travel[a] < MSN_PI / 2))
+        if (!(p->travel[a] > 0 && p->travel[a] < SCN_PI / 2))
             return msn_fail(err, len, f, "must be in (0, 90) deg");
         snprintf(f, sizeof f, "scan.%s.amplitude", axis[a]);
         if (!(isfinite(s->amplitude) && s->amplitude >= 0))
@@ -46,14 +46,14 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t le
         if (!(isfinite(s->center) && fabs(s->center) + s->amplitude <= p->travel[a]))
             return msn_fail(err, len, f,
                             "|center| + amplitude must stay within the %.1f deg travel",
-                            p->travel[a] * 180 / MSN_PI);
+                            p->travel[a] * 180 / SCN_PI);
         snprintf(f, sizeof f, "scan.%s.frequency", axis[a]);
         if (!(isfinite(s->frequency) && s->frequency >= 0))
             return msn_fail(err, len, f, "must be >= 0 Hz");
-        const double peak = s->amplitude * 2 * MSN_PI * s->frequency;
+        const double peak = s->amplitude * 2 * SCN_PI * s->frequency;
         if (peak > p->rate_max)
             return msn_fail(err, len, f, "peak scan rate %.1f deg/s above rate_max %.1f deg/s",
-                            peak * 180 / MSN_PI, p->rate_max * 180 / MSN_PI);
+                            peak * 180 / SCN_PI, p->rate_max * 180 / SCN_PI);
         snprintf(f, sizeof f, "scan.%s.phase", axis[a]);
         if (!isfinite(s->phase)) return msn_fail(err, len, f, "must be finite");
     }
@@ -62,7 +62,7 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t le
 
 static void scan_goal(const msn_scan_axis *s, double t, double *x, double *x_dot)
 {
-    const double w = 2 * MSN_PI * s->frequency;
+    const double w = 2 * SCN_PI * s->frequency;
     *x = s->center + s->amplitude * sin(w * t + s->phase);
     *x_dot = s->amplitude * w * cos(w * t + s->phase);
 }

@@ -6,7 +6,7 @@
 
 void msn_radar_params_default(msn_radar_params *p)
 {
-    const double deg = MSN_PI / 180.0;
+    const double deg = SCN_PI / 180.0;
     p->beam_half_angle = 2.0 * deg;
     p->range_max = 60e3;
     p->az_travel = p->el_travel = p->dead_elevation = 60.0 * deg;
@@ -19,7 +19,7 @@ void msn_radar_params_default(msn_radar_params *p)
 
 int msn_radar_params_check(const msn_radar_params *p, char *err, size_t len)
 {
-    const double right = MSN_PI / 2;
+    const double right = SCN_PI / 2;
     if (!p) return msn_fail(err, len, "radar", "no parameters");
     if (!(p->beam_half_angle > 0 && p->beam_half_angle < right))
         return msn_fail(err, len, "radar.beam_half_angle", "must be in (0, 90) deg");

@@ -368,7 +368,7 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
             return seg_fail(err, len, f, "turn_rate", "must be finite (rad/s)");
         pc->omega = sg->turn_rate;
     } else if (sg->kind == MSN_SEG_WEAVE) {
-        if (!(sg->weave_amplitude > 0 && sg->weave_amplitude <= MSN_PI / 2))
+        if (!(sg->weave_amplitude > 0 && sg->weave_amplitude <= SCN_PI / 2))
             return seg_fail(err, len, f, "weave_amplitude", "must be in (0, 90] deg");
         if (!(isfinite(sg->weave_period) && sg->weave_period > 0))
             return seg_fail(err, len, f, "weave_period", "must be > 0 s");
@@ -376,13 +376,13 @@ static int compile_segment(msn_target_piece *pc, const msn_segment *sg, const ch
         pc->chi0 = atan2(pc->v0[1], pc->v0[0]);
         pc->vh = vh;
         pc->A = sg->weave_amplitude;
-        pc->w = 2.0 * MSN_PI / sg->weave_period;
+        pc->w = 2.0 * SCN_PI / sg->weave_period;
         for (int k = 0; k < WEAVE_TERMS; k++)
             pc->bessel[k] = jn(k, pc->A);
     } else if (sg->kind == MSN_SEG_EVASIVE) {
         const double n = sg->load_factor, dchi = sg->heading_change;
         if (!(isfinite(n) && n > 1.0)) return seg_fail(err, len, f, "load_factor", "must be > 1 g");
-        if (!(isfinite(dchi) && dchi != 0 && fabs(dchi) <= 2 * MSN_PI))
+        if (!(isfinite(dchi) && dchi != 0 && fabs(dchi) <= 2 * SCN_PI))
             return seg_fail(err, len, f, "heading_change", "must be nonzero, at most 360 deg");
         if (!(vh > 0))
             return seg_fail(err, len, f, "kind", "a break turn needs a horizontal speed > 0");

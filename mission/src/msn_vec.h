@@ -2,12 +2,12 @@
 #ifndef SCANSIM_MISSION_SRC_MSN_VEC_H
 #define SCANSIM_MISSION_SRC_MSN_VEC_H
 
+#include "scansim/units.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
-#define MSN_PI 3.14159265358979323846
 #define MSN_G0 9.80665 /* standard gravity (m/s^2) */
 
 static inline double msn_dot(const double a[3], const double b[3])
@@ -55,9 +55,9 @@ static inline void msn_mul(const double R[9], const double a[3], double b[3])
 
 static inline double msn_wrap_pi(double a)
 {
-    a = fmod(a + MSN_PI, 2.0 * MSN_PI);
-    if (a < 0) a += 2.0 * MSN_PI;
-    return a - MSN_PI;
+    a = fmod(a + SCN_PI, 2.0 * SCN_PI);
+    if (a < 0) a += 2.0 * SCN_PI;
+    return a - SCN_PI;
 }
 
 static inline double msn_clamp(double x, double lo, double hi)

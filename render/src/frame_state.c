@@ -1,4 +1,5 @@
 /* The frame state's poses from Cardan angles, defaults, camera names and option checks. */
+#include "scansim/units.h"
 #include "render/frames.h"
 #include "render_internal.h"
 
@@ -39,7 +40,7 @@ rnd_frame_state rnd_frame_state_default(void)
     rnd_frame_state_set_poses(&s, 0, 0, 0, zero, 0, 0, r_S);
     s.range = NAN;
     s.pointing_error = NAN;
-    s.beam_half_angle = 2.0 * M_PI / 180.0;
+    s.beam_half_angle = 2.0 * SCN_PI / 180.0;
     return s;
 }
 

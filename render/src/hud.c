@@ -1,6 +1,7 @@
 /* The heads-up overlay with cairo's toy text API (DejaVu Sans Mono through fontconfig): time,
  * phase, azimuth and elevation measured and demanded, servo modes, range, pointing error, a
  * small azimuth-time strip (the paper's figure 14), view titles and the grid's distance marks. */
+#include "scansim/units.h"
 #include "render_internal.h"
 
 #include <cairo.h>
@@ -8,7 +9,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define RAD2DEG (180.0 / M_PI)
 
 static const char *mode_name(int m)
 {
@@ -36,7 +36,7 @@ static void fmt_angle(char *buf, size_t n, double rad)
 {
     /* rounded first so that a tiny negative value does not show as -0.00 */
     if (isfinite(rad))
-        snprintf(buf, n, "%+7.2f\xc2\xb0", round(rad * RAD2DEG * 100.0) / 100.0 + 0.0);
+        snprintf(buf, n, "%+7.2f\xc2\xb0", round(rad * SCN_R2D * 100.0) / 100.0 + 0.0);
     else
         snprintf(buf, n, "%8s", "-");
 }
@@ -72,7 +72,7 @@ static void readout(cairo_t *cr, const rnd_hud_data *d, double fs, boxes *bx)
     snprintf(line[3], sizeof line[3], "RANGE %s", a);
     if (isfinite(s->pointing_error))
         snprintf(line[4], sizeof line[4], "POINTING ERROR %6.3f\xc2\xb0",
-                 s->pointing_error * RAD2DEG);
+                 s->pointing_error * SCN_R2D);
     else
         snprintf(line[4], sizeof line[4], "POINTING ERROR      -");
     double lh = 1.3 * fs, w = 0;
@@ -135,7 +135,7 @@ static void strip(cairo_t *cr, const rnd_hud_data *d, int W, int H, double fs, b
                 pen = 0;
                 continue;
             }
-            double y = py + ph * (0.5 - 0.5 * v / (60.0 / RAD2DEG));
+            double y = py + ph * (0.5 - 0.5 * v / (60.0 / SCN_R2D));
             if (pen)
                 cairo_line_to(cr, x, y);
             else

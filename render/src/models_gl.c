@@ -1,6 +1,7 @@
 /* Low-polygon models in their body frames, compiled into OpenGL display lists: the fighter in B
  * (x forward, y right, z down; about 16 m long, 9.4 m span), the radome, the gimbal box in G and
  * the antenna dish in A (boresight +X_A, 0.35 m radius), and a unit sky dome. */
+#include "scansim/units.h"
 #include "models_gl.h"
 #include "render_internal.h"
 
@@ -49,7 +50,7 @@ typedef struct section {
 
 static vec3 ring_point(section s, int k)
 {
-    double a = 2.0 * M_PI * k / RING;
+    double a = 2.0 * SCN_PI * k / RING;
     /* a rounded-square superellipse: flatter sides than an ellipse, like a real fuselage */
     double c = cos(a), sn = sin(a);
     double cy = copysign(pow(fabs(c), 0.7), c), sz = copysign(pow(fabs(sn), 0.7), sn);
@@ -131,7 +132,7 @@ static void cylinder_z(double x, double y, double r, double z0, double z1, int s
 {
     vec3 in = v3(x, y, 0.5 * (z0 + z1));
     for (int k = 0; k < seg; k++) {
-        double a0 = 2 * M_PI * k / seg, a1 = 2 * M_PI * (k + 1) / seg;
+        double a0 = 2 * SCN_PI * k / seg, a1 = 2 * SCN_PI * (k + 1) / seg;
         vec3 p0 = v3(x + r * cos(a0), y + r * sin(a0), z0),
              p1 = v3(x + r * cos(a1), y + r * sin(a1), z0);
         vec3 q0 = v3(p0.x, p0.y, z1), q1 = v3(p1.x, p1.y, z1);
@@ -173,7 +174,7 @@ static void fighter_body(void)
             vec3 p[4];
             for (int q = 0; q < 4; q++) {
                 int ii = i + (q == 1 || q == 2), jj = j + (q >= 2);
-                double a = M_PI * ii / nu, b = 0.5 * M_PI * jj / nv;
+                double a = SCN_PI * ii / nu, b = 0.5 * SCN_PI * jj / nv;
                 p[q] = v3(cc.x + 1.7 * cos(a) * cos(b), cc.y + 0.45 * sin(a) * cos(b),
                           cc.z - 0.55 * sin(b));
             }
@@ -259,7 +260,7 @@ static void dish(void)
             vec3 p[4];
             for (int q = 0; q < 4; q++) {
                 int kk = k + (q == 1 || q == 2), jj = j + (q >= 2);
-                double r = R * jj / rings, a = 2 * M_PI * kk / seg;
+                double r = R * jj / rings, a = 2 * SCN_PI * kk / seg;
                 p[q] = v3(-0.02 + 0.45 * r * r, r * cos(a), r * sin(a));
             }
             glColor3f(0.92f, 0.92f, 0.90f); /* the face: normals towards the boresight */
@@ -289,9 +290,9 @@ static void sky(void)
     for (int j = 0; j + 1 < 7; j++) {
         glBegin(GL_TRIANGLE_STRIP);
         for (int k = 0; k <= seg; k++) {
-            double a = 2 * M_PI * k / seg;
+            double a = 2 * SCN_PI * k / seg;
             for (int q = 1; q >= 0; q--) {
-                double e = el[j + q] * M_PI / 180.0;
+                double e = el[j + q] * SCN_PI / 180.0;
                 glColor3fv(col[j + q]);
                 glVertex3d(cos(e) * cos(a), cos(e) * sin(a), -sin(e)); /* N: z down */
             }

@@ -3,14 +3,11 @@
 #ifndef SCANSIM_RENDER_INTERNAL_H
 #define SCANSIM_RENDER_INTERNAL_H
 
+#include "scansim/units.h"
 #include "render/frames.h"
 
 #include <stddef.h>
 #include <stdint.h>
-
-#ifndef M_PI /* strict C11 headers leave it out */
-#define M_PI 3.14159265358979323846
-#endif
 
 /* ---- 3x3 row-major rotations and vectors (math3.c) */
 void rnd_rot_x(double a, double R[9]);

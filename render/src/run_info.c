@@ -1,5 +1,6 @@
 /* The few keys a replay needs from a run's scene.resolved.yaml, read with libyaml's document
  * API: the scene name, scanner.r_S and radar.beam_half_angle. */
+#include "scansim/units.h"
 #include "render/replay.h"
 
 #include <stdio.h>
@@ -36,7 +37,7 @@ int rnd_run_info_read(const char *run_dir, rnd_run_info *info, char *err, size_t
     memset(info, 0, sizeof *info);
     info->r_S[0] = 5.8;
     info->r_S[2] = 0.4;
-    info->beam_half_angle = 2.0 * 3.14159265358979323846 / 180.0;
+    info->beam_half_angle = 2.0 * SCN_PI / 180.0;
     const char *b = base_name(run_dir);
     size_t bl = strcspn(b, "/");
     snprintf(info->scene, sizeof info->scene, "%.*s", (int)(bl < 127 ? bl : 127), b);

@@ -1,5 +1,6 @@
 /* The 3D scene through OSMesa's fixed-function OpenGL: sky, ground grid, the three bodies at
  * their poses, the target, trails and the translucent beam, for each view of a frame. */
+#include "scansim/units.h"
 #include "models_gl.h"
 #include "render_internal.h"
 
@@ -283,7 +284,7 @@ static void draw_beam(const rnd_view *v, const rnd_frame_state *s, int pass_axis
     glBegin(GL_TRIANGLE_FAN);
     glVertex3d(0, 0, 0);
     for (int k = 0; k <= seg; k++) {
-        double a = 2 * M_PI * k / seg;
+        double a = 2 * SCN_PI * k / seg;
         glVertex3d(L, r * cos(a), r * sin(a));
     }
     glEnd();

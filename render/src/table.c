@@ -1,5 +1,6 @@
 /* A numeric CSV table read whole, with columns looked up by name and unit suffix. */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include "render/table.h"
 
 #include <errno.h>
@@ -7,10 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 static char *read_all(const char *path, size_t *len, char *err, size_t errlen)
 {
@@ -158,13 +155,13 @@ static const struct {
     const char *suffix;
     double to_si;
 } units[] = {
-    {"rad", 1.0},   {"deg", M_PI / 180.0},   {"s", 1.0}, {"m", 1.0}, {"km", 1000.0}, {"m_s", 1.0},
-    {"rad_s", 1.0}, {"deg_s", M_PI / 180.0}, {"A", 1.0}, {"V", 1.0}, {"N_m", 1.0},   {"1", 1.0}};
+    {"rad", 1.0},   {"deg", SCN_PI / 180.0},   {"s", 1.0}, {"m", 1.0}, {"km", 1000.0}, {"m_s", 1.0},
+    {"rad_s", 1.0}, {"deg_s", SCN_PI / 180.0}, {"A", 1.0}, {"V", 1.0}, {"N_m", 1.0},   {"1", 1.0}};
 
 /* Factor for a bracketed unit text such as "deg" or "deg/s". */
 static double bracket_factor(const char *u, size_t n)
 {
-    if (n >= 3 && !strncmp(u, "deg", 3)) return M_PI / 180.0;
+    if (n >= 3 && !strncmp(u, "deg", 3)) return SCN_PI / 180.0;
     if (n == 2 && !strncmp(u, "km", 2)) return 1000.0;
     return 1.0;
 }

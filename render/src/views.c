@@ -1,10 +1,10 @@
 /* Camera views: chase (smoothed heading), scanner close-up, tactical map, and the split layout. */
+#include "scansim/units.h"
 #include "render_internal.h"
 
 #include <math.h>
 #include <string.h>
 
-#define DEG (M_PI / 180.0)
 
 /* rot rows: right, up, backward of a camera at eye looking at target with up direction up. */
 static void look_at(const double eye[3], const double target[3], const double up[3], double rot[9])
@@ -45,7 +45,7 @@ static void chase_view(const rnd_frame_state *s, double dt, rnd_camera_memory *m
     static const double up[3] = {0, 0, -1};
     memcpy(v->eye, eye, sizeof eye);
     look_at(eye, s->p_B, up, v->rot);
-    v->fovy = 40.0 * DEG;
+    v->fovy = 40.0 * SCN_DEG;
     v->znear = 1.0;
     v->zfar = 250e3;
 }
@@ -65,7 +65,7 @@ static void closeup_view(const rnd_frame_state *s, rnd_view *v)
     }
     memcpy(v->eye, eye, sizeof eye);
     look_at(eye, tgt, up, v->rot);
-    v->fovy = 38.0 * DEG;
+    v->fovy = 38.0 * SCN_DEG;
     v->znear = 0.05;
     v->zfar = 250e3;
     v->cut_radome = 1;

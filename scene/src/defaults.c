@@ -1,4 +1,5 @@
 /* The scene's defaults, what loading derives, and the small accessors of the public API. */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,7 +8,6 @@
 #include "scene/scene.h"
 #include "scene_io.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 void scene_defaults(scn_scene *s)
 {
@@ -35,7 +35,7 @@ void scene_defaults(scn_scene *s)
     s->aircraft.flight.type = SCENE_FLIGHT_STRAIGHT;
     s->aircraft.flight.load_factor = 1.0;
     s->aircraft.flight.direction = 1;
-    s->aircraft.flight.roll_rate_max = 180.0 * DEG;
+    s->aircraft.flight.roll_rate_max = 180.0 * SCN_DEG;
     s->demand.mode = SCENE_DEMAND_AXES;
     s->demand.feedforward = 1;
     s->demand.direction[0] = 1.0;

@@ -1,5 +1,6 @@
 /* Scene parameters by dotted key from C (scn_scene_set/get and friends): the same schema and
  * the same checks as a scene file, on a copy that replaces the scene only if it passes. */
+#include "scansim/units.h"
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -11,7 +12,6 @@
 #include "scene_io.h"
 #include "schema.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 static int unknown(scn_error *err, const char *key)
 {
@@ -43,7 +43,7 @@ int scn_scene_set(scn_scene *s, const char *key, double value, scn_error *err)
         if (value != 0 && value != 1) rc = scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "must be 0 or 1");
         else *(int *)v = (int)value;
     } else if (k->kind == SCENE_K_NUMBER || k->kind == SCENE_K_VEC3 || k->kind == SCENE_K_STEPS) {
-        double x = in_deg ? value * DEG : value;
+        double x = in_deg ? value * SCN_DEG : value;
         if ((k->flags & SCENE_F_POS) && !(x > 0))
             rc = scn_error_set(err, SCN_ERR_PARAMETER, NULL, 0, key, "must be > 0 (%s)", k->unit);
         else if ((k->flags & SCENE_F_NONNEG) && !(x >= 0))
@@ -84,7 +84,7 @@ int scn_scene_get(const scn_scene *s, const char *key, double *value, scn_error 
     case SCENE_K_ENUM: x = *(int *)v; break;
     default: return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "is text: use scn_scene_get_text");
     }
-    *value = in_deg ? x / DEG : x;
+    *value = in_deg ? x / SCN_DEG : x;
     return SCN_OK;
 }
 
@@ -167,7 +167,7 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
     case SCENE_K_BOOL: snprintf(buf, len, "%s", *(int *)v ? "true" : "false"); return SCN_OK;
     case SCENE_K_VEC3:
         if (comp < 0) {
-            const double *d = v, f = in_deg ? 1.0 / DEG : 1.0;
+            const double *d = v, f = in_deg ? 1.0 / SCN_DEG : 1.0;
             snprintf(buf, len, "[%s, %s, %s]", scene_format_number(a, sizeof a, d[0] * f),
                      scene_format_number(b, sizeof b, d[1] * f), scene_format_number(c, sizeof c, d[2] * f));
             return SCN_OK;

@@ -1,6 +1,7 @@
 /* Loading a scene file against the schema (schema.h): unknown keys, wrong types and values out
  * of a key's range are errors naming file, line and dotted key; then scene_validate() runs the
  * checks of the modules that own the parameters. */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,7 +14,6 @@
 #include "schema.h"
 #include "yaml_doc.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 typedef struct loader {
     ydoc d;
@@ -142,7 +142,7 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         double v[3];
         rc = n == 3 ? ydoc_vector(d, vn, path, v, 3) : ydoc_number(d, vn, path, v);
         for (int i = 0; !rc && i < n; i++) {
-            if (in_deg) v[i] *= DEG;
+            if (in_deg) v[i] *= SCN_DEG;
             rc = check_range(d, vn, path, k, v[i]);
             ((double *)dst)[i] = v[i];
         }

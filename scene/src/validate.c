@@ -1,6 +1,7 @@
 /* The checks a scene passes after its keys are read (and after every scn_scene_set): those of
  * the modules that own the parameters (plant, servo axes), located in the file, and the
  * scene's own rules (docs/scene-format.md). */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -11,7 +12,6 @@
 #include "keylines.h"
 #include "scene/scene.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
 static int fail(scn_error *err, const scene_keylines *kl, const char *key, const char *fmt, ...)
@@ -64,7 +64,7 @@ static int check_travel(scn_error *err, const scene_keylines *kl, const char *ke
     if (fabs(angle) <= travel * (1.0 + 1e-12)) return SCN_OK;
     return fail(err, kl, key,
                 "%.6g rad (%.1f deg) is beyond the travel of +-%.1f deg (angles without _deg are "
-                "in radians: key_deg takes degrees)", angle, angle / DEG, travel / DEG);
+                "in radians: key_deg takes degrees)", angle, angle / SCN_DEG, travel / SCN_DEG);
 }
 
 static int check_rate(scn_error *err, const scene_keylines *kl, const char *key, double rate,
@@ -73,7 +73,7 @@ static int check_rate(scn_error *err, const scene_keylines *kl, const char *key,
     if (fabs(rate) <= limit) return SCN_OK;
     return fail(err, kl, key,
                 "%.6g rad/s (%.0f deg/s) is beyond what %s can follow (%.0f deg/s; rates without "
-                "_deg are in rad/s)", rate, rate / DEG, what, limit / DEG);
+                "_deg are in rad/s)", rate, rate / SCN_DEG, what, limit / SCN_DEG);
 }
 
 /* Values that parse and pass each module's checks but make no sense for this system
@@ -87,7 +87,7 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
     const double r0[2] = {s->scanner.alpha_dot, s->scanner.epsilon_dot};
     static const char *const qkey[2] = {"scanner.alpha", "scanner.epsilon"};
     static const char *const rkey[2] = {"scanner.alpha_dot", "scanner.epsilon_dot"};
-    const double servo_rate_limit = 360.0 * DEG; /* a mechanical scanner's joints */
+    const double servo_rate_limit = 360.0 * SCN_DEG; /* a mechanical scanner's joints */
     char key[96];
     int rc;
     for (int a = 0; a < 2; a++) {
@@ -119,7 +119,7 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
                     "a level turn at %.3g g needs more than the control force limit n_max = %.3g g",
                     f->load_factor, n_max);
     /* fighter roll rates stay below about 300 deg/s */
-    if ((rc = check_rate(err, kl, "aircraft.flight.roll_rate_max", f->roll_rate_max, 360.0 * DEG,
+    if ((rc = check_rate(err, kl, "aircraft.flight.roll_rate_max", f->roll_rate_max, 360.0 * SCN_DEG,
                          "the aircraft")))
         return rc;
     return SCN_OK;
@@ -162,13 +162,13 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
         return fail(err, kl, "aircraft.flight.load_factor", "a level turn needs a load factor >= 1");
     /* the roll-out starts from the full bank: the roll-in must be over by turn_end */
     double roll_in = f->roll_rate_max > 0 && f->load_factor >= 1.0
-                         ? 3.14159265358979323846 * acos(1.0 / f->load_factor) / (2.0 * f->roll_rate_max)
+                         ? SCN_PI * acos(1.0 / f->load_factor) / (2.0 * f->roll_rate_max)
                          : 0.0;
     if (f->type == SCENE_FLIGHT_TURN && f->turn_end > 0 && !(f->turn_end >= f->turn_start + roll_in))
         return fail(err, kl, "aircraft.flight.turn_end",
                     "must be at least turn_start + %.3f s (the roll-in at this load factor and roll "
                     "rate), or 0 for never", roll_in);
-    if (fabs(s->aircraft.initial.theta) > 80.0 * DEG)
+    if (fabs(s->aircraft.initial.theta) > 80.0 * SCN_DEG)
         return fail(err, kl, "aircraft.initial.theta", "|theta| must be <= 80 deg (Cardan singularity)");
     const msn_axis_demand *ad[2] = {&s->demand.azimuth, &s->demand.elevation};
     static const char *const axis[2] = {"demand.azimuth", "demand.elevation"};

@@ -1,11 +1,11 @@
 /* Frequency responses of the linearised axis; the maths is in srv_bode.h. */
+#include "scansim/units.h"
 #include "servo/rig/srv_bode.h"
 #include "servo/rig/srv_rig.h"
 
 #include <complex.h>
 #include <math.h>
 
-#define PI 3.14159265358979323846
 
 const char *srv_loop_name(srv_loop l)
 {
@@ -85,11 +85,11 @@ static void loop_at(const srv_params *p, const double *A, const double *B, srv_l
 static double phase_step(const srv_params *p, const double *A, const double *B, srv_loop loop,
                          double f0, double complex L0, double f1, double complex L1, int depth)
 {
-    double d = carg(L1 / L0) * 180 / PI;
+    double d = carg(L1 / L0) * 180 / SCN_PI;
     if (fabs(d) < 20.0 || depth > 40) return d;
     double fm = sqrt(f0 * f1);
     double complex Lm, Tm;
-    loop_at(p, A, B, loop, I * 2 * PI * fm, &Lm, &Tm);
+    loop_at(p, A, B, loop, I * 2 * SCN_PI * fm, &Lm, &Tm);
     return phase_step(p, A, B, loop, f0, L0, fm, Lm, depth + 1) +
            phase_step(p, A, B, loop, fm, Lm, f1, L1, depth + 1);
 }
@@ -109,10 +109,10 @@ int srv_bode_sweep(const srv_params *p, double J_L, srv_loop loop, double f_lo, 
     for (int k = 0; k < n; k++) {
         double f = f_lo * pow(f_hi / f_lo, (double)k / (n - 1));
         double complex L, T;
-        loop_at(p, A, B, loop, I * 2 * PI * f, &L, &T);
+        loop_at(p, A, B, loop, I * 2 * SCN_PI * f, &L, &T);
         double db = 20 * log10(cabs(L));
         /* unwrapped phase: start in (-360, 0], then follow the refined phase steps */
-        double ph = k == 0 ? carg(L) * 180 / PI
+        double ph = k == 0 ? carg(L) * 180 / SCN_PI
                            : prev_ph + phase_step(p, A, B, loop, prev_f, prev_L, f, L, 0);
         if (k == 0 && ph > 0) ph -= 360;
         double tdb = 20 * log10(cabs(T));
@@ -127,7 +127,7 @@ int srv_bode_sweep(const srv_params *p, double J_L, srv_loop loop, double f_lo, 
             pts[k].L_db = db;
             pts[k].L_phase_deg = ph;
             pts[k].T_db = tdb;
-            pts[k].T_phase_deg = carg(T) * 180 / PI;
+            pts[k].T_phase_deg = carg(T) * 180 / SCN_PI;
         }
         if (k > 0) {
             double lf0 = log(prev_f), lf1 = log(f);

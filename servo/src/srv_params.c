@@ -1,10 +1,10 @@
 /* Default parameters of the azimuth and elevation servos and their validation. */
+#include "scansim/units.h"
 #include "servo/srv_params.h"
 
 #include <math.h>
 #include <stdio.h>
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 /* Gains shared by both axes' defaults before the per-axis values (docs/servo.md). */
 static void common_defaults(srv_params *p)
@@ -18,11 +18,11 @@ static void common_defaults(srv_params *p)
     p->V_bus = 48.0;
     p->R_vm = 2.0e-5;
     p->c_s = 1.0e-4;
-    p->travel = 60.0 * DEG;
-    p->rate_max = 120.0 * DEG;
-    p->rate_ramp = 10.0 * DEG;
+    p->travel = 60.0 * SCN_DEG;
+    p->rate_max = 120.0 * SCN_DEG;
+    p->rate_ramp = 10.0 * SCN_DEG;
     p->u_max = 10.0;
-    p->hyst = 3.0 * DEG;
+    p->hyst = 3.0 * SCN_DEG;
     p->T_bump = 0.02;
 }
 
@@ -46,7 +46,7 @@ static void axis_defaults(srv_params *p, double K_t, double R_dc, double L_a, do
     p->u_i_max = u_i_max;
     p->T_aw = 0.05;
     p->slew_max = p->rate_max; /* large moves slew at the rated maximum velocity */
-    p->e_int = 0.5 * DEG;      /* the scan spec's error bound: beyond it, a move */
+    p->e_int = 0.5 * SCN_DEG;      /* the scan spec's error bound: beyond it, a move */
     p->K_gp = -K_v;
     p->K_vv = K_v;
     p->K_fv = N_2 * p->R_vm * p->G_cs * p->R_cs / K_t;

@@ -6,6 +6,7 @@
  * found by root finding; outputs come from CVODE's dense output (CVodeGetDky), never by
  * shortening steps. The state layout is in sb_internal.h. */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -414,7 +415,7 @@ static int sb_set_state(void *self, const double *y)
     sb_engine *e = self;
     if (fabs(y[PLANT_Y_THETA]) > PLANT_THETA_MAX) {
         snprintf(e->sim->message, sizeof e->sim->message,
-                 "theta = %.6g deg is beyond the Cardan limit of 89 deg", y[PLANT_Y_THETA] * 180.0 / 3.14159265358979323846);
+                 "theta = %.6g deg is beyond the Cardan limit of 89 deg", y[PLANT_Y_THETA] * 180.0 / SCN_PI);
         return SCN_ERR_PLANT;
     }
     memcpy(N_VGetArrayPointer(e->y), y, e->ny * sizeof *y);

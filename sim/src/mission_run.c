@@ -1,6 +1,7 @@
 /* The mission inside the simulation (demand.mode: mission; docs/mission.md section 7): its
  * runtime state, the start in SEARCH, the radar's root functions and the phase timers turned
  * into phase transitions, each a discrete change after which the integrator restarts. */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +13,6 @@
 #include "results_internal.h"
 #include "results_mission.h"
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 int sim_mission_create(scn_sim *sim, scn_error *err)
 {
@@ -55,7 +55,7 @@ static int apply(scn_sim *sim, const msn_phase_result *res, const sim_controls *
     if (res->changed && res->phase == MSN_PHASE_TRACK && !msn_phase_is_tracking(old)) {
         sim_results_mission_news(sim->results, t, SIM_NEWS_DETECTION, c->los.range);
         rc = sim_emit_event(sim, t, "detection", "target detected at %.0f m, %.2f deg off the boresight",
-                            c->los.range, c->los.off_boresight * R2D);
+                            c->los.range, c->los.off_boresight * SCN_R2D);
     }
     if (!rc && res->changed && res->phase == MSN_PHASE_ORBIT) {
         sim_results_mission_news(sim->results, t, SIM_NEWS_LOSS, c->los.range);
@@ -63,7 +63,7 @@ static int apply(scn_sim *sim, const msn_phase_result *res, const sim_controls *
     }
     if (!rc && res->shot)
         rc = sim_emit_event(sim, t, "shot", "fired at %.0f m (line of sight %.2f deg off the boresight)",
-                            c->los.range, c->los.off_boresight * R2D);
+                            c->los.range, c->los.off_boresight * SCN_R2D);
     if (!rc && res->reason[0] && res->changed)
         rc = sim_emit_event(sim, t, "phase", "%s -> %s: %s", msn_phase_name(old),
                             msn_phase_name(res->phase), res->reason);

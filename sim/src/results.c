@@ -3,6 +3,7 @@
  * whole rows, render/csv.h; events.csv flushed as they come), so a run that stops early leaves
  * valid files up to where it stopped; every write is checked. */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -326,7 +327,6 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 /* A number, or null where it is undefined. */
 static void json_number(FILE *f, double v, double scale)
@@ -344,9 +344,9 @@ static void write_response(FILE *f, const scn_results *r)
     for (int a = 0; a < 2; a++) {
         const axis_response *ar = &r->resp[a];
         fprintf(f, "%s\n    \"%s\": {\"peak_error_deg\": ", a ? "," : "", name[a]);
-        json_number(f, ar->n ? ar->peak_error : NAN, R2D);
+        json_number(f, ar->n ? ar->peak_error : NAN, SCN_R2D);
         fprintf(f, ", \"rms_error_deg\": ");
-        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, R2D);
+        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, SCN_R2D);
         fprintf(f, ", \"peak_current_A\": ");
         json_number(f, ar->n ? ar->peak_current : NAN, 1.0);
         fprintf(f, ", \"steps\": [");
@@ -356,7 +356,7 @@ static void write_response(FILE *f, const scn_results *r)
             /* settled: the last time outside the band is followed by samples inside it */
             int settled = st->seen > 0 && st->last_out < fmin(st->t_end, r->t_last);
             fprintf(f, "%s\n      {\"t_s\": %.6g, \"from_deg\": %.6g, \"to_deg\": %.6g, \"overshoot_pct\": ",
-                    k ? "," : "", st->t, st->from * R2D, st->to * R2D);
+                    k ? "," : "", st->t, st->from * SCN_R2D, st->to * SCN_R2D);
             json_number(f, st->seen && move != 0 ? 100.0 * st->over / fabs(move) : NAN, 1.0);
             fprintf(f, ", \"rise_s\": ");
             json_number(f, st->t90 - st->t10, 1.0);
@@ -367,7 +367,7 @@ static void write_response(FILE *f, const scn_results *r)
         fprintf(f, "%s]}", ar->nsteps ? "\n    " : "");
     }
     fprintf(f, ",\n    \"peak_pointing_error_deg\": ");
-    json_number(f, r->peak_pointing, R2D);
+    json_number(f, r->peak_pointing, SCN_R2D);
     fprintf(f, "\n  }");
 }
 

@@ -1,4 +1,5 @@
 /* The mission's part of the results (see results_mission.h). */
+#include "scansim/units.h"
 #include "results_mission.h"
 
 #include <math.h>
@@ -8,12 +9,11 @@
 #include "mission/msn_phase.h"
 #include "render/figure.h"
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 void sim_mission_stats_sample(sim_mission_stats *m, double pe)
 {
     if (!isfinite(pe)) return;
-    long bin = (long)(pe * R2D * 1000.0);
+    long bin = (long)(pe * SCN_R2D * 1000.0);
     if (bin < 0) bin = 0;
     if (bin > SIM_PE_BINS) bin = SIM_PE_BINS;
     m->pe_hist[bin]++;
@@ -69,7 +69,7 @@ void sim_mission_stats_json(FILE *f, const sim_mission_stats *m)
     number(f, m->pe_n ? percentile_deg(m, 0.95) : NAN);
     fprintf(f, ", \"within_beam_fraction\": ");
     number(f, m->pe_n ? (double)m->pe_in_beam / (double)m->pe_n : NAN);
-    fprintf(f, ", \"beam_half_angle_deg\": %.6g}}", m->beam_half_angle * R2D);
+    fprintf(f, ", \"beam_half_angle_deg\": %.6g}}", m->beam_half_angle * SCN_R2D);
 }
 
 /* Colour of each phase in the figures (palette of render/figure.h). */
@@ -138,8 +138,8 @@ int sim_mission_figures(const char *dir, const char *title, double *const *col, 
             ex[p][i] = in ? y[i] / 1000.0 : NAN; /* km: maps read better in km */
             ny[p][i] = in ? x[i] / 1000.0 : NAN;
         }
-        a_deg[i] = al[i] * R2D, ad_deg[i] = ald[i] * R2D, e_deg[i] = ep[i] * R2D, ed_deg[i] = epd[i] * R2D;
-        pe_deg[i] = pe[i] * R2D;
+        a_deg[i] = al[i] * SCN_R2D, ad_deg[i] = ald[i] * SCN_R2D, e_deg[i] = ep[i] * SCN_R2D, ed_deg[i] = epd[i] * SCN_R2D;
+        pe_deg[i] = pe[i] * SCN_R2D;
         ex_all[i] = ty[i] / 1000.0;
         tx_km[i] = tx[i] / 1000.0;
     }
@@ -188,7 +188,7 @@ int sim_mission_figures(const char *dir, const char *title, double *const *col, 
     snprintf(path, sizeof path, "%s/fig_elevation.png", dir);
     if (!rc) rc = rnd_plot_axes(path, 1200, 600, &ael, 1, err, errlen);
     rnd_curve pc[1] = {{"pointing error", tc, pe_deg, n, 0, RND_LINE, 0}};
-    rnd_hline beam = {m->beam_half_angle * R2D, "beam half-angle"};
+    rnd_hline beam = {m->beam_half_angle * SCN_R2D, "beam half-angle"};
     snprintf(head, sizeof head, "%s: pointing error while tracking", title);
     rnd_axes ape = {.title = head, .xlabel = "t (s)", .ylabel = "pointing error (deg)", .curves = pc, .ncurves = 1,
                     .bands = bands, .nbands = nb, .hlines = &beam, .nhlines = 1};

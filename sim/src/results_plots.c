@@ -1,5 +1,6 @@
 /* The plots of a run (scanner.png, aircraft.png, track.png) from the kept sample columns,
  * drawn with render/plot.h. Angles are shown in degrees. */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +11,6 @@
 #include "results_internal.h"
 #include "samples_internal.h"
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 /* A column by name, scaled into a new array (free with free). NULL if out of memory. */
 static double *column(double *const *col, size_t n, const char *name, double scale)
@@ -48,9 +48,9 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
                       size_t errlen)
 {
     static const struct { const char *name; double scale; } want[NCOLS] = {
-        {"t", 1}, {"alpha", R2D}, {"alpha_d", R2D}, {"epsilon", R2D}, {"epsilon_d", R2D},
-        {"alpha_error", R2D}, {"epsilon_error", R2D}, {"pointing_error", R2D}, {"i_az", 1}, {"i_el", 1},
-        {"psi", R2D}, {"theta", R2D}, {"phi", R2D}, {"p", R2D}, {"q", R2D}, {"r", R2D},
+        {"t", 1}, {"alpha", SCN_R2D}, {"alpha_d", SCN_R2D}, {"epsilon", SCN_R2D}, {"epsilon_d", SCN_R2D},
+        {"alpha_error", SCN_R2D}, {"epsilon_error", SCN_R2D}, {"pointing_error", SCN_R2D}, {"i_az", 1}, {"i_el", 1},
+        {"psi", SCN_R2D}, {"theta", SCN_R2D}, {"phi", SCN_R2D}, {"p", SCN_R2D}, {"q", SCN_R2D}, {"r", SCN_R2D},
         {"x", 1}, {"y", 1}, {"z", -1}};
     double *c[NCOLS] = {0};
     int rc = 0;

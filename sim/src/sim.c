@@ -4,6 +4,7 @@
  * integrates the continuous state between these discrete changes, so its right-hand side is
  * smooth. (The end time of each run_until call is a stop time too: many short calls cost more
  * steps than one long one.) */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,7 +16,6 @@
 #include "mission_run.h"
 #include "sim_internal.h"
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 static const char *const axis_name[2] = {"azimuth", "elevation"};
 
@@ -61,15 +61,15 @@ static int report_flight_event(scn_sim *sim, int kind, double t)
     const scene_flight *f = &sim->scene.aircraft.flight;
     if (kind == 2)
         return sim_emit_event(sim, t, "turn", "roll out: bank back to 0, peak roll rate %.0f deg/s",
-                          f->roll_rate_max * R2D);
+                          f->roll_rate_max * SCN_R2D);
     if (kind == 1) {
         double n = f->load_factor, a = p->g * sqrt(n * n - 1.0);
         return sim_emit_event(sim, t, "turn", "level turn %s at %.3g g: radius %.1f m, rate %.3f deg/s once banked",
                           f->direction ? "right" : "left", n, a > 0 ? p->speed * p->speed / a : 0.0,
-                          p->speed > 0 ? a / p->speed * R2D : 0.0);
+                          p->speed > 0 ? a / p->speed * SCN_R2D : 0.0);
     }
     return sim_emit_event(sim, t, "bank", "bank demand reached %.2f deg",
-                      sim->disc.flight.turning == 1 ? p->turn_sign * p->bank_final * R2D : 0.0);
+                      sim->disc.flight.turning == 1 ? p->turn_sign * p->bank_final * SCN_R2D : 0.0);
 }
 
 /* Apply every time event due at t. Returns 0 or < 0 (a callback stopped the run). */
@@ -84,7 +84,7 @@ static int apply_time_events(scn_sim *sim, double t)
         if (!sim->disc.fixed_override[a] && msn_axis_next_step(ad[a], k) <= t + eps) {
             sim->disc.step_index[a]++;
             rc = sim_emit_event(sim, t, "step", "%s demand steps to %.6g deg", axis_name[a],
-                            ad[a]->steps[k].angle * R2D);
+                            ad[a]->steps[k].angle * SCN_R2D);
             sim->stats.time_events++;
         }
     }
@@ -128,7 +128,7 @@ static int switch_mode(scn_sim *sim, int a, srv_mode want, double t, double rate
     srv_mode before = sim->disc.mode[a];
     if (!sim->ops->switch_mode(sim->engine, a, want)) return 0;
     return sim_emit_event(sim, t, "mode", "%s servo %s -> %s (rate demand %.2f deg/s)", axis_name[a],
-                      srv_mode_name(before), srv_mode_name(want), rate_d * R2D);
+                      srv_mode_name(before), srv_mode_name(want), rate_d * SCN_R2D);
 }
 
 static double rate_demand(scn_sim *sim, int a)
@@ -410,7 +410,7 @@ int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle)
     sim->disc.override_angle[axis] = angle;
     sim->need_restart = 1; /* the demand jumps: restart, and let the modes follow (sync_modes) */
     return sim_emit_event(sim, sim->t, "demand", "%s demand set to %.6g deg through the API",
-                      axis_name[axis], angle * R2D);
+                      axis_name[axis], angle * SCN_R2D);
 }
 
 int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn, double rate_hz,

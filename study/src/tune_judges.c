@@ -3,6 +3,7 @@
  * docs/servo.md), a Bode analysis of one loop (srv_bode_sweep), or a scene with sweep
  * figures (std_run_one). */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include "scene/scene.h"
 #include "servo/rig/srv_metrics.h"
 #include "servo/rig/srv_rig.h"
@@ -14,7 +15,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (3.14159265358979323846 / 180.0)
 #define T_RATE 0.1           /* time of a rate judge's aircraft-rate step (s) */
 #define MARGIN_CAP_DB 100.0 /* an infinite margin is reported as this (NLopt needs finite numbers) */
 
@@ -64,7 +64,7 @@ static int demand(double t, double *th, double *rd, double *ue, void *user)
         *th = t > T_RATE ? -r->target * (t - T_RATE) : 0.0;
         *rd = 0;
     } else {
-        double w = 2 * 3.14159265358979323846 * r->j->hz, a = r->j->deg * DEG;
+        double w = 2 * SCN_PI * r->j->hz, a = r->j->deg * SCN_DEG;
         *th = a * sin(w * t);
         *rd = a * w * cos(w * t);
     }
@@ -110,7 +110,7 @@ static int observe(const srv_rig_sample *s, void *user)
     r->n++;
     if (r->cx && r->cn < r->ccap) {
         r->cx[r->cn] = s->t;
-        r->cy[r->cn] = th / DEG;
+        r->cy[r->cn] = th / SCN_DEG;
         r->cn++;
     }
     return 0;
@@ -123,7 +123,7 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
      * tied to the samples (the rig interpolates), which makes the judge 5-10 times cheaper */
     double dt = 1e-3;
     size_t cap = (size_t)(j->until / dt) + 8;
-    rig_run r = {.j = j, .target = j->deg * DEG, .t_after = 0.25, .cap = cap, .cx = cx, .cy = cy, .ccap = ccap};
+    rig_run r = {.j = j, .target = j->deg * SCN_DEG, .t_after = 0.25, .cap = cap, .cx = cx, .cy = cy, .ccap = ccap};
     r.t = malloc(cap * sizeof *r.t);
     r.y = malloc(cap * sizeof *r.y);
     r.i = malloc(cap * sizeof *r.i);
@@ -146,7 +146,7 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
     c.auto_switch = 1;
     double breaks[1] = {T_RATE};
     if (j->kind == STD_JUDGE_RATE) {
-        r.target = j->deg * DEG; /* deg/s -> rad/s */
+        r.target = j->deg * SCN_DEG; /* deg/s -> rad/s */
         c.t_breaks = breaks;
         c.n_breaks = 1;
     }
@@ -168,15 +168,15 @@ static int rig_judge(const std_judge *j, const srv_params *p, double *fig, doubl
         fig[1] = m.settling_s;
         fig[2] = isfinite(m.rise_s) ? m.rise_s : j->until; /* never reached 90 %: as slow as can be */
         fig[3] = m.peak_abs;
-        fig[4] = r.iae / DEG;
+        fig[4] = r.iae / SCN_DEG;
         fig[5] = r.ise;
-        fig[6] = r.err_after / DEG;
+        fig[6] = r.err_after / SCN_DEG;
         fig[7] = r.e_in;
     } else if (j->kind == STD_JUDGE_RATE) {
-        fig[0] = r.err_max / DEG; /* with feedforward; the caller fills the run without */
+        fig[0] = r.err_max / SCN_DEG; /* with feedforward; the caller fills the run without */
     } else {
-        fig[0] = r.err_max / DEG;
-        fig[1] = r.err_n > 0 ? sqrt(r.err_sq / r.err_n) / DEG : NAN;
+        fig[0] = r.err_max / SCN_DEG;
+        fig[1] = r.err_n > 0 ? sqrt(r.err_sq / r.err_n) / SCN_DEG : NAN;
         fig[2] = r.i_peak;
         fig[3] = r.e_in;
     }
