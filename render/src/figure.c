@@ -102,8 +102,9 @@ static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLF
 
 /* The legend, right of the axes: curves, then bands (one entry per label), then lines; one
  * entry every 26 pixels (height_px: the axes' height). */
-static void draw_legend(const rnd_axes *a, double top, double bottom, double height_px)
+static void draw_legend(const rnd_axes *a, double top, double bottom, double height_px, double right)
 {
+    const double l0 = right + 0.015, l1 = right + 0.045, tx = right + 0.05;
     plvpor(0.0, 1.0, bottom, top);
     plwind(0, 1, 0, 1);
     double dy = fmin(0.12, 26.0 / height_px), y = 1.0 - 0.6 * dy;
@@ -111,10 +112,10 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         const rnd_curve *cv = &a->curves[c];
         if (!cv->name || !cv->name[0]) continue;
         plcol0(2 + colour_of(cv->colour));
-        PLFLT lx[2] = {0.815, 0.845}, ly[2] = {y, y};
+        PLFLT lx[2] = {l0, l1}, ly[2] = {y, y};
         if (cv->style == RND_MARKS) {
             static const PLINT marks[] = {4, 7, 5, 3, 6};
-            PLFLT mx = 0.83, my = y;
+            PLFLT mx = 0.5 * (l0 + l1), my = y;
             plssym(0.0, 1.6);
             plpoin(1, &mx, &my, marks[cv->mark % 5]);
         } else {
@@ -128,7 +129,7 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
             plwidth(1.0);
         }
         plcol0(1);
-        plptex(0.85, y - 0.012, 1, 0, 0, cv->name);
+        plptex(tx, y - 0.012, 1, 0, 0, cv->name);
         y -= dy;
     }
     for (int b = 0; b < a->nbands; b++) {
@@ -138,10 +139,10 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         for (int j = 0; j < b; j++) seen |= a->bands[j].label && !strcmp(a->bands[j].label, label);
         if (seen) continue;
         plcol0(10 + colour_of(a->bands[b].colour));
-        PLFLT bx[4] = {0.815, 0.845, 0.845, 0.815}, by[4] = {y - 0.025, y - 0.025, y + 0.025, y + 0.025};
+        PLFLT bx[4] = {l0, l1, l1, l0}, by[4] = {y - 0.025, y - 0.025, y + 0.025, y + 0.025};
         plfill(4, bx, by);
         plcol0(1);
-        plptex(0.85, y - 0.015, 1, 0, 0, label);
+        plptex(tx, y - 0.015, 1, 0, 0, label);
         y -= dy;
     }
     for (int h = 0; h < a->nhlines; h++) {
@@ -149,12 +150,12 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         plwidth(2.0);
         PLINT mark = 600, space = 400;
         plstyl(1, &mark, &space);
-        PLFLT lx[2] = {0.815, 0.845}, ly[2] = {y, y};
+        PLFLT lx[2] = {l0, l1}, ly[2] = {y, y};
         plline(2, lx, ly);
         plstyl(0, NULL, NULL);
         plwidth(1.0);
         plcol0(1);
-        plptex(0.85, y - 0.015, 1, 0, 0, a->hlines[h].label ? a->hlines[h].label : "");
+        plptex(tx, y - 0.015, 1, 0, 0, a->hlines[h].label ? a->hlines[h].label : "");
         y -= dy;
     }
 }
@@ -201,7 +202,19 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
     /* margins in pixels: the title above, the x label below, tick labels between axes that
      * do not share x (axes that share it show the numbers on the last only) */
     int shared = naxes > 1 && axes[naxes - 1].shared_x;
-    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height, left = 0.12, right = 0.80;
+    /* the legend's column is as wide as its longest entry (about 9.5 px a character at this
+     * size, plus the line sample), so no entry runs off the image */
+    size_t longest = 0;
+    for (int i = 0; i < naxes; i++) {
+        for (int c = 0; c < axes[i].ncurves; c++)
+            if (axes[i].curves[c].name) longest = fmax(longest, strlen(axes[i].curves[c].name));
+        for (int b = 0; b < axes[i].nbands; b++)
+            if (axes[i].bands[b].label) longest = fmax(longest, strlen(axes[i].bands[b].label));
+        for (int h = 0; h < axes[i].nhlines; h++)
+            if (axes[i].hlines[h].label) longest = fmax(longest, strlen(axes[i].hlines[h].label));
+    }
+    const double right = fmin(0.80, fmax(0.45, 1.0 - (9.5 * (double)longest + 80.0) / width));
+    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height, left = 0.12;
     const double gap = (shared ? 22.0 : 80.0) / height;
     double h = (top - bottom - gap * (naxes - 1)) / naxes;
     for (int i = 0; i < naxes; i++) {
@@ -267,7 +280,7 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
             plschr(0.0, 0.8);
         }
         for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, bx, by);
-        draw_legend(a, y1, y0, h * height);
+        draw_legend(a, y1, y0, h * height, right);
     }
     plend1();
     free(bx);

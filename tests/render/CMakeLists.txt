@@ -9,3 +9,6 @@ scansim_add_test(NAME render_replay SOURCES render_replay.c LIBS scansim_render 
 add_test(NAME render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh
   $<TARGET_FILE:scansim_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_cli PROPERTIES TIMEOUT 120)
+# Nothing of a plot is cut off at the image's edges (issue 16).
+scansim_add_test(NAME render_not_clipped SOURCES render_not_clipped.c LIBS scansim_render PkgConfig::PNG
+  TIMEOUT 60)
