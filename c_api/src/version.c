@@ -25,6 +25,7 @@ const char *scn_status_name(int status)
     case SCN_ERR_CALLBACK: return "SCN_ERR_CALLBACK";
     case SCN_ERR_PLANT: return "SCN_ERR_PLANT";
     case SCN_ERR_STATE: return "SCN_ERR_STATE";
+    case SCN_ERR_INTERRUPTED: return "SCN_ERR_INTERRUPTED";
     case SCN_ERR_INTERNAL: return "SCN_ERR_INTERNAL";
     default: return "SCN_UNKNOWN";
     }

@@ -151,10 +151,9 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
     return rc;
 }
 
-int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err)
+/* The text of key into buf (scn_scene_get_text without the length check). */
+static int get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err)
 {
-    scn_error_clear(err);
-    if (!s || !key || !buf || !len) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
     void *v;
     int in_deg, comp;
     const scene_key *k = scene_schema_find(key, (void *)s, &v, &in_deg, &comp);
@@ -199,6 +198,22 @@ int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t le
     int rc = scn_scene_get(s, key, &x, err);
     if (rc == 0) scene_format_number(buf, len, x);
     return rc;
+}
+
+int scn_scene_get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err)
+{
+    scn_error_clear(err);
+    if (!s || !key || !buf || !len) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key, "NULL argument");
+    /* formatted in full first: a value cut to fit would be a different value, said to be ok */
+    char whole[16384];
+    int rc = get_text(s, key, whole, sizeof whole, err);
+    if (rc) return rc;
+    size_t n = strlen(whole);
+    if (n >= len)
+        return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, key,
+                             "a buffer of %zu bytes is too short: the value needs %zu", len, n + 1);
+    memcpy(buf, whole, n + 1);
+    return SCN_OK;
 }
 
 /* ---- the list of keys ---------------------------------------------------------------- */

@@ -1,4 +1,5 @@
 /* libyaml document helpers with file:line:key errors (see yaml_doc.h). */
+#define _POSIX_C_SOURCE 200809L /* fileno, fstat */
 #include "yaml_doc.h"
 
 #include <errno.h>
@@ -8,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include "error_internal.h"
 
@@ -52,6 +54,11 @@ int ydoc_load(ydoc *d, const char *path, scn_error *err)
     d->err = err;
     FILE *f = fopen(path, "rb");
     if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open: %s", strerror(errno));
+    struct stat st; /* a directory opens, but reading it fails: say so, not "YAML syntax" */
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot read: is a directory");
+    }
     int rc = load(d, path, f, NULL, 0, err);
     fclose(f);
     return rc;

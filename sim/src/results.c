@@ -56,6 +56,7 @@ struct scn_results {
     double peak_pointing;     /* NaN while the pointing error was never defined */
     sim_mission_stats *mission; /* NULL unless the scene runs the mission */
     double t_last;
+    scn_sim *fed_by;          /* the simulation that feeds these results, or NULL */
 };
 
 /* Prepare the step responses of an axis whose demand is a list of steps. */
@@ -200,6 +201,10 @@ const char *scn_results_dir(const scn_results *r) { return r ? r->dir : ""; }
 long scn_results_rows(const scn_results *r) { return r ? r->rows : 0; }
 
 int sim_results_failed(const scn_results *r) { return r->failed; }
+
+void sim_results_attach(scn_results *r, scn_sim *sim) { r->fed_by = sim; }
+
+scn_sim *sim_results_fed_by(const scn_results *r) { return r->fed_by; }
 
 const char *sim_results_error(const scn_results *r) { return r->error; }
 
@@ -390,7 +395,8 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
-    /* sim must not write into what is freed here if it runs again */
+    /* the sim that feeds r (whichever was passed) must not write into what is freed here */
+    if (r->fed_by && r->fed_by->results == r) r->fed_by->results = NULL;
     if (sim && sim->results == r) sim->results = NULL;
     results_free(r);
     return rc;

@@ -15,6 +15,11 @@ int sim_results_event(scn_results *res, double t, const char *kind, const char *
  * figures and the markers of figure 13. what is a sim_mission_news. res may be NULL. */
 void sim_results_mission_news(scn_results *res, double t, int what, double range);
 
+/* The simulation that feeds res (scn_sim_set_results), or NULL; sim NULL detaches. The
+ * results remember it so that scn_results_close detaches whatever sim it is given. */
+void sim_results_attach(scn_results *res, scn_sim *sim);
+scn_sim *sim_results_fed_by(const scn_results *res);
+
 /* Nonzero after a write failed; the message names the file. */
 int sim_results_failed(const scn_results *res);
 const char *sim_results_error(const scn_results *res);

@@ -33,7 +33,11 @@ int sim_emit_event(scn_sim *sim, double t, const char *kind, const char *fmt, ..
         snprintf(sim->message, sizeof sim->message, "%s", sim_results_error(sim->results));
         return SCN_ERR_IO;
     }
-    if (sim->on_event && sim->on_event(t, kind, detail, sim->event_data) < 0) {
+    if (!sim->on_event) return 0;
+    sim->in_callback++;
+    int stop = sim->on_event(t, kind, detail, sim->event_data) < 0;
+    sim->in_callback--;
+    if (stop) {
         snprintf(sim->message, sizeof sim->message, "the event listener stopped the run");
         return SCN_ERR_CALLBACK;
     }
@@ -103,7 +107,10 @@ static int apply_time_events(scn_sim *sim, double t)
         scn_sensors sn;
         if (sim->ops->sample(sim->engine, t, &sn) != 0) return SCN_ERR_SOLVER;
         double u = c->u_held;
-        if (c->fn(&sn, &u, c->user_data) < 0) {
+        sim->in_callback++;
+        int stop = c->fn(&sn, &u, c->user_data) < 0;
+        sim->in_callback--;
+        if (stop) {
             snprintf(sim->message, sizeof sim->message, "the %s controller stopped the run", axis_name[a]);
             return SCN_ERR_CALLBACK;
         }
@@ -185,7 +192,13 @@ static int emit_outputs_until(scn_sim *sim, double t_reached)
                 snprintf(sim->message, sizeof sim->message, "%s", sim_results_error(sim->results));
                 return SCN_ERR_IO;
             }
-            if (sim->observer && sim->observer(&sn, sim->observer_data) < 0) {
+            int stop = 0;
+            if (sim->observer) {
+                sim->in_callback++;
+                stop = sim->observer(&sn, sim->observer_data) < 0;
+                sim->in_callback--;
+            }
+            if (stop) {
                 /* stop exactly at this sample: the state there, and a fresh start from it,
                  * so a later run_until neither loses a root nor replays samples */
                 if (sim->ops->rewind(sim->engine, tout) != 0) return SCN_ERR_SOLVER;
@@ -217,6 +230,8 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
     if (!sim || !isfinite(t_end) || t_end < sim->t)
         return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, NULL,
                              "run_until: t_end must be finite and >= the current time");
+    if (sim->in_callback)
+        return scn_error_set(err, SCN_ERR_STATE, NULL, 0, NULL, "run_until: called from a callback of the same simulation");
     if (sim->failed)
         return scn_error_set(err, SCN_ERR_STATE, NULL, 0, NULL, "the simulation failed earlier: %s", sim->message);
     sim->message[0] = '\0';
@@ -233,6 +248,14 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
     /* times within rounding of t_end count as reached (the integrator refuses a tiny interval) */
     const double t_tiny = 1e-12 * fmax(1.0, fabs(t_end));
     while (!rc && sim->t < t_end - t_tiny) {
+        if (sim->stop_requested) {
+            /* scn_sim_request_stop (a signal handler): stop between two steps, where the state
+             * and every file are consistent; the request is used up, a later call goes on */
+            sim->stop_requested = 0;
+            snprintf(sim->message, sizeof sim->message, "stopped on request at t = %.9g s", sim->t);
+            rc = SCN_ERR_INTERRUPTED;
+            break;
+        }
         if (sim->need_restart && (rc = restart(sim))) break;
         double t_event = next_time_event(sim);
         double t_stop = fmin(t_end, t_event), t_reached = sim->t;
@@ -336,7 +359,8 @@ scn_sim *scn_sim_create(const scn_scene *scene, scn_error *err)
 
 void scn_sim_destroy(scn_sim *sim)
 {
-    if (!sim) return;
+    if (!sim || sim->in_callback) return; /* refused from its own callback: still running */
+    if (sim->results) sim_results_attach(sim->results, NULL);
     if (sim->ops && sim->engine) sim->ops->destroy(sim->engine);
     free(sim->mission);
     free(sim);
@@ -346,6 +370,8 @@ int scn_sim_reset(scn_sim *sim, scn_error *err)
 {
     scn_error_clear(err);
     if (!sim) return scn_error_set(err, SCN_ERR_ARGUMENT, NULL, 0, NULL, "sim is NULL");
+    if (sim->in_callback)
+        return scn_error_set(err, SCN_ERR_STATE, NULL, 0, NULL, "reset: called from a callback of the same simulation");
     initial_discrete(sim);
     int rc = sim->ops->reset(sim->engine, err);
     if (rc) {
@@ -395,6 +421,7 @@ int scn_sim_get_state(const scn_sim *sim, double *y, int n)
 int scn_sim_set_state(scn_sim *sim, const double *y, int n)
 {
     if (!sim || !y || n != scn_sim_state_size(sim)) return SCN_ERR_ARGUMENT;
+    if (sim->in_callback) return SCN_ERR_STATE;
     for (int i = 0; i < n; i++)
         if (!isfinite(y[i])) return SCN_ERR_ARGUMENT;
     int rc = sim->ops->set_state(sim->engine, y);
@@ -406,6 +433,7 @@ int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle)
 {
     if (!sim || (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) || !isfinite(angle))
         return SCN_ERR_ARGUMENT;
+    if (sim->in_callback) return SCN_ERR_STATE;
     sim->disc.fixed_override[axis] = 1;
     sim->disc.override_angle[axis] = angle;
     sim->need_restart = 1; /* the demand jumps: restart, and let the modes follow (sync_modes) */
@@ -419,6 +447,7 @@ int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn, do
     if (!sim || (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) ||
         (fn && !(rate_hz > 0 && isfinite(rate_hz))))
         return SCN_ERR_ARGUMENT;
+    if (sim->in_callback) return SCN_ERR_STATE;
     sim_controller *c = &sim->ctrl[axis];
     if (fn) {
         c->fn = fn;
@@ -460,6 +489,17 @@ int scn_sim_set_event_listener(scn_sim *sim, scn_event_fn fn, void *user_data)
 int scn_sim_set_results(scn_sim *sim, scn_results *res)
 {
     if (!sim) return SCN_ERR_ARGUMENT;
+    if (sim->in_callback) return SCN_ERR_STATE;
+    if (res && sim_results_fed_by(res) && sim_results_fed_by(res) != sim) return SCN_ERR_STATE;
+    if (sim->results && sim->results != res) sim_results_attach(sim->results, NULL);
     sim->results = res;
+    if (res) sim_results_attach(res, sim);
+    return SCN_OK;
+}
+
+int scn_sim_request_stop(scn_sim *sim)
+{
+    if (!sim) return SCN_ERR_ARGUMENT;
+    sim->stop_requested = 1; /* the only thing done here: safe in a signal handler */
     return SCN_OK;
 }

@@ -7,6 +7,8 @@
 #ifndef SCANSIM_SIM_INTERNAL_H
 #define SCANSIM_SIM_INTERNAL_H
 
+#include <signal.h>
+
 #include "engine.h"
 #include "mission/msn_flight.h"
 #include "mission/msn_guidance.h"
@@ -66,6 +68,9 @@ struct scn_sim {
     const sim_engine_ops *ops;
     void *engine;
     int failed;               /* a solver failure: the object only answers queries now */
+    int in_callback;          /* > 0 while a user callback runs: calls that change the
+                                 simulation are refused (SCN_ERR_STATE) */
+    volatile sig_atomic_t stop_requested; /* scn_sim_request_stop: set from a signal handler */
     double t;
     int need_restart;
     int mission_pending;      /* the mission starts at the next run_until */

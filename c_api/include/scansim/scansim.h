@@ -55,6 +55,7 @@ typedef enum scn_status {
     SCN_ERR_CALLBACK = -8,    /* a user callback asked to stop (returned < 0) */
     SCN_ERR_PLANT = -9,       /* the multibody plant failed (Simbody error) */
     SCN_ERR_STATE = -10,      /* the call is not valid in the object's current state */
+    SCN_ERR_INTERRUPTED = -11, /* the run stopped because scn_sim_request_stop asked it to */
     SCN_ERR_INTERNAL = -99    /* a bug: please report it with the message */
 } scn_status;
 
@@ -139,7 +140,8 @@ SCN_API int scn_scene_write(const scn_scene *scene, const char *path, scn_error 
  * meaning. */
 
 /* Set a numeric key (numbers, vector components, steps; booleans as 0 or 1). Returns 0,
- * SCN_ERR_INPUT (unknown key, wrong kind), SCN_ERR_PARAMETER (value refused), SCN_ERR_ARGUMENT. */
+ * SCN_ERR_INPUT (unknown key, wrong kind: a NaN or an infinity is not a number of the
+ * format), SCN_ERR_PARAMETER (value refused), SCN_ERR_ARGUMENT (scene or key NULL). */
 SCN_API int scn_scene_set(scn_scene *scene, const char *key, double value, scn_error *err);
 
 /* Read a numeric key (an angle's _deg form gives degrees; booleans and names as their index).
@@ -147,12 +149,13 @@ SCN_API int scn_scene_set(scn_scene *scene, const char *key, double value, scn_e
 SCN_API int scn_scene_get(const scn_scene *scene, const char *key, double *value, scn_error *err);
 
 /* Set any key from its text as a scene file would give it: "scan", "true", "[1, 0, 0]",
- * "120", "0.5". Returns as scn_scene_set. */
+ * "120", "0.5". Returns as scn_scene_set, or SCN_ERR_PARSE when text is not YAML. */
 SCN_API int scn_scene_set_text(scn_scene *scene, const char *key, const char *text,
                                scn_error *err);
 
 /* The value of any key as text (numbers in their shortest exact form) into buf of size len.
- * Returns 0 or < 0 with err filled. */
+ * Returns 0, SCN_ERR_INPUT (unknown key), or SCN_ERR_ARGUMENT (a NULL argument, or len too
+ * short for the whole value: nothing is cut to fit), with err filled. */
 SCN_API int scn_scene_get_text(const scn_scene *scene, const char *key, char *buf, size_t len,
                                scn_error *err);
 
@@ -273,15 +276,27 @@ typedef int (*scn_event_fn)(double t, const char *kind, const char *detail, void
  * filled on failure (bad parameters, Simbody or solver set-up failure). */
 SCN_API scn_sim *scn_sim_create(const scn_scene *scene, scn_error *err);
 
-/* Free a simulation; safe on NULL. */
+/* Free a simulation; safe on NULL. Called from one of the simulation's own callbacks it does
+ * nothing (the run is still using it). Results it feeds are detached, not closed. */
 SCN_API void scn_sim_destroy(scn_sim *sim);
 
 /* Integrate up to time t_end (s). Observers run at every output sample on the way.
  * Returns 0, SCN_ERR_SOLVER (the state stays at the last good time), SCN_ERR_PLANT,
  * SCN_ERR_CALLBACK (a callback said stop: an observer's stop leaves the simulation at that
- * sample's time, and a later call goes on from there as if never stopped);
+ * sample's time, and a later call goes on from there as if never stopped; a controller that
+ * returns a non-finite command stops the run the same way, naming the axis and the time),
+ * SCN_ERR_INTERRUPTED (scn_sim_request_stop: stopped between two steps at the time reached,
+ * every output up to it delivered; a later call goes on), SCN_ERR_IO (a results file could
+ * not be written), SCN_ERR_STATE (called from its own callback, or after a failure),
+ * SCN_ERR_ARGUMENT (sim NULL, t_end not finite or before the present time);
  * err (may be NULL) says what and when. */
 SCN_API int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err);
+
+/* Ask a running (or the next) scn_sim_run_until to stop before its next integrator step; it
+ * returns SCN_ERR_INTERRUPTED and the request is used up. Async-signal-safe: it only sets a
+ * volatile sig_atomic_t flag, so a SIGINT/SIGTERM handler may call it (apps/cmd_run.c does).
+ * Returns 0 or SCN_ERR_ARGUMENT for NULL. */
+SCN_API int scn_sim_request_stop(scn_sim *sim);
 
 /* Advance by dt (s): scn_sim_run_until(sim, time + dt, err). */
 SCN_API int scn_sim_advance(scn_sim *sim, double dt, scn_error *err);
@@ -353,7 +368,8 @@ typedef struct scn_results scn_results;
 SCN_API scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error *err);
 
 /* Let sim feed res at every output sample and event (res NULL detaches). The user's observer
- * and event listener are still called, after res. Returns 0 or SCN_ERR_ARGUMENT. */
+ * and event listener are still called, after res. Returns 0, SCN_ERR_ARGUMENT (sim NULL), or
+ * SCN_ERR_STATE (res is fed by another simulation, or called from a callback of sim). */
 SCN_API int scn_sim_set_results(scn_sim *sim, scn_results *res);
 
 /* The directory res writes into ("" for NULL). */
