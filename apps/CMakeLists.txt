@@ -1,7 +1,7 @@
 # The scansim command-line program: <build>/bin/scansim.
 # Each subcommand lives in its own cmd_<name>.c; libraries are added as they land.
 scansim_executable(scansim_cli
-  SOURCES scansim.c cmd_run.c cmd_scene.c cmd_servo.c cmd_bg.c
+  SOURCES scansim.c cmd_run.c run_args.c cmd_scene.c cmd_servo.c cmd_bg.c
   LIBS scansim_capi scansim_render)
 set_target_properties(scansim_cli PROPERTIES OUTPUT_NAME scansim)
 target_include_directories(scansim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

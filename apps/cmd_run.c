@@ -2,10 +2,14 @@
  * Runs a scene, with any key changed by --set (the checks of the file, scn_scene_set_text), and
  * writes DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and
  * DIR/scene.resolved.yaml. Rows are written whole and flushed as they come, so a run that
- * fails leaves valid files up to the failure, and the summary says it failed and when. */
+ * fails leaves valid files up to the failure, and the summary says it failed and when.
+ * SIGINT and SIGTERM stop the run at the next integrator step (scn_sim_request_stop): what
+ * was computed is written, the summary says "interrupted" with the time reached, and the
+ * exit code is 128 + the signal (130, 143). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +18,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "run_args.h"
 #include "scansim/scansim.h"
 
 typedef struct run_ctx {
@@ -32,6 +37,35 @@ static int observe(const scn_sensors *s, void *ud)
         fprintf(stderr, "\r[%-25.*s] %3d%%  t = %.3f s", pct / 4, "#########################", pct, s->t);
     }
     return 0;
+}
+
+/* The signal handler's view of the run: the program runs one simulation at a time. Set before
+ * the handlers are installed and cleared after they are removed. */
+static scn_sim *volatile running_sim;
+static volatile sig_atomic_t caught_signal;
+
+static void on_stop_signal(int sig)
+{
+    caught_signal = sig;
+    scn_sim *sim = running_sim;
+    if (sim) scn_sim_request_stop(sim); /* async-signal-safe: sets one flag */
+}
+
+/* Install (on) or restore (off) the SIGINT/SIGTERM handlers around a run. */
+static void stop_signals(int on, struct sigaction old[2])
+{
+    static const int sigs[2] = {SIGINT, SIGTERM};
+    for (int k = 0; k < 2; k++) {
+        if (on) {
+            struct sigaction sa;
+            memset(&sa, 0, sizeof sa);
+            sa.sa_handler = on_stop_signal;
+            sigemptyset(&sa.sa_mask);
+            sigaction(sigs[k], &sa, &old[k]);
+        } else {
+            sigaction(sigs[k], &old[k], NULL);
+        }
+    }
 }
 
 static double now_s(void)
@@ -55,73 +89,27 @@ static void usage(FILE *to)
                 "  --until T        simulated end time (s); default: the scene's until\n");
 }
 
-/* Apply one "KEY=VALUE" to scene. Returns 0, or 2 (bad usage or value) with a message. */
-static int apply_set(scn_scene *scene, const char *arg)
-{
-    const char *eq = strchr(arg, '=');
-    if (!eq || eq == arg) {
-        fprintf(stderr, "scansim run: --set takes KEY=VALUE, got '%s'\n", arg);
-        return 2;
-    }
-    char key[256];
-    snprintf(key, sizeof key, "%.*s", (int)(eq - arg), arg);
-    scn_error err;
-    char msg[1024];
-    if (scn_scene_set_text(scene, key, eq + 1, &err)) {
-        fprintf(stderr, "scansim run: --set %s: %s\n", arg, scn_error_format(&err, msg, sizeof msg));
-        return 2;
-    }
-    return 0;
-}
-
 int cmd_run(int argc, char **argv)
 {
-    const char *scene_path = NULL, *out = NULL, *engine = "simbody";
-    double until = 0;
-    const char **sets = calloc((size_t)argc, sizeof *sets); /* the --set arguments, in order */
-    int nsets = 0;
-    if (!sets) return 1;
-    int rc_args = 0;
-    for (int i = 1; i < argc && !rc_args; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            usage(stdout);
-            free(sets);
-            return 0;
-        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) sets[nsets++] = argv[++i];
-        else if (!strncmp(argv[i], "--set=", 6)) sets[nsets++] = argv[i] + 6;
-        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(argv[i], "--until") && i + 1 < argc) {
-            char *end;
-            until = strtod(argv[++i], &end);
-            if (*end || !(until > 0)) {
-                fprintf(stderr, "scansim run: --until must be a time > 0 (s), got '%s'\n", argv[i]);
-                rc_args = 2;
-            }
-        } else if (!strcmp(argv[i], "--engine") && i + 1 < argc) engine = argv[++i];
-        else if (argv[i][0] != '-' && !scene_path) scene_path = argv[i];
-        else {
-            fprintf(stderr, "scansim run: unexpected argument '%s'\n", argv[i]);
-            usage(stderr);
-            rc_args = 2;
-        }
+    run_args args;
+    int rc_args = run_args_parse(argc, argv, &args);
+    if (!rc_args && args.help) {
+        usage(stdout);
+        run_args_free(&args);
+        return 0;
     }
-    if (!rc_args && !scene_path) {
-        usage(stderr);
-        rc_args = 2;
-    }
-    if (!rc_args && strcmp(engine, "simbody")) {
-        fprintf(stderr, "scansim run: engine '%s' is not available (only 'simbody' so far)\n", engine);
-        rc_args = 2;
-    }
+    if (rc_args == 2) usage(stderr);
     scn_error err;
     char msg[1024];
+    const char *scene_path = args.scene_path, *out = args.out;
+    double until = args.until;
     scn_scene *scene = rc_args ? NULL : scn_scene_load(scene_path, &err);
     if (!rc_args && !scene) {
         fprintf(stderr, "scansim run: %s\n", scn_error_format(&err, msg, sizeof msg));
         rc_args = 2;
     }
-    for (int i = 0; !rc_args && i < nsets; i++) rc_args = apply_set(scene, sets[i]);
-    free(sets);
+    if (!rc_args) rc_args = run_args_apply_sets(&args, scene);
+    run_args_free(&args);
     if (rc_args) {
         scn_scene_free(scene);
         return rc_args;
@@ -151,20 +139,34 @@ int cmd_run(int argc, char **argv)
     scn_sim_set_results(sim, res);
     if (ctx.progress) scn_sim_set_observer(sim, observe, &ctx);
 
+    struct sigaction old[2];
+    caught_signal = 0;
+    running_sim = sim;
+    stop_signals(1, old);
     double w0 = now_s();
     int rc = scn_sim_run_until(sim, until, &err);
     double wall = now_s() - w0;
+    running_sim = NULL; /* a signal from here on is only noted: the files are being finished */
     if (ctx.progress) fputc('\n', stderr);
-    if (rc) scn_error_format(&err, msg, sizeof msg);
+    if (rc == SCN_ERR_INTERRUPTED)
+        snprintf(msg, sizeof msg, "interrupted by %s at t = %.9g s",
+                 caught_signal == SIGTERM ? "SIGTERM" : "SIGINT", scn_sim_time(sim));
+    else if (rc) scn_error_format(&err, msg, sizeof msg);
     else msg[0] = '\0';
     long rows = scn_results_rows(res);
     scn_error cerr;
     char cmsg[1024];
     int crc = scn_results_close(res, sim, rc, msg, wall, &cerr);
+    stop_signals(0, old);
     if (crc) fprintf(stderr, "scansim run: %s\n", scn_error_format(&cerr, cmsg, sizeof cmsg));
+    if (rc == SCN_ERR_INTERRUPTED) {
+        fprintf(stderr, "scansim run: %s (results so far are in %s/)\n", msg, dir);
+        scn_sim_destroy(sim);
+        return 128 + (caught_signal ? (int)caught_signal : SIGINT);
+    }
     if (rc) fprintf(stderr, "scansim run: failed at t = %.6g s: %s (results so far are in %s/)\n",
                     scn_sim_time(sim), msg, dir);
-    else
+    else if (!crc)
         printf("scansim run: %s: %.3f s simulated in %.3f s wall (%.1fx real time), %ld samples -> %s/\n",
                scene_path, scn_sim_time(sim), wall, wall > 0 ? scn_sim_time(sim) / wall : 0.0,
                rows, dir);

@@ -344,7 +344,7 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
     json_string(f, r->scene_file);
     fprintf(f, ",\n  \"engine\": ");
     json_string(f, scn_sim_engine(sim));
-    fprintf(f, ",\n  \"status\": \"%s\",\n", rc ? "failed" : "ok");
+    fprintf(f, ",\n  \"status\": \"%s\",\n", rc == SCN_ERR_INTERRUPTED ? "interrupted" : rc ? "failed" : "ok");
     fprintf(f, "  \"message\": ");
     json_string(f, message ? message : "");
     fprintf(f, ",\n  \"simulated_time_s\": %.9g,\n  \"wall_time_s\": %.6g,\n", t, wall);

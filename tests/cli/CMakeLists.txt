@@ -10,3 +10,7 @@ add_test(NAME sim_cli_run_set COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_s
 add_test(NAME sim_cli_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene)
 set_tests_properties(sim_cli_run_set sim_cli_scene PROPERTIES TIMEOUT 300)
+# Interrupted runs: SIGINT/SIGTERM sent by the script (issue 14, item 2).
+add_test(NAME sim_cli_run_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_signal.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/signal)
+set_tests_properties(sim_cli_run_signal PROPERTIES TIMEOUT 300)

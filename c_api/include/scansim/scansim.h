@@ -378,9 +378,12 @@ SCN_API const char *scn_results_dir(const scn_results *res);
 /* Output rows written so far; 0 for NULL. */
 SCN_API long scn_results_rows(const scn_results *res);
 
-/* Write summary.json (status "ok" when run_status is 0, else "failed" with message) and the
- * plots of what was computed, close every file and free res (safe on NULL); if sim (may be
- * NULL: no summary) feeds res, it is detached. wall_s is the wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that failed. */
+/* Write summary.json (status "ok" when run_status is 0, "interrupted" for SCN_ERR_INTERRUPTED,
+ * else "failed" with message) and the plots of what was computed, close every file and free
+ * res (safe on NULL); the simulation that feeds res is detached (sim may be NULL: no
+ * summary). A results file that fails to close makes the summary say "failed" with its name.
+ * wall_s is the wall time of the run. Returns 0, or SCN_ERR_IO with err naming the file that
+ * failed. */
 SCN_API int scn_results_close(scn_results *res, scn_sim *sim, int run_status, const char *message,
                               double wall_s, scn_error *err);
 

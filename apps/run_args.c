@@ -1,0 +1,81 @@
+/* The arguments of `scansim run`: see run_args.h. */
+#include "run_args.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int run_args_parse(int argc, char **argv, run_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->engine = "simbody";
+    a->sets = calloc(argc > 0 ? (size_t)argc : 1, sizeof *a->sets);
+    if (!a->sets) return 1;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+            a->help = 1;
+            return 0;
+        } else if (!strcmp(arg, "--set") && i + 1 < argc) a->sets[a->nsets++] = argv[++i];
+        else if (!strncmp(arg, "--set=", 6)) a->sets[a->nsets++] = arg + 6;
+        else if (!strcmp(arg, "--out") && i + 1 < argc) a->out = argv[++i];
+        else if (!strcmp(arg, "--until") && i + 1 < argc) {
+            char *end;
+            a->until = strtod(argv[++i], &end);
+            if (*end || end == argv[i] || !(a->until > 0) || a->until > 1e300) {
+                fprintf(stderr, "scansim run: --until must be a time > 0 (s), got '%s'\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(arg, "--engine") && i + 1 < argc) a->engine = argv[++i];
+        else if (arg[0] != '-' && !a->scene_path) a->scene_path = arg;
+        else {
+            fprintf(stderr, "scansim run: unexpected argument '%s'\n", arg);
+            return 2;
+        }
+    }
+    if (!a->scene_path) {
+        fprintf(stderr, "scansim run: no scene file given\n");
+        return 2;
+    }
+    if (strcmp(a->engine, "simbody")) {
+        fprintf(stderr, "scansim run: engine '%s' is not available (only 'simbody' so far)\n", a->engine);
+        return 2;
+    }
+    return 0;
+}
+
+void run_args_free(run_args *a)
+{
+    if (!a) return;
+    free(a->sets);
+    a->sets = NULL;
+    a->nsets = 0;
+}
+
+/* Apply one "KEY=VALUE" to scene. Returns 0, or 2 (bad usage or value) with a message. */
+static int apply_set(scn_scene *scene, const char *arg)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg) {
+        fprintf(stderr, "scansim run: --set takes KEY=VALUE, got '%s'\n", arg);
+        return 2;
+    }
+    char key[256];
+    snprintf(key, sizeof key, "%.*s", (int)(eq - arg), arg);
+    scn_error err;
+    char msg[1024];
+    if (scn_scene_set_text(scene, key, eq + 1, &err)) {
+        fprintf(stderr, "scansim run: --set %s: %s\n", arg, scn_error_format(&err, msg, sizeof msg));
+        return 2;
+    }
+    return 0;
+}
+
+int run_args_apply_sets(const run_args *a, scn_scene *scene)
+{
+    for (int i = 0; i < a->nsets; i++) {
+        int rc = apply_set(scene, a->sets[i]);
+        if (rc) return rc;
+    }
+    return 0;
+}
