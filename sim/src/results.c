@@ -377,13 +377,15 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
 {
     scn_error_clear(err);
     if (!r) return SCN_OK;
+    scn_error local;
+    if (!err) err = &local; /* the summary needs the message of a failed close */
     int rc = SCN_OK;
     char path[1100];
     snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
-    if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->ts = NULL;
     snprintf(path, sizeof path, "%s/events.csv", r->dir);
-    if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->events = NULL;
     if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
         char perr[600];
@@ -391,6 +393,13 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
             rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
         if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !rc)
             rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
+    }
+    /* a results file that failed makes the run a failure: the summary must not say ok */
+    char why[1200];
+    if (rc && !run_status) {
+        scn_error_format(err, why, sizeof why);
+        run_status = rc;
+        message = why;
     }
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)

@@ -10,7 +10,10 @@ add_test(NAME sim_cli_run_set COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_s
 add_test(NAME sim_cli_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene)
 set_tests_properties(sim_cli_run_set sim_cli_scene PROPERTIES TIMEOUT 300)
-# Interrupted runs: SIGINT/SIGTERM sent by the script (issue 14, item 2).
+# Interrupted runs (SIGINT/SIGTERM sent by the script) and write failures (/dev/full, a
+# directory in a file's place): issue 14, items 2 and 3.
 add_test(NAME sim_cli_run_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_signal.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/signal)
-set_tests_properties(sim_cli_run_signal PROPERTIES TIMEOUT 300)
+add_test(NAME sim_cli_run_write_failure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_write_failure.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_failure)
+set_tests_properties(sim_cli_run_signal sim_cli_run_write_failure PROPERTIES TIMEOUT 300)
