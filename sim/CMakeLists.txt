@@ -5,7 +5,7 @@
 # scn_* and sim_* symbols stay global, so no link order binds its calls to libSimTKmath's copy.
 add_library(scansim_sim_objs OBJECT
   src/sim.c src/controls.c src/engine_simbody.c src/samples.c src/results.c src/results_plots.c
-  src/status_codes.c src/mission_run.c src/results_mission.c)
+  src/status_codes.c src/mission_run.c src/results_mission.c src/state_names.c)
 target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
 target_link_libraries(scansim_sim_objs PRIVATE SUNDIALS::cvode_static
   scansim_error PUBLIC scansim_scene scansim_api scansim_servo scansim_plant scansim_mission scansim_render)

@@ -28,6 +28,14 @@
 
 #include "controls.h"
 #include "error_internal.h"
+#include "state_names.h"
+
+/* CVODE in one-step mode has no work limit: a model too stiff or chattering for it (a huge
+ * loop gain against the voltage limits) would creep on at steps of 1e-10 s for hours. This
+ * many steps in a row shorter than SB_MIN_STEP end the run instead (a restart's first steps or
+ * a step cut by a stop time are a few, not thousands), naming the signal at fault. */
+#define SB_MIN_STEP 1e-9
+#define SB_MAX_TINY_STEPS 2000
 
 enum {
     SB_Y_AZ = PLANT_NY,
@@ -45,6 +53,8 @@ typedef struct sb_engine {
     SUNMatrix A;
     SUNLinearSolver LS;
     N_Vector y, atol, scratch;
+    N_Vector ewt;             /* error weights, for naming the state at fault on a failure */
+    long tiny_steps;          /* steps in a row shorter than SB_MIN_STEP */
     int y_e;                  /* SB_Y_C + the controls' states: where the energy integrals start */
     int ny;                   /* y_e + SB_NE */
     int nroots;               /* SIM_NROOTS + the controls' root functions */
@@ -153,6 +163,7 @@ static void sb_destroy(void *self)
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);
     if (e->scratch) N_VDestroy(e->scratch);
+    if (e->ewt) N_VDestroy(e->ewt);
     if (e->ctx) SUNContext_Free(&e->ctx);
     plant_destroy(e->pl);
     free(e);
@@ -166,7 +177,8 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     e->y = N_VNew_Serial(e->ny, e->ctx);
     e->atol = N_VNew_Serial(e->ny, e->ctx);
     e->scratch = e->y ? N_VClone(e->y) : NULL;
-    if (!e->y || !e->atol || !e->scratch)
+    e->ewt = e->y ? N_VClone(e->y) : NULL;
+    if (!e->y || !e->atol || !e->scratch || !e->ewt)
         return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "cannot allocate CVODE vectors");
     double *a = N_VGetArrayPointer(e->atol);
     for (int i = 0; i < e->ny; i++) a[i] = so->atol;
@@ -268,6 +280,27 @@ static int sb_restart(void *self, double t)
     return SCN_OK;
 }
 
+/* ", largest error in <the state whose weighted local error estimate is largest>" into buf:
+ * the signal the integrator could not follow. */
+static const char *sb_worst_state(sb_engine *e, char *buf, size_t len)
+{
+    buf[0] = '\0';
+    if (CVodeGetEstLocalErrors(e->cvode, e->scratch) != CV_SUCCESS ||
+        CVodeGetErrWeights(e->cvode, e->ewt) != CV_SUCCESS)
+        return buf;
+    const double *ele = N_VGetArrayPointer(e->scratch), *w = N_VGetArrayPointer(e->ewt);
+    int worst = -1;
+    double big = 0.0;
+    for (int i = 0; i < e->ny; i++)
+        if (fabs(ele[i] * w[i]) > big || (isnan(ele[i]) && worst < 0)) {
+            big = isnan(ele[i]) ? HUGE_VAL : fabs(ele[i] * w[i]);
+            worst = i;
+        }
+    char name[96];
+    if (worst >= 0) snprintf(buf, len, ", largest error in %s", sim_state_name(worst, e->y_e, name, sizeof name));
+    return buf;
+}
+
 static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_MAX_ROOTS])
 {
     sb_engine *e = self;
@@ -281,12 +314,26 @@ static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_M
         char why[400];
         snprintf(why, sizeof why, "%.399s", sim->message);
         char *name = CVodeGetReturnFlagName(flag); /* allocated by SUNDIALS */
-        snprintf(sim->message, sizeof sim->message, "CVODE %s at t = %.9g s%s%s",
-                 name ? name : "failure", sim->t, why[0] ? ": " : "", why);
+        char worst[160];
+        snprintf(sim->message, sizeof sim->message, "CVODE %s at t = %.9g s%s%s%s",
+                 name ? name : "failure", sim->t, sb_worst_state(e, worst, sizeof worst),
+                 why[0] ? ": " : "", why);
         free(name);
         return rc;
     }
     sim->message[0] = '\0'; /* a recoverable failure CVODE got past is no news */
+    double h = 0.0;
+    CVodeGetLastStep(e->cvode, &h);
+    e->tiny_steps = h < SB_MIN_STEP ? e->tiny_steps + 1 : 0;
+    if (e->tiny_steps > SB_MAX_TINY_STEPS) {
+        char worst[160];
+        snprintf(sim->message, sizeof sim->message,
+                 "the model is too stiff for the solver at t = %.9g s: %d steps in a row shorter "
+                 "than %g s (last %.3g s)%s", tret, SB_MAX_TINY_STEPS, SB_MIN_STEP, h,
+                 sb_worst_state(e, worst, sizeof worst));
+        e->tiny_steps = 0;
+        return SCN_ERR_SOLVER;
+    }
     *t_reached = tret;
     if (flag != CV_ROOT_RETURN) return SIM_STEP_OK;
     CVodeGetRootInfo(e->cvode, roots);

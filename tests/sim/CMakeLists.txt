@@ -1,5 +1,6 @@
 # The coupled simulation (c_api/): scenes, energy, the public API.
-foreach(t sim_scene_errors sim_scene_rules sim_energy_balance api_two_sims api_user_controller api_modes_and_resume)
+foreach(t sim_scene_errors sim_scene_rules sim_energy_balance api_two_sims api_user_controller api_modes_and_resume
+    sim_numerical_faults)
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_capi)
 endforeach()
 scansim_add_test(NAME sim_servo_step_vs_rig SOURCES sim_servo_step_vs_rig.c
