@@ -1,4 +1,5 @@
 /* The scene's defaults, what loading derives, and the small accessors of the public API. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,7 +56,9 @@ void scene_normalize(scn_scene *s)
 {
     double *d = s->demand.direction;
     double n = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (n > 0)
+    /* a vector already of unit length within rounding is left alone: dividing again moves it
+     * by an ulp, so the resolved scene would not load back to the same direction */
+    if (n > 0 && fabs(n - 1.0) > 4 * DBL_EPSILON)
         for (int i = 0; i < 3; i++) d[i] /= n;
     if (!s->output.dir[0]) snprintf(s->output.dir, sizeof s->output.dir, "out/%s", s->scene);
     scene_apply_derived(s);
