@@ -23,10 +23,22 @@ option(SCANSIM_WERROR   "Treat warnings as errors (on in CI)" OFF)
 option(SCANSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SCANSIM_BUILD_TESTS "Build the test suite" ON)
 option(SCANSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(SCANSIM_FUZZ     "Build the libFuzzer harnesses, everything instrumented (clang; make fuzz)" OFF)
+option(SCANSIM_TSAN     "Build with ThreadSanitizer (make test-tsan)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ScansimHelpers)
+# Whole-build instrumentation for the fuzzers (coverage and ASan/UBSan in every module, so
+# the fuzzers see inside the library) and for ThreadSanitizer; both are separate build trees.
+if(SCANSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SCANSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
+endif()
 
 # ---- dependencies (all Debian bookworm packages; scripts/setup-deps.sh installs them)
 find_package(SUNDIALS 6 REQUIRED CONFIG)
@@ -50,6 +62,7 @@ add_subdirectory(c_api)   # after sim/: the shared library takes sim's prelinked
 add_subdirectory(apps)
 
 add_subdirectory(examples)
+add_subdirectory(fuzz)      # harnesses; the fuzzers themselves only with SCANSIM_FUZZ
 
 if(SCANSIM_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,9 @@
 #   make demo       install what is missing, build, run the main job into out/
 #   make test       install what is missing, build, run the whole test suite (ctest)
 #   make test-asan  the same suite built with AddressSanitizer + UBSan (build-asan/)
+#   make test-tsan  the thread tests built with ThreadSanitizer (build-tsan/, clang)
+#   make fuzz       the libFuzzer harnesses of fuzz/ (build-fuzz/, clang), each run for
+#                   FUZZ_SECONDS (default 300); FUZZ_MERGE=1 minimises into fuzz/corpus/
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
@@ -9,7 +12,7 @@ ifeq ($(CI),true)
 CMAKE_FLAGS += -DSCANSIM_WERROR=ON
 endif
 
-.PHONY: all deps build demo test test-asan bench install clean
+.PHONY: all deps build demo test test-asan test-tsan fuzz bench install clean
 
 all: build
 
@@ -33,6 +36,21 @@ test-asan: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --output-on-failure --no-tests=error -j $(JOBS) -LE no-asan
 
+# ThreadSanitizer: only the tests labelled tsan (threads in the library's use), clang because
+# gcc's TSan runtime is not installed with it here.
+test-tsan: deps
+	CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCANSIM_TSAN=ON \
+	  -DSCANSIM_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build build-tsan -j $(JOBS) --target api_threads
+	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+	  ctest --output-on-failure --no-tests=error -L tsan
+
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCANSIM_FUZZ=ON \
+	  -DSCANSIM_BUILD_TESTS=OFF -DSCANSIM_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_scene fuzz_bg fuzz_cli_args
+	bash scripts/fuzz.sh build-fuzz
+
 bench: build
 	@bash scripts/bench.sh $(BUILD)
 
@@ -40,4 +58,4 @@ install: build
 	cmake --install $(BUILD) --prefix $(or $(PREFIX),/usr/local)
 
 clean:
-	rm -rf $(BUILD) build-asan out
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz out

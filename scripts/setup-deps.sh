@@ -14,6 +14,7 @@ PACKAGES=(
   libplplot-dev plplot-driver-cairo   # plots (PNG through cairo)
   libcmocka-dev         # unit tests
   graphviz              # scansim bg dot | dot -Tpng
+  clang                 # make fuzz (libFuzzer) and make test-tsan (ThreadSanitizer)
 )
 
 missing=()
