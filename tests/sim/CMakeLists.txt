@@ -6,3 +6,5 @@ endforeach()
 scansim_add_test(NAME sim_servo_step_vs_rig SOURCES sim_servo_step_vs_rig.c
   LIBS scansim_capi scansim_servo_rig)
 scansim_add_test(NAME sim_pointing_feedforward SOURCES sim_pointing_feedforward.c LIBS scansim_capi)
+# A stretch of the one-hour flight: memory, speed and energy over time (bench/long_flight.c: the hour)
+scansim_add_test(NAME sim_long_flight SOURCES sim_long_flight.c LIBS scansim_capi)
