@@ -10,6 +10,19 @@
  *  - User callbacks take a void *user_data and return 0 for ok, > 0 for a recoverable
  *    problem (the integrator retries with a smaller step), < 0 to stop the run.
  *  - The library keeps no global state and never calls exit().
+ *  - Threads: distinct objects (scenes, simulations, results) may be used from distinct
+ *    threads at the same time, and runs in parallel threads give the same bits as one by one
+ *    (tests/api/api_threads.c, run under ThreadSanitizer by `make test-tsan`). One object must
+ *    not be used from two threads at once; scn_sim_request_stop may also be called from a
+ *    signal handler while the simulation runs. Reading a scene (scn_scene_copy, scn_sim_create,
+ *    the getters) from several threads at once is safe while no thread changes it. The plots
+ *    (scn_results_close with output.plots) go through PLplot, which is not thread-safe: close
+ *    results with plots from one thread at a time (or turn plots off in parallel runs).
+ *  - Callbacks: from inside a callback of a simulation (controller, observer, event listener)
+ *    its queries, scn_sim_set_observer, scn_sim_set_event_listener and
+ *    scn_sim_request_stop may be called; the calls that change it (run_until, advance,
+ *    reset, set_state, set_demand, set_controller, set_results) return SCN_ERR_STATE, and
+ *    scn_sim_destroy does nothing (destroy it after the run returns).
  * This header is C11 and also valid C++.
  */
 #ifndef SCANSIM_SCANSIM_H
