@@ -1,6 +1,8 @@
 /* CSV writer: numbers in their shortest round-trip form (csv_number.h), whole rows gathered in
  * a block buffer and written a block of whole rows at a time, so the file never holds half a
- * row and a run that stops early (closed as it stops) keeps every row. */
+ * row and a run that stops early (closed as it stops) keeps every row. A block that fails
+ * half-written (a full disk) is cut off again, so the file still ends with a complete row. */
+#define _POSIX_C_SOURCE 200809L /* fileno, dup, ftruncate, ftello */
 #include "render/csv.h"
 
 #include <errno.h>
@@ -8,6 +10,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
+#include <unistd.h>
 
 #include "csv_number.h"
 
@@ -18,15 +22,39 @@ struct rnd_csv {
     FILE *f;
     int ncols;
     int failed;
+    off_t good_end; /* the file's length after the last complete block of rows */
     size_t used;
     char block[CSV_BLOCK];
 };
 
+/* A write failed: close the file and cut it back to its last complete row. The stream is
+ * closed through a duplicate descriptor first, because closing it may write the rest of its
+ * buffer, which must not stay either. */
+static void cut_to_last_row(rnd_csv *csv)
+{
+    csv->failed = 1;
+    int fd = dup(fileno(csv->f));
+    fclose(csv->f);
+    csv->f = NULL;
+    if (fd >= 0) {
+        if (ftruncate(fd, csv->good_end) != 0) { /* nothing better to do: the row stays cut */ }
+        close(fd);
+    }
+}
+
 /* Write the buffered rows to the file. Returns 0 or -1. */
 static int flush_block(rnd_csv *csv)
 {
-    if (csv->used && (fwrite(csv->block, 1, csv->used, csv->f) != csv->used || fflush(csv->f) != 0))
-        csv->failed = 1;
+    if (csv->failed || !csv->f) return -1;
+    if (csv->used) {
+        if (fwrite(csv->block, 1, csv->used, csv->f) != csv->used || fflush(csv->f) != 0 || ferror(csv->f)) {
+            int saved = errno;
+            cut_to_last_row(csv);
+            errno = saved; /* the caller names the reason */
+        } else {
+            csv->good_end = ftello(csv->f);
+        }
+    }
     csv->used = 0;
     return csv->failed ? -1 : 0;
 }
@@ -51,15 +79,21 @@ rnd_csv *rnd_csv_open(const char *path, const char *const *names, int ncols, cha
     }
     for (int c = 0; c < ncols; c++) fprintf(csv->f, c ? ",%s" : "%s", names[c]);
     fputc('\n', csv->f);
-    if (fflush(csv->f) != 0) csv->failed = 1;
+    if (fflush(csv->f) != 0 || ferror(csv->f)) { /* a full disk shows here, not at fopen */
+        if (err) snprintf(err, errlen, "%s: %s", path, strerror(errno ? errno : EIO));
+        fclose(csv->f);
+        free(csv);
+        return NULL;
+    }
+    csv->good_end = ftello(csv->f);
     return csv;
 }
 
 int rnd_csv_row(rnd_csv *csv, const double *values)
 {
-    if (!csv || !values) return -1;
+    if (!csv || !values || csv->failed) return -1;
     const size_t row_max = (size_t)csv->ncols * (RND_CSV_NUMBER_MAX + 1) + 1;
-    if (csv->used + row_max > CSV_BLOCK) flush_block(csv);
+    if (csv->used + row_max > CSV_BLOCK && flush_block(csv) < 0) return -1;
     char *p = csv->block + csv->used;
     for (int c = 0; c < csv->ncols; c++) {
         if (c) *p++ = ',';
@@ -67,7 +101,7 @@ int rnd_csv_row(rnd_csv *csv, const double *values)
     }
     *p++ = '\n';
     csv->used = (size_t)(p - csv->block);
-    return csv->failed ? -1 : 0;
+    return 0;
 }
 
 int rnd_csv_flush(rnd_csv *csv)
@@ -79,7 +113,7 @@ int rnd_csv_close(rnd_csv *csv)
 {
     if (!csv) return 0;
     int rc = flush_block(csv);
-    if (fclose(csv->f) != 0) rc = -1;
+    if (csv->f && fclose(csv->f) != 0) rc = -1;
     free(csv);
     return rc;
 }

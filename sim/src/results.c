@@ -63,6 +63,7 @@ struct scn_results {
     double t_last;
     rnd_frames *frames;       /* output.frames: the PNG frame writer, else NULL */
     double r_S[3], beam_half_angle;
+    scn_sim *fed_by;          /* the simulation that feeds these results, or NULL */
 };
 
 /* Prepare the step responses of an axis whose demand is a list of steps. */
@@ -232,6 +233,10 @@ long scn_results_rows(const scn_results *r) { return r ? r->rows : 0; }
 
 int sim_results_failed(const scn_results *r) { return r->failed; }
 
+void sim_results_attach(scn_results *r, scn_sim *sim) { r->fed_by = sim; }
+
+scn_sim *sim_results_fed_by(const scn_results *r) { return r->fed_by; }
+
 const char *sim_results_error(const scn_results *r) { return r->error; }
 
 /* Keep one sample for the plots, thinning the kept points when they reach the cap. */
@@ -385,7 +390,7 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
     json_string(f, r->scene_file);
     fprintf(f, ",\n  \"engine\": ");
     json_string(f, scn_sim_engine(sim));
-    fprintf(f, ",\n  \"status\": \"%s\",\n", rc ? "failed" : "ok");
+    fprintf(f, ",\n  \"status\": \"%s\",\n", rc == SCN_ERR_INTERRUPTED ? "interrupted" : rc ? "failed" : "ok");
     fprintf(f, "  \"message\": ");
     json_string(f, message ? message : "");
     fprintf(f, ",\n  \"simulated_time_s\": %.9g,\n  \"wall_time_s\": %.6g,\n", t, wall);
@@ -418,13 +423,15 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
 {
     scn_error_clear(err);
     if (!r) return SCN_OK;
+    scn_error local;
+    if (!err) err = &local; /* the summary needs the message of a failed close */
     int rc = SCN_OK;
     char path[1100];
     snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
-    if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->ts = NULL;
     snprintf(path, sizeof path, "%s/events.csv", r->dir);
-    if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");
+    if (r->events && fclose(r->events) != 0 && !rc) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->events = NULL;
     char ferr[600];
     if (r->frames && rnd_frames_close(r->frames, NULL, ferr, sizeof ferr) < 0 && !rc)
@@ -437,10 +444,18 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
         if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !rc)
             rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
     }
+    /* a results file that failed makes the run a failure: the summary must not say ok */
+    char why[1200];
+    if (rc && !run_status) {
+        scn_error_format(err, why, sizeof why);
+        run_status = rc;
+        message = why;
+    }
     snprintf(path, sizeof path, "%s/summary.json", r->dir);
     if (r->outs.summary && sim && write_summary(r, path, sim, run_status, message, wall_s) && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
-    /* sim must not write into what is freed here if it runs again */
+    /* the sim that feeds r (whichever was passed) must not write into what is freed here */
+    if (r->fed_by && r->fed_by->results == r) r->fed_by->results = NULL;
     if (sim && sim->results == r) sim->results = NULL;
     results_free(r);
     return rc;

@@ -50,6 +50,8 @@ typedef struct sb_engine {
     SUNLinearSolver LS;     /* the timed wrapper (sb_linsol.c) around dense_LS */
     SUNLinearSolver dense_LS;
     N_Vector y, atol, scratch;
+    N_Vector ewt;             /* error weights, for naming the state at fault on a failure */
+    long tiny_steps;          /* steps in a row shorter than SB_MIN_STEP */
     int y_e;                  /* SB_Y_C + the controls' states: where the energy integrals start */
     int ny;                   /* y_e + SB_NE */
     int nroots;               /* SIM_NROOTS + the controls' root functions */

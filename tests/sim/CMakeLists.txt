@@ -1,5 +1,6 @@
 # The coupled simulation (c_api/): scenes, energy, the public API.
-foreach(t sim_scene_errors sim_scene_rules sim_energy_balance api_two_sims api_user_controller api_modes_and_resume)
+foreach(t sim_scene_errors sim_scene_rules sim_energy_balance api_two_sims api_user_controller api_modes_and_resume
+    sim_numerical_faults)
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_capi)
 endforeach()
 scansim_add_test(NAME sim_servo_step_vs_rig SOURCES sim_servo_step_vs_rig.c
@@ -8,3 +9,5 @@ scansim_add_test(NAME sim_pointing_feedforward SOURCES sim_pointing_feedforward.
 # the structured Newton Jacobian against difference quotients (issue 15)
 scansim_add_test(NAME sim_jacobian_agree SOURCES sim_jacobian_agree.c LIBS scansim_capi scansim_servo)
 target_compile_definitions(sim_jacobian_agree PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A stretch of the one-hour flight: memory, speed and energy over time (bench/long_flight.c: the hour)
+scansim_add_test(NAME sim_long_flight SOURCES sim_long_flight.c LIBS scansim_capi)
