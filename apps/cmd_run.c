@@ -1,4 +1,4 @@
-/* scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody]
+/* scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody|bondgraph]
  * Runs a scene, with any key changed by --set (the checks of the file, scn_scene_set_text), and
  * writes DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and
  * DIR/scene.resolved.yaml. Rows are written whole and flushed as they come, so a run that
@@ -44,7 +44,7 @@ static double now_s(void)
 static void usage(FILE *to)
 {
     fprintf(to, "usage: scansim run SCENE [--set KEY=VALUE ...] [--frames [--fps F] [--size WxH] [--camera C]]\n"
-                "                   [--out DIR] [--until T] [--engine simbody]\n"
+                "                   [--out DIR] [--until T] [--engine simbody|bondgraph]\n"
                 "  runs the scene file SCENE and writes into DIR: scene.resolved.yaml (every value used),\n"
                 "  timeseries.csv (one row per output sample), events.csv, summary.json and the plots\n"
                 "  scanner.png, aircraft.png, track.png (each can be turned off in the scene's output)\n"
@@ -79,7 +79,7 @@ static int apply_set(scn_scene *scene, const char *arg)
 
 int cmd_run(int argc, char **argv)
 {
-    const char *scene_path = NULL, *out = NULL, *engine = "simbody";
+    const char *scene_path = NULL, *out = NULL, *engine = NULL;
     double until = 0;
     /* the --set arguments in order; --frames, --fps, --size and --camera become --set too */
     const char **sets = calloc((size_t)argc + 2, sizeof *sets);
@@ -134,10 +134,6 @@ int cmd_run(int argc, char **argv)
         usage(stderr);
         rc_args = 2;
     }
-    if (!rc_args && strcmp(engine, "simbody")) {
-        fprintf(stderr, "scansim run: engine '%s' is not available (only 'simbody' so far)\n", engine);
-        rc_args = 2;
-    }
     scn_error err;
     char msg[1024];
     scn_scene *scene = rc_args ? NULL : scn_scene_load(scene_path, &err);
@@ -146,6 +142,11 @@ int cmd_run(int argc, char **argv)
         rc_args = 2;
     }
     for (int i = 0; !rc_args && i < nsets; i++) rc_args = apply_set(scene, sets[i]);
+    if (!rc_args && engine) { /* --engine NAME is the scene's key engine: NAME */
+        char set[96];
+        snprintf(set, sizeof set, "engine=%.80s", engine);
+        rc_args = apply_set(scene, set);
+    }
     free(sets);
     if (rc_args) {
         scn_scene_free(scene);

@@ -186,6 +186,28 @@ int bg_model_add_event(bg_model *m, const char *when, int direction, int initial
 int bg_model_event_action(bg_model *m, int event, const char *target, int comp, const char *text,
                           char *err, size_t errlen);
 
+/* External differential states: n unknowns that the caller integrates with the model (the
+ * states of controllers written in C that the callbacks read). fn fills ydot[0..n-1], their
+ * derivatives, at time t from all unknowns y (the model's first, then the external ones, as
+ * bg_sim_state orders them); the DAE gets the rows y'_ext - ydot = 0. y0 (n values, copied) are
+ * their initial values. With external states IDA's dense difference-quotient Jacobian is used
+ * (the grouped one knows only the graph's structure). n = 0 removes them. fn is called at
+ * IDA's trial points, like a callback. Returns 0 or < 0 (BG_ERR_ARGUMENT, BG_ERR_NOMEM). */
+typedef int (*bg_external_fn)(void *user, double t, const double *y, double *ydot);
+int bg_model_set_external_states(bg_model *m, int n, const double *y0, bg_external_fn fn,
+                                 void *user);
+
+/* Inside a callback (or an external-state function): the unknowns y and y' of the evaluation
+ * under way (the model's, then the external states), so that a callback may depend on the
+ * state (a demand computed from the attitude). *y, *yp are NULL outside an evaluation. Either
+ * pointer argument may be NULL. Returns the number of unknowns (0 before analysis). */
+int bg_model_current_unknowns(const bg_model *m, const double **y, const double **yp);
+
+/* Index in the unknowns of component comp (0-based, counting the element's components in
+ * integral causality) of element's state: an integrator's output or a storage element's q or
+ * p. Returns it, or -1 (no such element or state; before analysis). */
+int bg_model_state_index(const bg_model *m, const char *element, int comp);
+
 /* ---- analysis ---------------------------------------------------------------------- */
 
 /* Assign causality, find ZCPs, sort equations, choose break variables. Returns 0, or < 0
@@ -377,6 +399,20 @@ int bg_sim_set_discrete(bg_sim *s, const char *name, double value);
  * discontinuity: call bg_sim_reset() before advancing. Returns 0 or BG_ERR_ARGUMENT (no such
  * state). */
 int bg_sim_set_state(bg_sim *s, const char *element, int comp, double value);
+
+/* Status of bg_sim_advance when it stopped right after applying a model event (information,
+ * > 0), with bg_sim_stop_at_events on. */
+#define BG_EVENT 2
+
+/* on != 0: bg_sim_advance returns BG_EVENT right after it applied a model event (and restarted),
+ * so that the caller sees the time of each of them; off (the default) it goes on to t_out.
+ * Returns 0 or BG_ERR_ARGUMENT. */
+int bg_sim_stop_at_events(bg_sim *s, int on);
+
+/* Replace all unknowns (bg_sim_state's order and count, n of them) by y: a discontinuity, call
+ * bg_sim_reset before advancing. Returns 0 or BG_ERR_ARGUMENT (n is not the number of
+ * unknowns). */
+int bg_sim_set_unknowns(bg_sim *s, const double *y, int n);
 
 /* Current value of discrete variable name (NaN if there is none). */
 double bg_sim_discrete(const bg_sim *s, const char *name);

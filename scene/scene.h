@@ -113,7 +113,7 @@ typedef struct scene_output {
 #define SCENE_NDERIVED 11
 
 /* engine: which engine runs the scene. */
-typedef enum scene_engine { SCENE_ENGINE_SIMBODY = 0 } scene_engine;
+typedef enum scene_engine { SCENE_ENGINE_SIMBODY = 0, SCENE_ENGINE_BONDGRAPH = 1 } scene_engine;
 
 struct scn_scene {
     char file[512];           /* the scene file it came from ("" when built in code) */

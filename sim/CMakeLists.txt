@@ -5,10 +5,12 @@
 # scn_* and sim_* symbols stay global, so no link order binds its calls to libSimTKmath's copy.
 add_library(scansim_sim_objs OBJECT
   src/sim.c src/controls.c src/engine_simbody.c src/sb_jacobian.c src/sb_linsol.c src/samples.c
-  src/results.c src/results_plots.c src/status_codes.c src/mission_run.c src/results_mission.c)
-target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY)
+  src/results.c src/results_plots.c src/status_codes.c src/mission_run.c src/results_mission.c
+  src/engine_bondgraph.c src/bge_params.c)
+target_compile_definitions(scansim_sim_objs PRIVATE SCANSIM_BUILDING_LIBRARY
+  SCANSIM_BG_MODEL_DIR="${PROJECT_SOURCE_DIR}/bondgraph/models")
 target_link_libraries(scansim_sim_objs PRIVATE SUNDIALS::cvode_static
-  scansim_error PUBLIC scansim_scene scansim_api scansim_servo scansim_plant scansim_mission scansim_render)
+  scansim_error PUBLIC scansim_scene scansim_api scansim_servo scansim_plant scansim_mission scansim_render scansim_bg)
 scansim_warnings(scansim_sim_objs)
 scansim_prelink_sundials(NAME scansim_sim OBJECTS scansim_sim_objs KEEP "scn_*" "sim_*"
   OUTPUT_VAR SCN_SIM_PRELINKED)
@@ -16,4 +18,4 @@ set(SCN_SIM_PRELINKED ${SCN_SIM_PRELINKED} PARENT_SCOPE)
 add_library(scansim_sim STATIC ${SCN_SIM_PRELINKED})
 set_target_properties(scansim_sim PROPERTIES LINKER_LANGUAGE C)
 target_link_libraries(scansim_sim PUBLIC scansim_scene scansim_api scansim_servo scansim_plant
-  scansim_mission scansim_render ${MATH_LIBRARY} PRIVATE scansim_error)
+  scansim_mission scansim_render scansim_bg ${MATH_LIBRARY} PRIVATE scansim_error)

@@ -179,6 +179,14 @@ struct bg_model {
     bg_dual *vals;
     int cb_failed;
     double t_now;
+    /* the unknowns of the evaluation under way (bg_model_current_unknowns), NULL outside one */
+    const double *y_now, *yp_now;
+    /* external differential states (bg_model_set_external_states): after the model's
+     * unknowns; y0 their initial values */
+    int next;
+    double *ext_y0;
+    bg_external_fn ext_fn;
+    void *ext_user;
     double last_imbalance;
 };
 

@@ -21,6 +21,8 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
     bg_dual *v = m->vals;
     m->cb_failed = 0;
     m->t_now = t;
+    m->y_now = y;
+    m->yp_now = yp;
     for (int i = 0; i < m->nstates; i++)
         v[m->state_var[i]] = (bg_dual){y[i], yp[i]};
     for (int k = 0; k < m->nbreaks; k++)

@@ -97,6 +97,7 @@ void bg_model_destroy(bg_model *m)
 {
     if (!m) return;
     bg_clear_analysis(m);
+    free(m->ext_y0);
     for (int i = 0; i < m->nelems; i++) {
         bg_expr_free(m->elems[i].par);
         bg_expr_free(m->elems[i].init);
@@ -787,4 +788,36 @@ int bg_model_event_action(bg_model *m, int event, const char *target, int comp, 
     e->value[a] = x;
     bg_clear_analysis(m);
     return 0;
+}
+
+int bg_model_set_external_states(bg_model *m, int n, const double *y0, bg_external_fn fn,
+                                 void *user)
+{
+    if (!m || n < 0 || (n > 0 && (!y0 || !fn))) return BG_ERR_ARGUMENT;
+    double *c = n ? malloc(sizeof(double) * (size_t)n) : NULL;
+    if (n && !c) return BG_ERR_NOMEM;
+    for (int k = 0; k < n; k++)
+        c[k] = y0[k];
+    free(m->ext_y0);
+    m->ext_y0 = c;
+    m->next = n;
+    m->ext_fn = n ? fn : NULL;
+    m->ext_user = user;
+    return 0;
+}
+
+int bg_model_current_unknowns(const bg_model *m, const double **y, const double **yp)
+{
+    if (y) *y = m ? m->y_now : NULL;
+    if (yp) *yp = m ? m->yp_now : NULL;
+    return m && m->analyzed ? m->nstates + m->nbreaks + m->next : 0;
+}
+
+int bg_model_state_index(const bg_model *m, const char *element, int comp)
+{
+    if (!m || !element || comp < 0 || !m->analyzed) return -1;
+    int e = bg_find_elem(m, element);
+    if (e < 0 || m->elems[e].state < 0) return -1;
+    int k = m->elems[e].state + comp;
+    return k < m->nstates && m->state_elem[k] == e ? k : -1;
 }

@@ -39,6 +39,7 @@ struct bg_sim {
     long steps_before; /* IDA steps before the last reset (IDAReInit zeroes IDA's count) */
     long res_before;   /* residual evaluations before the last reset */
     long jac_res;      /* residual evaluations made by the grouped Jacobian */
+    int stop_events;   /* bg_sim_stop_at_events */
 };
 
 /* IDA's error handler: stay quiet (bg_sim reports failures with its own message). */
@@ -58,8 +59,13 @@ static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *use
     double *r = N_VGetArrayPointer(rr);
     int rc = bg_eval(m, t, y, dy);
     bg_residual_from_vals(m, dy, y, r);
+    int nm = m->nstates + m->nbreaks, n = nm + m->next;
+    if (!rc && m->next) { /* the external states: y'_ext - f(t, y) */
+        rc = m->ext_fn(m->ext_user, t, y, r + nm);
+        for (int k = nm; k < n; k++)
+            r[k] = dy[k] - r[k];
+    }
     if (rc) return rc > 0 ? 1 : -1;
-    int n = m->nstates + m->nbreaks;
     for (int i = 0; i < n; i++)
         if (!isfinite(r[i])) return 1; /* recoverable: IDA retries with a smaller step */
     return 0;
@@ -224,7 +230,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         return NULL;
     }
     s->m = m;
-    s->n = m->nstates + m->nbreaks;
+    s->n = m->nstates + m->nbreaks + m->next;
     for (int k = 0; k < m->ndiscs; k++) /* every run starts from the declared values */
         m->discs[k].value = m->discs[k].initial;
     s->outbuf = malloc(sizeof(double) * (size_t)(m->noutputs + 2));
@@ -274,7 +280,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     s->mem = IDACreate(s->ctx);
     /* grouped difference quotients unless asked for IDA's own, or when nothing is gained (as
      * many groups as unknowns); out of memory for the pattern also falls back to IDA's */
-    if (opt->jacobian == BG_JAC_COLORED) {
+    if (opt->jacobian == BG_JAC_COLORED && !m->next) {
         s->jac = bg_jac_create(m);
         if (s->jac && bg_jac_groups(s->jac) >= n) {
             bg_jac_free(s->jac);
@@ -311,6 +317,8 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
                                                : 0;
         }
     }
+    for (int k = 0; k < m->next; k++)
+        Y[m->nstates + m->nbreaks + k] = m->ext_y0[k];
     /* differential break variables that are not an energy variable themselves start where
      * the derivative storage they drive has its q0/p0 */
     if (bg_ic_solve(m, ic, Y, YP)) {
@@ -390,6 +398,7 @@ int bg_sim_advance(bg_sim *s, double t_out, char *err, size_t errlen)
             if (rc) return rc;
         }
         if (user) return BG_ROOT;
+        if (model && s->stop_events) return BG_EVENT;
         if (tret >= t_out) return 0;
     }
     if (flag < 0) {
@@ -570,4 +579,19 @@ int bg_simulate(bg_model *m, const bg_sim_options *opt, bg_observer obs, void *u
     free(out);
     bg_sim_destroy(s);
     return rc;
+}
+
+int bg_sim_stop_at_events(bg_sim *s, int on)
+{
+    if (!s) return BG_ERR_ARGUMENT;
+    s->stop_events = on != 0;
+    return 0;
+}
+
+int bg_sim_set_unknowns(bg_sim *s, const double *y, int n)
+{
+    if (!s || !y || n != s->n) return BG_ERR_ARGUMENT;
+    for (int i = 0; i < n; i++)
+        N_VGetArrayPointer(s->y)[i] = y[i];
+    return 0;
 }

@@ -261,7 +261,7 @@ static const scene_key pointing_keys[] = {
     BOOL(msn_pointing_params, stabilised, "the search scan is roll and pitch stabilised"),
     END};
 
-static const char *const engines[] = {"simbody", NULL};
+static const char *const engines[] = {"simbody", "bondgraph", NULL};
 const scene_key scene_schema[] = {
     STR(scn_scene, scene, 0, "the scene's name"),
     STR(scn_scene, description, 0, "one line on what the scene shows"),

@@ -61,5 +61,6 @@ typedef struct sim_engine_ops {
 
 /* The engines this build has. */
 extern const sim_engine_ops sim_engine_simbody;
+extern const sim_engine_ops sim_engine_bondgraph; /* engine_bondgraph.c */
 
 #endif

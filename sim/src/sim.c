@@ -274,6 +274,7 @@ static const sim_engine_ops *engine_for(const scn_scene *s)
 {
     switch ((scene_engine)s->engine) {
     case SCENE_ENGINE_SIMBODY: return &sim_engine_simbody;
+    case SCENE_ENGINE_BONDGRAPH: return &sim_engine_bondgraph;
     }
     return NULL;
 }
