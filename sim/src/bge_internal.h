@@ -44,6 +44,7 @@ typedef struct bge_engine {
     int col[BGE_NCOL];
     double JB_inv[9], m_B, JGzz, JAyy;
     bge_cbref cbs[BGE_NCB];
+    int starting;         /* the solver is being built before the mission has started */
     int graph_mode[2];    /* the graph's az_mode, el_mode after the last step */
     /* the shared controls at the last trial point (t, y) */
     int c_valid;

@@ -93,14 +93,26 @@ static int bge_callback(void *user, double t, bg_dual *out)
     case BGE_CB_DIST: out->v = c->d[k]; out->d = 0.0; break;
     default: return -1;
     }
-    return isfinite(out->v) ? 0 : 1;
+    if (isfinite(out->v)) return 0;
+    if (!e->starting) return 1; /* recoverable: IDA tries a smaller step */
+    /* before the mission starts (sim_mission_start, at the first run) its guidance and
+     * pointing have no memory yet; the solver's first consistent values are computed again
+     * at the restart that precedes the first step, so a placeholder does no harm here */
+    out->v = 0.0;
+    return 0;
 }
 
 static int bge_external(void *user, double t, const double *y, double *ydot)
 {
     bge_engine *e = user;
     const sim_controls *c = bge_controls_at(e, t, y);
-    for (int k = 0; k < e->nxc; k++) ydot[k] = c->xc_dot[k];
+    for (int k = 0; k < e->nxc; k++) {
+        ydot[k] = c->xc_dot[k];
+        if (!isfinite(ydot[k])) {
+            if (!e->starting) return 1;
+            ydot[k] = 0.0; /* as in bge_callback, before the mission starts */
+        }
+    }
     return 0;
 }
 
@@ -208,6 +220,7 @@ static int bge_start(bge_engine *e, scn_error *err)
     char msg[1024];
     bge_free_solver(e);
     e->c_valid = 0;
+    e->starting = 1;
     bg_sim_options opt = {.t_end = 0, .dt_out = 1.0 / sim->scene.output.rate, .rtol = so->rtol,
                           .atol = so->atol, .max_step = so->max_step, .jacobian = BG_JAC_DENSE_DQ};
     e->s = bg_sim_create(e->m, &opt, msg, sizeof msg);
@@ -215,6 +228,7 @@ static int bge_start(bge_engine *e, scn_error *err)
     bg_sim_stop_at_events(e->s, 1);
     int rc = bge_rest_servos(e, err);
     if (rc) return rc;
+    e->starting = !!e->sim->mission; /* the restart before the first step is the real start */
     if (bg_sim_reset(e->s, msg, sizeof msg))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     if (e->nroots > SIM_NROOTS &&
@@ -222,6 +236,7 @@ static int bge_start(bge_engine *e, scn_error *err)
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     for (int a = 0; a < 2; a++) e->graph_mode[a] = (int)lround(bg_sim_discrete(e->s, a ? "el_mode" : "az_mode"));
     e->steps_seen = e->res_seen = 0;
+    e->starting = 0;
     return SCN_OK;
 }
 
