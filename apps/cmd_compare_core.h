@@ -1,0 +1,74 @@
+/* The comparison shared by `scansim validate` (one scene on both engines) and `scansim compare`
+ * (two saved runs): signal groups, the largest absolute difference of each with its time and
+ * tolerance, the events' sequence, a CSV of the rows and one overlay plot per group (both runs
+ * and their difference). Tolerances: docs/validation.md. */
+#ifndef SCANSIM_APPS_CMD_COMPARE_CORE_H
+#define SCANSIM_APPS_CMD_COMPARE_CORE_H
+
+#include <stdio.h>
+
+#include "render/table.h"
+
+/* The widest group (columns). */
+enum { CMD_CMP_MAXCOLS = 4, CMD_CMP_MAXGROUPS = 32 };
+
+/* A signal group: a name, a unit for the table and its columns. */
+typedef struct cmd_cmp_group {
+    char name[32];
+    char unit[16];
+    int ncols;
+    char cols[CMD_CMP_MAXCOLS][32];
+} cmd_cmp_group;
+
+/* The result of one group. */
+typedef struct cmd_cmp_row {
+    char scene[64];
+    const cmd_cmp_group *group;
+    int present;      /* 0: a column is missing from either run (no figures) */
+    char column[32];  /* the column of the largest difference */
+    double max_abs;   /* largest |a - b| over the run */
+    double t_at;      /* when (s) */
+    double scale;     /* largest |value| of that column in either run */
+    double tol;       /* tolerance (NaN: none asked) */
+    int over;         /* max_abs > tol */
+} cmd_cmp_row;
+
+/* The default groups of `validate` (and of `compare` without --columns): aircraft position,
+ * attitude, joint angles, joint rates, motor currents, energy terms. Fills g (room for
+ * CMD_CMP_MAXGROUPS) and returns their number. */
+int cmd_cmp_default_groups(cmd_cmp_group *g);
+
+/* One group per column of the comma-separated list (at most CMD_CMP_MAXGROUPS). Returns their
+ * number, or -1 (empty list, too many, a name too long). */
+int cmd_cmp_column_groups(const char *list, cmd_cmp_group *g);
+
+/* Tolerance of a column at the solver tolerances rtol, atol (docs/validation.md):
+ * 1000 (rtol scale + atol), scale the largest |value| of the column in either run. */
+double cmd_cmp_tolerance(double rtol, double atol, double scale);
+
+/* Compare runs a and b (tables with a column t; the other columns by name, b interpolated
+ * linearly onto a's times) over the groups, into rows[ngroups]. e_a, e_b (may be NULL) are
+ * extra tables searched for columns a and b lack (the energy terms of validate). rtol <= 0:
+ * no tolerance. If plot_dir is not NULL, writes plot_dir/<group>.png with label_a and label_b
+ * in the legends. Returns the number of groups over their tolerance, or < 0 with a message in
+ * err (a plot could not be written). */
+int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, const rnd_table *e_b,
+                const cmd_cmp_group *groups, int ngroups, double rtol, double atol,
+                const char *plot_dir, const char *label_a, const char *label_b, cmd_cmp_row *rows,
+                char *err, size_t errlen);
+
+/* Print the rows as a table to out (the scene's name heading them when scene is not NULL). */
+void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n);
+
+/* Append the rows to an open CSV (header written by the caller with cmd_cmp_csv_header). */
+void cmd_cmp_csv_header(FILE *csv);
+void cmd_cmp_csv_rows(FILE *csv, const char *scene, const cmd_cmp_row *rows, int n);
+
+/* Compare the events of two runs (events.csv: t,kind,detail): the same kinds in the same order
+ * and each time within dt_max (s). Writes what differs to out. Returns 0 when they agree, 1
+ * when not, -1 when a file cannot be read (message in err). *largest gets the largest time
+ * difference (s). */
+int cmd_cmp_events(const char *path_a, const char *path_b, double dt_max, FILE *out,
+                   double *largest, int *count, char *err, size_t errlen);
+
+#endif
