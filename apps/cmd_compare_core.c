@@ -131,11 +131,11 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
     int nt = 0, nb = 0;
     for (int k = 0; k < ns; k++) {
         if (!s[k].n) continue;
-        snprintf(names[nt], sizeof names[0], "%s %s", g->cols[k], la);
+        /* one legend entry per column: the title says which run is dashed */
+        snprintf(names[nt], sizeof names[0], "%s", g->cols[k]);
         top[nt] = (rnd_curve){names[nt], s[k].t, s[k].a, s[k].n, k, RND_LINE, 0};
         nt++;
-        snprintf(names[nt], sizeof names[0], "%s %s", g->cols[k], lb);
-        top[nt] = (rnd_curve){names[nt], s[k].t, s[k].b, s[k].n, k, RND_DASHED, 0};
+        top[nt] = (rnd_curve){NULL, s[k].t, s[k].b, s[k].n, k, RND_DASHED, 0};
         nt++;
         snprintf(names[2 * CMD_CMP_MAXCOLS + nb], sizeof names[0], "%s", g->cols[k]);
         bot[nb] = (rnd_curve){names[2 * CMD_CMP_MAXCOLS + nb], s[k].t, s[k].d, s[k].n, k, RND_LINE, 0};
@@ -225,7 +225,8 @@ void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
         }
         char tol[32] = "-";
         if (!isnan(r->tol)) snprintf(tol, sizeof tol, "%.3g", r->tol);
-        fprintf(out, "  %-13s %-7s %-12s %12.3e %10.4g %12s  %s\n", r->group->name, r->group->unit,
+        fprintf(out, "  %-13s %-7s %-12s %12.3e %10.4g %12s  %s\n", r->group->name,
+                r->group->unit[0] ? r->group->unit : "-",
                 r->column[0] ? r->column : r->group->cols[0], r->max_abs, r->t_at, tol,
                 isnan(r->tol) ? "" : r->over ? "OVER" : "ok");
     }

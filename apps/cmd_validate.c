@@ -29,7 +29,7 @@ static void usage(FILE *to)
 {
     fprintf(to, "usage: scansim validate [SCENE ...] [--rtol R] [--until T] [--out DIR]\n"
                 "  runs each scene (default: every shipped scene) on both engines and compares them:\n"
-                "  per signal group the largest difference, when, and the tolerance 100 (rtol scale +\n"
+                "  per signal group the largest difference, when, and the tolerance 1000 (rtol scale +\n"
                 "  atol) (docs/validation.md); the events in the same order within 1 ms\n"
                 "  --rtol R   both engines at rtol R and atol R/100 (default: the scene's)\n"
                 "  --until T  simulate T s of each scene (default: the scene's until)\n"
@@ -209,7 +209,8 @@ int cmd_validate(int argc, char **argv)
 {
     const char *out = "out/validate";
     double rtol = 0, until = 0;
-    const char **scenes = calloc((size_t)argc + 1, sizeof *scenes);
+    const size_t ndefault = sizeof default_scenes / sizeof *default_scenes;
+    const char **scenes = calloc((size_t)argc + ndefault + 1, sizeof *scenes);
     int ns = 0;
     if (!scenes) return 1;
     for (int i = 1; i < argc; i++) {
@@ -244,7 +245,7 @@ int cmd_validate(int argc, char **argv)
         }
     }
     if (!ns)
-        for (size_t k = 0; k < sizeof default_scenes / sizeof *default_scenes; k++) scenes[ns++] = default_scenes[k];
+        for (size_t k = 0; k < ndefault; k++) scenes[ns++] = default_scenes[k];
     mkdirs(out);
     char cpath[1024];
     snprintf(cpath, sizeof cpath, "%s/validate.csv", out);
