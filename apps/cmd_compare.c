@@ -117,14 +117,8 @@ int cmd_compare(int argc, char **argv)
     cmd_cmp_csv_header(csv);
     cmd_cmp_csv_rows(csv, NULL, rows, ng);
     fclose(csv);
-    char pa[1100], pb[1100];
-    snprintf(pa, sizeof pa, "%s/events.csv", run[0]);
-    snprintf(pb, sizeof pb, "%s/events.csv", run[1]);
-    double largest = 0;
-    int count = 0;
-    int ev = cmd_cmp_events(pa, pb, 1e-3, stdout, &largest, &count, err, sizeof err);
-    if (ev >= 0)
-        printf("  events: %d, %s, largest time difference %.3g s\n", count, ev ? "differ" : "same sequence", largest);
+    double largest = 0; /* runs without events.csv are compared without them */
+    cmd_cmp_events(run[0], run[1], 1e-3, stdout, &largest, err, sizeof err);
     printf("scansim compare: -> %s/compare.csv and %s/<group>.png\n", odir, odir);
     return over > 0 ? 1 : 0;
 }

@@ -297,12 +297,14 @@ static int read_events(const char *path, event_list *ev, char *err, size_t errle
     return 0;
 }
 
-int cmd_cmp_events(const char *path_a, const char *path_b, double dt_max, FILE *out,
-                   double *largest, int *count, char *err, size_t errlen)
+int cmd_cmp_events(const char *dir_a, const char *dir_b, double dt_max, FILE *out,
+                   double *largest, char *err, size_t errlen)
 {
     event_list a, b;
+    char path_a[1100], path_b[1100];
+    snprintf(path_a, sizeof path_a, "%s/events.csv", dir_a);
+    snprintf(path_b, sizeof path_b, "%s/events.csv", dir_b);
     *largest = 0;
-    *count = 0;
     if (read_events(path_a, &a, err, errlen)) return -1;
     if (read_events(path_b, &b, err, errlen)) {
         free(a.t);
@@ -321,7 +323,8 @@ int cmd_cmp_events(const char *path_a, const char *path_b, double dt_max, FILE *
             bad = 1;
         }
     }
-    *count = a.n;
+    fprintf(out, "  events: %d, %s, largest time difference %.3g s (tolerance %.3g s)\n", a.n,
+            bad ? "DIFFER" : "same sequence", *largest, dt_max);
     free(a.t);
     free(a.kind);
     free(b.t);

@@ -64,11 +64,11 @@ void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
 void cmd_cmp_csv_header(FILE *csv);
 void cmd_cmp_csv_rows(FILE *csv, const char *scene, const cmd_cmp_row *rows, int n);
 
-/* Compare the events of two runs (events.csv: t,kind,detail): the same kinds in the same order
- * and each time within dt_max (s). Writes what differs to out. Returns 0 when they agree, 1
- * when not, -1 when a file cannot be read (message in err). *largest gets the largest time
- * difference (s). */
-int cmd_cmp_events(const char *path_a, const char *path_b, double dt_max, FILE *out,
-                   double *largest, int *count, char *err, size_t errlen);
+/* Compare the events of two runs (dir_a/events.csv and dir_b/events.csv: t,kind,detail): the
+ * same kinds in the same order and each time within dt_max (s). Writes one summary line and
+ * what differs to out. Returns 0 when they agree, 1 when not, -1 when a file cannot be read
+ * (message in err). *largest gets the largest time difference (s). */
+int cmd_cmp_events(const char *dir_a, const char *dir_b, double dt_max, FILE *out,
+                   double *largest, char *err, size_t errlen);
 
 #endif

@@ -192,15 +192,9 @@ static int validate_scene(const char *path, double rtol_opt, double until, const
            name, rtol, atol, wall[0], steps[0], wall[1], steps[1]);
     cmd_cmp_print(stdout, NULL, rows, ng);
     cmd_cmp_csv_rows(csv, name, rows, ng);
-    char pa[800], pb[800];
-    snprintf(pa, sizeof pa, "%s/events.csv", dir[0]);
-    snprintf(pb, sizeof pb, "%s/events.csv", dir[1]);
     double largest = 0;
-    int count = 0;
-    int ev = cmd_cmp_events(pa, pb, 1e-3, stdout, &largest, &count, err, sizeof err);
+    int ev = cmd_cmp_events(dir[0], dir[1], 1e-3, stdout, &largest, err, sizeof err);
     if (ev < 0) fprintf(stderr, "scansim validate: %s\n", err);
-    else printf("  events: %d, %s, largest time difference %.3g s (tolerance 1 ms)\n", count,
-                ev ? "DIFFER" : "same sequence", largest);
     fprintf(csv, "%s,events,s,,%.17g,,,0.001,%d\n", name, largest, ev == 0);
     return over > 0 || ev != 0 ? 1 : 0;
 }

@@ -23,5 +23,5 @@ endif()
 if(TARGET scansim_servo_rig)
   scansim_add_test(NAME bg_scanner SOURCES bg_scanner.c LIBS scansim_bg scansim_servo_rig
     TIMEOUT 300)
-  target_include_directories(bg_scanner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(bg_scanner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 endif()

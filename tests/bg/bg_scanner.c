@@ -20,6 +20,7 @@
 
 #include <math.h>
 
+#include "tests/test_rotations.h"
 #include "bg_scanner_inputs.h"
 #include "bg_rig.h"
 #include "bg_test_util.h"
@@ -172,31 +173,6 @@ static void many_overrides_by_name(void **state)
     assert_non_null(strstr(err, "no parameter 'translation_zet'"));
 }
 
-static void rot(int axis, double a, double R[3][3])
-{
-    double c = cos(a), s = sin(a);
-    memset(R, 0, 9 * sizeof(double));
-    int p = (axis + 1) % 3, q = (axis + 2) % 3;
-    R[axis][axis] = 1;
-    R[p][p] = R[q][q] = c;
-    R[p][q] = -s;
-    R[q][p] = s;
-}
-static void mm(double A[3][3], double B[3][3], double C[3][3])
-{
-    double T[3][3];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            T[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-    memcpy(C, T, sizeof T);
-}
-static void mv(double A[3][3], const double *v, double *o)
-{
-    double t[3];
-    for (int i = 0; i < 3; i++)
-        t[i] = A[i][0] * v[0] + A[i][1] * v[1] + A[i][2] * v[2];
-    memcpy(o, t, sizeof t);
-}
 static void cross_add(const double *a, const double *b, double k, double *o)
 {
     o[0] += k * (a[1] * b[2] - a[2] * b[1]);

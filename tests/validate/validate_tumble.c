@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tests/test_rotations.h"
 #include "scansim/scansim.h"
 
 typedef struct bodies {
@@ -64,32 +65,6 @@ static void read_bodies(const scn_scene *sc, bodies *b)
     b->JB[1][1] = key(sc, "aircraft.Iyy");
     b->JB[2][2] = key(sc, "aircraft.Izz");
     b->JB[0][2] = b->JB[2][0] = key(sc, "aircraft.Ixz");
-}
-
-static void rot(int axis, double a, double R[3][3])
-{
-    double c = cos(a), s = sin(a);
-    memset(R, 0, 9 * sizeof(double));
-    int p = (axis + 1) % 3, q = (axis + 2) % 3;
-    R[axis][axis] = 1;
-    R[p][p] = R[q][q] = c;
-    R[p][q] = -s;
-    R[q][p] = s;
-}
-
-static void mm(double A[3][3], double B[3][3], double C[3][3])
-{
-    double T[3][3];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) T[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-    memcpy(C, T, sizeof T);
-}
-
-static void mv(double A[3][3], const double *v, double *o)
-{
-    double t[3];
-    for (int i = 0; i < 3; i++) t[i] = A[i][0] * v[0] + A[i][1] * v[1] + A[i][2] * v[2];
-    memcpy(o, t, sizeof t);
 }
 
 static void mtv(double A[3][3], const double *v, double *o)
