@@ -17,8 +17,9 @@
  *   the graph's own events do) when the simulation decides a switch itself.
  * - Steps end at the next output sample (IDA interpolates there, no stop time), so sample() is
  *   always at the present time.
- * Not supported yet: user controllers (the graph has no external servo mode) and the energy
- * integrals (electrical input, control and drag work), which the graph does not carry. */
+ * Not supported yet: user controllers (the graph has no external servo mode: a run with one
+ * stops with SCN_ERR_STATE and a message) and the energy integrals (electrical input, control
+ * and drag work), which the graph does not carry. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -297,6 +298,13 @@ static int bge_step(void *self, double t_stop, double *t_reached, int roots[SIM_
     bge_engine *e = self;
     scn_sim *sim = e->sim;
     char msg[512];
+    for (int a = 0; a < 2; a++)
+        if (sim->disc.mode[a] == SRV_MODE_EXTERNAL) { /* a user controller: not in the graph */
+            snprintf(sim->message, sizeof sim->message,
+                     "the bond-graph engine has no user-controller mode (%s axis): run user "
+                     "controllers on engine: simbody", a ? "elevation" : "azimuth");
+            return SCN_ERR_STATE;
+        }
     /* the next output sample or t_stop, whichever comes first: IDA interpolates there */
     double t_to = t_stop;
     if (sim->next_output > sim->t * (1 + 1e-15) && sim->next_output < t_to) t_to = sim->next_output;
@@ -454,7 +462,7 @@ static void bge_set_external(void *self, int a, int on)
 {
     (void)self;
     (void)a;
-    (void)on; /* user controllers are not supported by this engine yet (file comment) */
+    (void)on; /* user controllers are refused at the next step (bge_step, file comment) */
 }
 
 static int bge_state_size(void *self) { return ((bge_engine *)self)->n; }
