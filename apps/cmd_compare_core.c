@@ -123,6 +123,28 @@ static void series_free(series3 *s)
     free(s->d);
 }
 
+/* A power of ten that brings the largest |v| of the curves (which) to 1..1000, applied in place
+ * (PLplot would otherwise write its own "(x10^n)" over the panel above); 1 when none needed. */
+static double rescale(series3 *s, int ns, int which)
+{
+    double m = 0;
+    for (int k = 0; k < ns; k++)
+        for (size_t i = 0; i < s[k].n; i++) {
+            m = fmax(m, which ? fabs(s[k].d[i]) : fmax(fabs(s[k].a[i]), fabs(s[k].b[i])));
+        }
+    if (!(m > 0) || (m >= 1e-2 && m < 1e4)) return 1;
+    double f = pow(10.0, 3 * floor(log10(m) / 3));
+    for (int k = 0; k < ns; k++)
+        for (size_t i = 0; i < s[k].n; i++) {
+            if (which) s[k].d[i] /= f;
+            else {
+                s[k].a[i] /= f;
+                s[k].b[i] /= f;
+            }
+        }
+    return f;
+}
+
 static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int ns,
                       const char *la, const char *lb, char *err, size_t errlen)
 {
@@ -142,9 +164,12 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
         nb++;
     }
     if (!nt) return 0;
-    char ytop[64], ybot[96], title[96], path[1024];
-    snprintf(ytop, sizeof ytop, "%s (%s)", g->name, g->unit[0] ? g->unit : "-");
-    snprintf(ybot, sizeof ybot, "%s - %s (%s)", la, lb, g->unit[0] ? g->unit : "-");
+    char ytop[64], ybot[96], title[96], path[1024], ft[16] = "", fb[16] = "";
+    const double st = rescale(s, ns, 0), sb = rescale(s, ns, 1);
+    if (st != 1) snprintf(ft, sizeof ft, "%.0e ", st);
+    if (sb != 1) snprintf(fb, sizeof fb, "%.0e ", sb);
+    snprintf(ytop, sizeof ytop, "%s (%s%s)", g->name, ft, g->unit[0] ? g->unit : "-");
+    snprintf(ybot, sizeof ybot, "%s - %s (%s%s)", la, lb, fb, g->unit[0] ? g->unit : "-");
     snprintf(title, sizeof title, "%s: %s (solid) and %s (dashed)", g->name, la, lb);
     rnd_axes ax[2] = {{.title = title, .ylabel = ytop, .curves = top, .ncurves = nt},
                       {.xlabel = "t (s)", .ylabel = ybot, .curves = bot, .ncurves = nb, .shared_x = 1}};
