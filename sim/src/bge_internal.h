@@ -62,7 +62,8 @@ int bge_load(bge_engine *e, scn_error *err);
 void bge_initial_physical(const scn_sim *sim, double *phys);
 
 /* Put both servo axes of the fresh solver at rest holding the static loads (as the Simbody
- * engine starts them); the caller resets the solver. Returns 0 or < 0 with err. */
+ * engine starts them) and the joints at the scene's initial rates; the caller resets the
+ * solver. Returns 0 or < 0 with err. */
 int bge_rest_servos(bge_engine *e, scn_error *err);
 
 /* Energy stored in both servo axes now (winding, rotor, gearbox spring) from the last

@@ -136,6 +136,16 @@ int bge_rest_servos(bge_engine *e, scn_error *err)
         return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "aircraft.initial", "%s", msg);
     if (plant_static_joint_torques(e->pl, y, tau) != 0)
         return scn_error_set(err, SCN_ERR_PLANT, s->file, 0, NULL, "%s", plant_last_error(e->pl));
+    /* the joint rates the scene starts with: the graph's joint-axis momenta start from the
+     * aircraft's rates alone (scanner.yaml), so add alpha' and epsilon' to them */
+    {
+        const double al = y[PLANT_Y_ALPHA];
+        const double wGy = -sin(al) * y[PLANT_Y_P] + cos(al) * y[PLANT_Y_Q];
+        if (bg_sim_set_state(e->s, "I_G", 0, e->JGzz * (y[PLANT_Y_R] + y[PLANT_Y_ALPHA_DOT])) ||
+            bg_sim_set_state(e->s, "I_A", 0, e->JAyy * (wGy + y[PLANT_Y_EPSILON_DOT])))
+            return scn_error_set(err, SCN_ERR_INPUT, e->model_path, 0, "I_G",
+                                 "cannot set the joints' initial rates in the graph");
+    }
     const srv_params *p[2] = {&s->servo.azimuth, &s->servo.elevation};
     const double th[2] = {y[PLANT_Y_ALPHA], y[PLANT_Y_EPSILON]};
     for (int a = 0; a < 2; a++) {
