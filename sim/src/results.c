@@ -3,6 +3,7 @@
  * whole rows, render/csv.h; events.csv flushed as they come), so a run that stops early leaves
  * valid files up to where it stopped; every write is checked. */
 #define _POSIX_C_SOURCE 200809L
+#include "scansim/units.h"
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,6 +14,7 @@
 #include "error_internal.h"
 #include "mission/msn_phase.h"
 #include "render/csv.h"
+#include "render/files.h"
 #include "render/frames.h"
 #include "results_internal.h"
 #include "results_mission.h"
@@ -107,19 +109,6 @@ static int fail(scn_results *r, const char *path, const char *what)
     return -1;
 }
 
-/* mkdir -p */
-static int sim_mkdir_p(const char *path)
-{
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/') continue;
-        *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST) return -1;
-        *p = '/';
-    }
-    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
 
 static void results_free(scn_results *r)
 {
@@ -164,7 +153,7 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         r->mission->beam_half_angle = scene->radar.beam_half_angle;
     }
     char path[1100];
-    if (sim_mkdir_p(r->dir) != 0) {
+    if (rnd_mkdir_p(r->dir, NULL, 0) != 0) {
         scn_error_set(err, SCN_ERR_IO, r->dir, 0, NULL, "cannot create directory: %s", strerror(errno));
         results_free(r);
         return NULL;
@@ -185,6 +174,19 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
             size_t n = strlen(path);
             const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
             scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
+            results_free(r);
+            return NULL;
+        }
+        /* its units, from the same table: timeseries.units.csv (column, unit, description) */
+        snprintf(path, sizeof path, "%s/timeseries.units.csv", r->dir);
+        FILE *u = fopen(path, "w");
+        int bad = !u || fprintf(u, "column,unit,description\n") < 0;
+        for (int c = 0; !bad && c < sim_sample_count; c++)
+            bad = fprintf(u, "%s,%s,\"%s\"\n", sim_sample_table[c].name, sim_sample_table[c].unit,
+                          sim_sample_table[c].description) < 0;
+        if (u && fclose(u) != 0) bad = 1;
+        if (bad) {
+            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno ? errno : EIO));
             results_free(r);
             return NULL;
         }
@@ -325,7 +327,6 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
-#define R2D (180.0 / 3.14159265358979323846)
 
 /* A number, or null where it is undefined. */
 static void json_number(FILE *f, double v, double scale)
@@ -343,9 +344,9 @@ static void write_response(FILE *f, const scn_results *r)
     for (int a = 0; a < 2; a++) {
         const axis_response *ar = &r->resp[a];
         fprintf(f, "%s\n    \"%s\": {\"peak_error_deg\": ", a ? "," : "", name[a]);
-        json_number(f, ar->n ? ar->peak_error : NAN, R2D);
+        json_number(f, ar->n ? ar->peak_error : NAN, SCN_R2D);
         fprintf(f, ", \"rms_error_deg\": ");
-        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, R2D);
+        json_number(f, ar->n ? sqrt(ar->sum_sq_error / (double)ar->n) : NAN, SCN_R2D);
         fprintf(f, ", \"peak_current_A\": ");
         json_number(f, ar->n ? ar->peak_current : NAN, 1.0);
         fprintf(f, ", \"steps\": [");
@@ -355,7 +356,7 @@ static void write_response(FILE *f, const scn_results *r)
             /* settled: the last time outside the band is followed by samples inside it */
             int settled = st->seen > 0 && st->last_out < fmin(st->t_end, r->t_last);
             fprintf(f, "%s\n      {\"t_s\": %.6g, \"from_deg\": %.6g, \"to_deg\": %.6g, \"overshoot_pct\": ",
-                    k ? "," : "", st->t, st->from * R2D, st->to * R2D);
+                    k ? "," : "", st->t, st->from * SCN_R2D, st->to * SCN_R2D);
             json_number(f, st->seen && move != 0 ? 100.0 * st->over / fabs(move) : NAN, 1.0);
             fprintf(f, ", \"rise_s\": ");
             json_number(f, st->t90 - st->t10, 1.0);
@@ -366,7 +367,7 @@ static void write_response(FILE *f, const scn_results *r)
         fprintf(f, "%s]}", ar->nsteps ? "\n    " : "");
     }
     fprintf(f, ",\n    \"peak_pointing_error_deg\": ");
-    json_number(f, r->peak_pointing, R2D);
+    json_number(f, r->peak_pointing, SCN_R2D);
     fprintf(f, "\n  }");
 }
 
