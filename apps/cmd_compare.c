@@ -8,10 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "cmd_compare_core.h"
 #include "commands.h"
+#include "render/files.h"
 
 static void usage(FILE *to)
 {
@@ -91,7 +91,7 @@ int cmd_compare(int argc, char **argv)
     char odir[1100];
     snprintf(odir, sizeof odir, "%s", out ? out : run[1]);
     if (!out) strncat(odir, "/compare", sizeof odir - strlen(odir) - 1);
-    mkdir(odir, 0777);
+    rnd_mkdir_p(odir, NULL, 0); /* a failure is reported by compare.csv or a plot */
     char la[256], lb[256];
     const char *na = label_of(run[0], la, sizeof la), *nb = label_of(run[1], lb, sizeof lb);
     if (!strcmp(na, nb)) {

@@ -9,11 +9,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 
 #include "cmd_compare_core.h"
 #include "commands.h"
+#include "render/files.h"
 #include "scansim/scansim.h"
 
 static const char *const default_scenes[] = {"scenes/servo-step.yaml", "scenes/maneuver-hold.yaml",
@@ -38,17 +38,10 @@ static void usage(FILE *to)
                 "  exit 0 all within tolerance, 1 a group over its tolerance or a run failed\n");
 }
 
+/* mkdir -p dir; a failure is reported by the first file written there. */
 static void mkdirs(const char *dir)
 {
-    char p[2048];
-    snprintf(p, sizeof p, "%s", dir);
-    for (char *s = p + 1; *s; s++)
-        if (*s == '/') {
-            *s = '\0';
-            mkdir(p, 0777);
-            *s = '/';
-        }
-    mkdir(p, 0777);
+    rnd_mkdir_p(dir, NULL, 0);
 }
 
 static int set_key(scn_scene *sc, const char *key, const char *text, const char *path)

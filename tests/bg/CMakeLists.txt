@@ -4,6 +4,7 @@ foreach(t bg_format bg_analysis bg_linear bg_zcp_models bg_pendulum bg_rigid_bod
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_bg)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+target_link_libraries(bg_external PRIVATE scansim_units) # SCN_PI
 
 # The command-line program end to end (needs scansim_cli, built by the default target).
 if(TARGET scansim_cli)

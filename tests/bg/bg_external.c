@@ -15,12 +15,10 @@
 #include <cmocka.h>
 
 #include <math.h>
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 #include <stdio.h>
 
 #include "bondgraph/bg.h"
+#include "scansim/units.h"
 
 typedef struct ctx {
     bg_model *m;
@@ -84,9 +82,9 @@ static void oscillator(void **st)
     assert_int_equal(bg_sim_stop_at_events(s, 1), 0);
     int rc = bg_sim_advance(s, 2.0, err, sizeof err);
     assert_int_equal(rc, BG_EVENT);
-    printf("event at t = %.12f s (pi/6 = %.12f), crossed = %g\n", bg_sim_time(s), M_PI / 6,
+    printf("event at t = %.12f s (pi/6 = %.12f), crossed = %g\n", bg_sim_time(s), SCN_PI / 6,
            bg_sim_discrete(s, "crossed"));
-    assert_true(fabs(bg_sim_time(s) - M_PI / 6) < 1e-7);
+    assert_true(fabs(bg_sim_time(s) - SCN_PI / 6) < 1e-7);
     assert_true(bg_sim_discrete(s, "crossed") == 1.0);
     rc = bg_sim_advance(s, 2.0, err, sizeof err);
     assert_int_equal(rc, 0);

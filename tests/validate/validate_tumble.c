@@ -19,15 +19,13 @@
 #include <cmocka.h>
 
 #include <math.h>
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "tests/test_rotations.h"
 #include "scansim/scansim.h"
+#include "scansim/units.h"
 
 typedef struct bodies {
     double mB, mG, mA, rS[3], cG[3], cA[3], JB[3][3], JG[3], JA[3];
@@ -192,8 +190,8 @@ static void conserves(const char *engine)
     const double tolE = T * h * h / 12 * Pdd + 1000 * (rtol * Emax + atol);
     printf("%s: |H - H0| %.3e (tolerance %.3e, |H| %.3e); |dE_kin - W_servo| %.3e J (tolerance %.3e, "
            "W_servo %.3e J); alpha swings to %.1f deg\n",
-           engine, dH, tolH, Hmax, dE, tolE, W, swing * 180 / M_PI);
-    assert_true(swing > 20 * M_PI / 180);
+           engine, dH, tolH, Hmax, dE, tolE, W, swing * SCN_R2D);
+    assert_true(swing > 20 * SCN_DEG);
     assert_true(dH <= tolH);
     assert_true(dE <= tolE);
     scn_sim_destroy(sim);
