@@ -1,4 +1,4 @@
-/* scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody]
+/* scansim run SCENE [--set KEY=VALUE ...] [--out DIR] [--until T] [--engine simbody|bondgraph]
  * Runs a scene, with any key changed by --set (the checks of the file, scn_scene_set_text), and
  * writes DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and
  * DIR/scene.resolved.yaml. Rows are written whole and flushed as they come, so a run that
@@ -78,7 +78,7 @@ static double now_s(void)
 static void usage(FILE *to)
 {
     fprintf(to, "usage: scansim run SCENE [--set KEY=VALUE ...] [--frames [--fps F] [--size WxH] [--camera C]]\n"
-                "                   [--out DIR] [--until T] [--engine simbody]\n"
+                "                   [--out DIR] [--until T] [--engine simbody|bondgraph]\n"
                 "  runs the scene file SCENE and writes into DIR: scene.resolved.yaml (every value used),\n"
                 "  timeseries.csv (one row per output sample), events.csv, summary.json and the plots\n"
                 "  scanner.png, aircraft.png, track.png (each can be turned off in the scene's output)\n"

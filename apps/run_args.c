@@ -8,7 +8,6 @@
 int run_args_parse(int argc, char **argv, run_args *a)
 {
     memset(a, 0, sizeof *a);
-    a->engine = "simbody";
     a->sets = calloc(argc > 0 ? (size_t)argc + 2 : 1, sizeof *a->sets); /* --size makes two */
     if (!a->sets) return 1;
     for (int i = 1; i < argc; i++) {
@@ -56,9 +55,9 @@ int run_args_parse(int argc, char **argv, run_args *a)
         fprintf(stderr, "scansim run: no scene file given\n");
         return 2;
     }
-    if (strcmp(a->engine, "simbody")) {
-        fprintf(stderr, "scansim run: engine '%s' is not available (only 'simbody' so far)\n", a->engine);
-        return 2;
+    if (a->engine && a->nmade < 16) { /* --engine NAME is the scene's key engine: NAME, set last */
+        snprintf(a->made[a->nmade], sizeof a->made[0], "engine=%.80s", a->engine);
+        a->sets[a->nsets++] = a->made[a->nmade++];
     }
     return 0;
 }

@@ -8,7 +8,7 @@
 typedef struct run_args {
     const char *scene_path;  /* the scene file (points into argv) */
     const char *out;         /* --out DIR, or NULL: the scene's output.dir */
-    const char *engine;      /* --engine NAME ("simbody") */
+    const char *engine;      /* --engine NAME (simbody, bondgraph), or NULL: the scene's */
     double until;            /* --until T (s), or 0: the scene's until */
     const char **sets;       /* the --set KEY=VALUE arguments in order (point into argv, or
                                 into made[] for --frames, --fps, --size and --camera) */

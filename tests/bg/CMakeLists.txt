@@ -1,9 +1,10 @@
 # Tests of the bond-graph engine (bondgraph/): each against an analytic or independent solution.
-foreach(t bg_format bg_analysis bg_linear bg_zcp_models bg_pendulum bg_rigid_body bg_power_balance bg_callback bg_multibond bg_events bg_vector
+foreach(t bg_format bg_analysis bg_linear bg_zcp_models bg_pendulum bg_rigid_body bg_power_balance bg_callback bg_multibond bg_events bg_vector bg_external
     bg_initial)
   scansim_add_test(NAME ${t} SOURCES ${t}.c LIBS scansim_bg)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+target_link_libraries(bg_external PRIVATE scansim_units) # SCN_PI
 
 # The command-line program end to end (needs scansim_cli, built by the default target).
 if(TARGET scansim_cli)
@@ -23,5 +24,5 @@ endif()
 if(TARGET scansim_servo_rig)
   scansim_add_test(NAME bg_scanner SOURCES bg_scanner.c LIBS scansim_bg scansim_servo_rig
     TIMEOUT 300)
-  target_include_directories(bg_scanner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(bg_scanner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 endif()
