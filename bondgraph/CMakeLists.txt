@@ -1,7 +1,7 @@
 # The general bond-graph engine (bg_): model, YAML format, causality (SCAP), ZCPs, sorted
 # equations with break variables, dual-number residual, IDA. Header: bondgraph/bg.h.
 #
-# Platform trap (ARCHITECTURE.md): libSimTKmath.so exports an old SUNDIALS under SUNDIALS 6's
+# Platform trap (docs/architecture.md): libSimTKmath.so exports an old SUNDIALS under SUNDIALS 6's
 # names; in an executable that also links Simbody (scansim_cli) the link order decides which
 # copy an N_V*/IDA call binds to, and N_VGetArrayPointer crashed. So the engine's objects are
 # prelinked with the SUNDIALS 6 archives and every symbol except the engine's bg_* ones is made
