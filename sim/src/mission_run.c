@@ -147,8 +147,7 @@ int sim_mission_roots(scn_sim *sim, const int *roots)
 {
     for (int i = 0; sim->mission && i < MSN_ROOT_COUNT; i++) {
         if (!roots[i]) continue;
-        sim->stats.root_events++;
-        int rc = transition(sim, 0, i, roots[i]);
+        int rc = transition(sim, 0, i, roots[i]); /* not a mode switch: root_events counts those */
         if (rc) return rc;
     }
     return 0;
