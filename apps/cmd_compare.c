@@ -72,7 +72,7 @@ int cmd_compare(int argc, char **argv)
         return 2;
     }
     rnd_table t[2] = {{0}, {0}};
-    char err[1200], path[1100];
+    char err[1200], path[1200];
     for (int k = 0; k < 2; k++) {
         snprintf(path, sizeof path, "%s/timeseries.csv", run[k]);
         if (rnd_table_read(path, &t[k], err, sizeof err)) {

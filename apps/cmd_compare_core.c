@@ -164,7 +164,7 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
         nb++;
     }
     if (!nt) return 0;
-    char ytop[64], ybot[96], title[96], path[1024], ft[16] = "", fb[16] = "";
+    char ytop[160], ybot[256], title[256], path[1200], ft[16] = "", fb[16] = "";
     const double st = rescale(s, ns, 0), sb = rescale(s, ns, 1);
     if (st != 1) snprintf(ft, sizeof ft, "%.0e ", st);
     if (sb != 1) snprintf(fb, sizeof fb, "%.0e ", sb);
