@@ -46,7 +46,12 @@ static void long_flight_holds_memory_speed_and_energy(void **st)
     lf_print(stderr, cp, NSEG);
     assert_int_equal(scn_results_close(res, sim, 0, "", 0.0, &err), 0);
 
+#if defined(__SANITIZE_ADDRESS__)
+    /* under AddressSanitizer the resident size counts its quarantine of freed blocks (Simbody
+     * frees two small blocks per realize), not what the program holds: the release build checks */
+#else
     assert_true(cp[NSEG - 1].rss_mb - cp[0].rss_mb <= 1.0);
+#endif
     double cpu_first = 0, cpu_second = 0;
     for (int k = 0; k < NSEG; k++) {
         double cpu_per_s = 1.0 / cp[k].rtf_cpu;
