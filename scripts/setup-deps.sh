@@ -20,7 +20,7 @@ PACKAGES=(
   libgsl-dev            # sweeps: the designs' random numbers and normal quantiles (study/)
   libnlopt-dev          # scansim tune: global and local derivative-free optimisers (study/)
   libopenmpi-dev openmpi-bin  # scansim sweep under mpirun (study/; optional at configure time)
-  clang                 # make fuzz (libFuzzer) and make test-tsan (ThreadSanitizer)
+  clang libclang-rt-dev # make fuzz (libFuzzer) and make test-tsan (ThreadSanitizer): the compiler and its sanitizer runtimes
 )
 
 missing=()
