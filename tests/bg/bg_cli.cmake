@@ -2,17 +2,8 @@
 # columns named exactly as in the file and a non-empty bg.png; analyze --json has the keys the
 # issue asks for; equations and dot print what they should; bad input exits with 2 and names
 # file and line.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(rc "${rc}" PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
-function(expect msg)
-  if(NOT (${ARGN}))
-    message(FATAL_ERROR "bg_cli: ${msg}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-endfunction()
+set(CLI_TEST bg_cli)
+include(${CMAKE_CURRENT_LIST_DIR}/../cli_script_lib.cmake)
 
 file(REMOVE_RECURSE ${OUT})
 run(${SCANSIM} bg simulate ${SRC}/bondgraph/models/rlc.yaml --until 0.04 --rtol 1e-9 --atol 1e-11 --out ${OUT})

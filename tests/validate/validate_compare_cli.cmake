@@ -1,17 +1,8 @@
 # scansim compare end to end: two runs of servo-step on the two engines; a run compared with
 # itself differs by exactly 0; --columns gives one row and one plot per column; a missing column
 # and a missing run exit with 2.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(rc "${rc}" PARENT_SCOPE)
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
-endfunction()
-function(expect msg)
-  if(NOT (${ARGN}))
-    message(FATAL_ERROR "validate_compare_cli: ${msg}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-endfunction()
+set(CLI_TEST validate_compare_cli)
+include(${CMAKE_CURRENT_LIST_DIR}/../cli_script_lib.cmake)
 
 file(REMOVE_RECURSE ${OUT})
 run(${SCANSIM} run ${SRC}/scenes/servo-step.yaml --until 0.3 --out ${OUT}/a)
