@@ -231,7 +231,6 @@ const char *scn_results_dir(const scn_results *r) { return r ? r->dir : ""; }
 
 long scn_results_rows(const scn_results *r) { return r ? r->rows : 0; }
 
-int sim_results_failed(const scn_results *r) { return r->failed; }
 
 void sim_results_attach(scn_results *r, scn_sim *sim) { r->fed_by = sim; }
 

@@ -20,8 +20,7 @@ void sim_results_mission_news(scn_results *res, double t, int what, double range
 void sim_results_attach(scn_results *res, scn_sim *sim);
 scn_sim *sim_results_fed_by(const scn_results *res);
 
-/* Nonzero after a write failed; the message names the file. */
-int sim_results_failed(const scn_results *res);
+/* Why the last write failed, naming the file ("" before any failure). */
 const char *sim_results_error(const scn_results *res);
 
 /* The plots of a run from its kept columns (results_plots.c): scanner.png, aircraft.png,
