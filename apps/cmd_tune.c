@@ -1,5 +1,6 @@
 /* scansim tune TUNE.yaml [--out DIR] [-j N] [--no-plots]
- * Tunes the file's parameters against its judges with NLopt (docs/sweeps.md, "Tuning") and
+ * Tunes the file's parameters against its judges with NLopt (docs/sweeps.md, "Tuning"), the
+ * judges of each point on N threads, or on MPI ranks when started by mpirun, and
  * writes DIR/results.csv (every evaluation), DIR/best.yaml, DIR/convergence.png and the
  * before/after step and Bode plots; prints the parameters and the constrained figures before
  * and after. */
@@ -18,7 +19,9 @@ static void usage(FILE *to)
                 "  tunes the parameters against the judges (NLopt: a global method, then a local\n"
                 "  derivative-free one); writes DIR/results.csv (every evaluation), best.yaml (the\n"
                 "  scene with the tuned values), convergence.png, step_*.png, bode_*.png.\n"
-                "  DIR defaults to out/<tune>; -j N threads for the judges (default: the cores).\n");
+                "  DIR defaults to out/<tune>; -j N threads for the judges (default: the cores).\n"
+                "  Under mpirun rank 0 runs NLopt and hands each point's judges to the other ranks;\n"
+                "  the files are the same whatever ran them.\n");
 }
 
 int cmd_tune(int argc, char **argv)
@@ -51,29 +54,37 @@ int cmd_tune(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    if (std_mpi_launched()) { /* every rank would run the whole tuning into the same DIR */
-        fprintf(stderr, "scansim tune: runs on the threads of one machine (-j); start it without mpirun\n");
+    int mpi = std_mpi_launched(), rank = 0, size = 1;
+    if (mpi && !std_mpi_available()) {
+        fprintf(stderr, "scansim tune: started by mpirun, but this scansim was built without MPI\n");
         return 2;
     }
+    if (mpi && std_mpi_start(&rank, &size)) {
+        fprintf(stderr, "scansim tune: MPI_Init failed\n");
+        return 1;
+    }
     char err[2048], dir[1024];
-    std_tune *t = std_tune_load(file, err, sizeof err);
+    std_tune *t = std_tune_load(file, err, sizeof err); /* every rank loads it: a task is a judge's index */
     if (!t) {
-        fprintf(stderr, "scansim tune: %s\n", err);
+        if (rank == 0) fprintf(stderr, "scansim tune: %s\n", err);
+        std_mpi_stop();
         return 2;
     }
     if (out) snprintf(dir, sizeof dir, "%s", out);
     else snprintf(dir, sizeof dir, "out/%s", t->name);
     opt.out_dir = dir;
     std_tune_result r;
-    int rc = std_tune_run(t, &opt, &r, err, sizeof err);
-    if (rc < 0) {
-        fprintf(stderr, "scansim tune: %s\n", err);
+    int rc = mpi ? std_tune_run_mpi(t, &opt, &r, err, sizeof err) : std_tune_run(t, &opt, &r, err, sizeof err);
+    if (rank != 0 || rc < 0) { /* a worker rank has nothing to report */
+        if (rc < 0) fprintf(stderr, "scansim tune: %s\n", err);
         std_tune_result_free(&r);
         std_tune_free(t);
-        return 1;
+        std_mpi_stop();
+        return rc < 0 ? 1 : 0;
     }
-    printf("scansim tune: %s: %ld evaluations (%ld %s, then %s) in %.2f s; cost %.6g -> %.6g%s\n", file,
-           r.evaluations, r.global_evaluations, t->global, t->local, r.wall_s, r.cost_start, r.cost_best,
+    printf("scansim tune: %s: %ld evaluations (%ld %s, then %s) on %d %s in %.2f s; cost %.6g -> %.6g%s\n", file,
+           r.evaluations, r.global_evaluations, t->global, t->local, r.workers,
+           mpi && size > 1 ? "worker ranks" : "threads", r.wall_s, r.cost_start, r.cost_best,
            r.feasible ? "" : " (NO POINT MEETS EVERY CONSTRAINT)");
     printf("%-28s %14s %14s\n", "parameter", "start", "tuned");
     for (int i = 0; i < t->nparams; i++)
@@ -99,5 +110,6 @@ int cmd_tune(int argc, char **argv)
     printf("scansim tune: -> %s/results.csv, %s/best.yaml%s\n", dir, dir, opt.plots ? ", plots" : "");
     std_tune_result_free(&r);
     std_tune_free(t);
+    std_mpi_stop();
     return rc == 0 ? 0 : 1;
 }

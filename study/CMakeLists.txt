@@ -9,16 +9,16 @@ find_package(Threads REQUIRED)
 find_package(MPI COMPONENTS C QUIET)
 set(SCANSIM_HAVE_MPI ${MPI_C_FOUND} PARENT_SCOPE)
 if(MPI_C_FOUND)
-  set(STD_MPI_SOURCE src/runner_mpi.c)
+  set(STD_MPI_SOURCE src/farm_mpi.c src/runner_mpi.c src/tune_mpi.c)
 else()
-  message(STATUS "study: MPI (libopenmpi-dev) not found: scansim sweep runs on threads only")
+  message(STATUS "study: MPI (libopenmpi-dev) not found: scansim sweep and tune run on threads only")
   set(STD_MPI_SOURCE src/runner_nompi.c)
 endif()
 
 scansim_module(scansim_study SOURCES
   src/ydoc.c src/parse_common.c src/sweep_load.c src/design.c src/summary.c src/evaluate.c
   src/journal.c src/runner.c ${STD_MPI_SOURCE} src/plots.c
-  src/tune_load.c src/tune_judges.c src/tune.c src/tune_plots.c
+  src/tune_load.c src/tune_judges.c src/tune_threads.c src/tune.c src/tune_plots.c
   DOOR study HEADERS std_sweep.h std_run.h std_plots.h std_tune.h)
 target_link_libraries(scansim_study PUBLIC scansim_capi scansim_servo_rig scansim_render
   PkgConfig::GSL PkgConfig::NLOPT PkgConfig::YAML PkgConfig::PLPLOT Threads::Threads ${MATH_LIBRARY})

@@ -6,7 +6,8 @@
  * servo axis on its rigid load, a Bode analysis of one loop, or any scene with sweep
  * figures), a cost (weighted figures) and constraints (figure <= or >= a bound). It is solved
  * with NLopt: a global method on the whole box, then a local derivative-free one from the
- * best point found. The judges of one evaluation run in parallel threads.
+ * best point found. The judges of one evaluation run in parallel: on threads, or on MPI
+ * ranks (std_tune_run_mpi); the results do not depend on which.
  * Judge figures (referred to as "<judge>.<figure>"):
  *   step: overshoot_pct, settling_s, rise_s, peak_current_A, iae_deg_s (integral of |error|),
  *         ise_rad2_s (integral of error^2), error_after_deg (largest |error| from 0.25 s after
@@ -136,6 +137,7 @@ typedef struct std_tune_result {
     int feasible;          /* x_best meets every constraint */
     long evaluations;
     long global_evaluations;
+    int workers;           /* threads, or worker ranks under MPI, that ran the judges */
     double wall_s;
 } std_tune_result;
 
@@ -146,6 +148,17 @@ void std_tune_result_free(std_tune_result *r);
  * feasible point), < 0 with err filled on an I/O or set-up failure. */
 int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result *res, char *err,
                  size_t errlen);
+
+/* Run the tuning on MPI ranks: rank 0 drives NLopt and writes DIR as std_tune_run does; the
+ * judges of each point NLopt asks for are handed out one at a time to whichever worker rank
+ * is free (the sweep's work distribution), a judge that fails on a rank is recorded in the
+ * point's row as on threads. opt->jobs is ignored (one judge per rank). Call between
+ * MPI_Init and MPI_Finalize (std_mpi_start) on every rank with the same tune; on one rank it
+ * runs serially. Returns as std_tune_run on rank 0 (res filled there), 0 on the other ranks
+ * (res zeroed); -1 with err filled when built without MPI. results.csv and best.yaml are
+ * byte for byte those of std_tune_run with any number of threads. */
+int std_tune_run_mpi(const std_tune *t, const std_tune_options *opt, std_tune_result *res, char *err,
+                     size_t errlen);
 
 /* Offsets of each judge's first figure in a flat figure array; returns the total count. */
 int std_tune_figure_offsets(const std_tune *t, int *offset);

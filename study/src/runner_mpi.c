@@ -1,10 +1,9 @@
-/* The sweep on MPI ranks (std_run.h). Rank 0 is the master: it owns the journal and hands
- * out one row at a time to whichever worker reports (its previous row's line travels with the
- * request), so long and short runs balance. Every rank computes the same design from the
- * file, so a task is just its row index. The master polls with MPI_Iprobe and sleeps 50 us
- * between polls instead of blocking in MPI_Recv: OpenMPI's blocking receive spins and would
- * take a core from a worker on a machine with as many ranks as cores. */
+/* The sweep on MPI ranks (std_run.h) through the farm (farm.h): rank 0 owns the journal and
+ * hands out one row at a time to whichever worker asks, so long and short runs balance.
+ * Every rank computes the same design from the file, so a task is just its row index and a
+ * result is the row's results.csv line. */
 #define _POSIX_C_SOURCE 200809L
+#include "farm.h"
 #include "journal.h"
 #include "runner_internal.h"
 #include "study/std_run.h"
@@ -13,9 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-enum { TAG_RESULT = 1, TAG_WORK = 2, TAG_STOP = 3 };
 
 int std_mpi_available(void) { return 1; }
 
@@ -40,30 +36,69 @@ void std_mpi_stop(void)
     if (init && !fin) MPI_Finalize();
 }
 
-static void nap(void)
+/* A worker's side: run the row and give its line. */
+typedef struct row_worker {
+    const std_sweep *sw;
+    const std_run_options *opt;
+    const double *design; /* NULL when this rank had no memory for it */
+    int rank;
+} row_worker;
+
+static int run_row_task(void *user, const char *task, int len, char *line, size_t cap)
 {
-    struct timespec ts = {0, 50000};
-    nanosleep(&ts, NULL);
+    const row_worker *w = user;
+    long idx;
+    if (len != (int)sizeof idx || !w->design) return 0; /* the master records the row as not run */
+    memcpy(&idx, task, sizeof idx);
+    char dir[1200];
+    std_run_dir(w->sw, w->opt->out_dir, idx, w->rank, dir, sizeof dir);
+    int n = std_run_row(w->sw, w->design, idx, dir, line, cap);
+    return n < 0 ? 0 : n;
 }
 
-static int worker_loop(const std_sweep *sw, const std_run_options *opt, const double *design, int rank)
+/* The master's side: the next missing row, and the journal. */
+typedef struct row_master {
+    const std_sweep *sw;
+    const std_run_options *opt;
+    std_journal *j;
+    std_run_report *r;
+    long next, handed;
+    int io_failed;
+    char *err;
+    size_t errlen;
+} row_master;
+
+static int next_row(void *user, char *task, long *id)
 {
-    char *line = malloc(STD_LINE_MAX);
-    if (!line) return -1;
-    int len = 0; /* an empty result is the first request */
-    for (;;) {
-        MPI_Send(line, len, MPI_CHAR, 0, TAG_RESULT, MPI_COMM_WORLD);
-        long idx;
-        MPI_Status st;
-        MPI_Recv(&idx, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
-        if (st.MPI_TAG == TAG_STOP) break;
-        char dir[1200];
-        std_run_dir(sw, opt->out_dir, idx, rank, dir, sizeof dir);
-        len = std_run_row(sw, design, idx, dir, line, STD_LINE_MAX);
-        if (len < 0) len = snprintf(line, STD_LINE_MAX, "%ld,overlong\n", idx); /* journal rejects it */
+    row_master *m = user;
+    while (m->next < m->j->rows && m->j->done[m->next]) m->next++;
+    if (m->io_failed || m->next >= m->j->rows || (m->opt->stop_after > 0 && m->handed >= m->opt->stop_after))
+        return -1;
+    *id = m->next++; /* handed out: not handed again (it is marked done when it comes back) */
+    m->handed++;
+    memcpy(task, id, sizeof *id);
+    return (int)sizeof *id;
+}
+
+static void take_row(void *user, long id, const char *result, int len)
+{
+    row_master *m = user;
+    if (len <= 0 || len > STD_LINE_MAX || m->io_failed) {
+        if (!m->io_failed)
+            snprintf(m->err, m->errlen, "row %ld: its rank could not run it (out of memory, or a line over %d bytes)",
+                     id, STD_LINE_MAX);
+        m->io_failed = 1;
+        return;
     }
-    free(line);
-    return 0;
+    char *line = (char *)result; /* the farm's buffer has room for the terminator */
+    line[len] = '\0';
+    if (strtol(line, NULL, 10) != id || std_journal_append(m->j, id, line)) {
+        m->io_failed = 1;
+        snprintf(m->err, m->errlen, "%s: cannot append row %ld", m->j->path, id);
+        return;
+    }
+    m->r->ran++;
+    if (m->opt->progress) m->opt->progress(m->j->ndone, m->j->rows, m->opt->user);
 }
 
 int std_sweep_run_mpi(const std_sweep *sw, const std_run_options *opt, std_run_report *rep,
@@ -79,69 +114,37 @@ int std_sweep_run_mpi(const std_sweep *sw, const std_run_options *opt, std_run_r
                                                                 .progress = opt->progress, .user = opt->user},
                                         rep, err, errlen);
     double *design = std_design_make(sw);
-    std_journal j;
-    memset(&j, 0, sizeof j);
-    int ok = design != NULL;
-    if (rank == 0 && ok && std_journal_open(sw, opt->out_dir, &j, err, errlen)) ok = 0;
-    MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (!ok) {
-        if (rank == 0 && !design) snprintf(err, errlen, "out of memory for the design");
-        std_journal_close(&j);
-        free(design);
-        return rank == 0 ? -1 : 0;
-    }
     if (rank != 0) {
-        worker_loop(sw, opt, design, rank);
+        row_worker w = {sw, opt, design, rank};
+        std_farm_work(run_row_task, &w, STD_LINE_MAX);
         free(design);
         return 0;
     }
-    std_run_report r = {.rows = j.rows, .resumed = j.ndone, .workers = size - 1};
+    std_run_report r = {.workers = size - 1};
     double t0 = std_now_s();
-    char *line = malloc(STD_LINE_MAX + 1);
-    long next = 0, handed = 0;
-    int active = size - 1, io_failed = 0;
-    while (active > 0 && line) {
-        int flag = 0;
-        MPI_Status st;
-        MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &flag, &st);
-        if (!flag) {
-            nap();
-            continue;
-        }
-        double ta = std_now_s();
-        int n;
-        MPI_Recv(line, STD_LINE_MAX, MPI_CHAR, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &st);
-        MPI_Get_count(&st, MPI_CHAR, &n);
-        if (n > 0) {
-            line[n] = '\0';
-            long idx = strtol(line, NULL, 10);
-            if (idx < 0 || idx >= j.rows || std_journal_append(&j, idx, line)) {
-                io_failed = 1;
-                snprintf(err, errlen, "%s: cannot append row %ld", j.path, idx);
-            } else {
-                r.ran++;
-                if (opt->progress) opt->progress(j.ndone, j.rows, opt->user);
-            }
-        }
-        while (next < j.rows && j.done[next]) next++;
-        int stop = io_failed || next >= j.rows || (opt->stop_after > 0 && handed >= opt->stop_after);
-        if (stop) {
-            MPI_Send(&next, 1, MPI_LONG, st.MPI_SOURCE, TAG_STOP, MPI_COMM_WORLD);
-            active--;
-        } else {
-            MPI_Send(&next, 1, MPI_LONG, st.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);
-            next++; /* handed out: not handed again (it is marked done when it comes back) */
-            handed++;
-        }
-        r.master_s += std_now_s() - ta;
-    }
-    r.messages = handed;
-    free(line);
-    free(design);
+    std_journal j;
+    memset(&j, 0, sizeof j);
+    std_farm f;
     int rc = 0;
-    if (io_failed) rc = -1;
-    else if (std_journal_results(sw, &j, &r.failed, err, errlen)) rc = -1;
-    else if (j.ndone < j.rows) rc = 1;
+    if (std_farm_open(&f, STD_LINE_MAX) || !design) {
+        snprintf(err, errlen, "out of memory");
+        rc = -1;
+    } else if (std_journal_open(sw, opt->out_dir, &j, err, errlen))
+        rc = -1;
+    r.rows = j.rows;
+    r.resumed = j.ndone;
+    row_master m = {.sw = sw, .opt = opt, .j = &j, .r = &r, .err = err, .errlen = errlen};
+    std_farm_batch rows = {next_row, take_row, &m};
+    if (rc == 0) std_farm_run(&f, &rows);
+    r.messages = f.handed;
+    r.master_s = f.master_s;
+    std_farm_close(&f); /* also when the set-up failed: the workers wait for an answer */
+    free(design);
+    if (rc == 0) {
+        if (m.io_failed) rc = -1;
+        else if (std_journal_results(sw, &j, &r.failed, err, errlen)) rc = -1;
+        else if (j.ndone < j.rows) rc = 1;
+    }
     std_journal_close(&j);
     r.wall_s = std_now_s() - t0;
     if (rep) *rep = r;

@@ -1,7 +1,9 @@
 /* The tuning run (std_tune.h): NLopt on the parameters scaled to [0, 1], a global method on
  * the box and then a local derivative-free one from the best point; every evaluation runs the
- * judges in parallel threads and is one row of DIR/results.csv. NLopt asks for one point at a
- * time, so the parallelism is over the judges of that point. */
+ * judges in parallel (threads here, MPI ranks in tune_mpi.c) and is one row of
+ * DIR/results.csv. NLopt asks for one point at a time, so the parallelism is over the judges
+ * of that point; the point's row is a function of the judges' own results alone, so it does
+ * not depend on how many threads or ranks ran them, or in which order they finished. */
 #define _POSIX_C_SOURCE 200809L
 #include "journal.h"
 #include "render/files.h"
@@ -12,7 +14,6 @@
 
 #include <math.h>
 #include <nlopt.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,7 +24,12 @@
 typedef struct tuner {
     const std_tune *t;
     const std_tune_options *opt;
-    int nfig, *off, jobs;
+    const std_judge_runner *jr;
+    int nfig, *off;
+    /* per judge at the point being evaluated: status, message, time; and the order to start them */
+    int *jstatus, *order;
+    char (*jmsg)[STD_JUDGE_MSG];
+    double *jsec;
     FILE *csv;
     long evals;
     const char *phase;
@@ -38,54 +44,41 @@ typedef struct tuner {
 
 static double to_x(const std_param *p, double u) { return p->lo + (p->hi - p->lo) * u; }
 
-/* The judges of one point, shared by the threads that evaluate them. */
-typedef struct point_work {
-    tuner *tn;
-    const double *x;
-    double *fig;
-    int next, status;
-    char msg[700];
-    pthread_mutex_t lock;
-} point_work;
-
-static void *judge_worker(void *arg)
+/* The next point's order of the judges: the slowest at the last point first (ties in file
+ * order), so that the longest judge does not start last and keep the others waiting. */
+static void order_by_time(tuner *tn)
 {
-    point_work *w = arg;
-    const std_tune *t = w->tn->t;
-    for (;;) {
-        pthread_mutex_lock(&w->lock);
-        int j = w->next++;
-        pthread_mutex_unlock(&w->lock);
-        if (j >= t->njudges) break;
-        char scratch[1300], msg[600];
-        snprintf(scratch, sizeof scratch, "%s/.scratch/%s", w->tn->opt->out_dir, t->judges[j].name);
-        int rc = std_judge_eval(t, &t->judges[j], w->x, scratch, w->fig + w->tn->off[j], NULL, NULL, 0, NULL, msg, sizeof msg);
-        pthread_mutex_lock(&w->lock);
-        if (rc && !w->status) {
-            w->status = rc;
-            snprintf(w->msg, sizeof w->msg, "%s: %s", t->judges[j].name, msg);
+    int n = tn->t->njudges, *o = tn->order;
+    for (int k = 0; k < n; k++) o[k] = k;
+    for (int k = 1; k < n; k++) /* insertion sort: stable, a handful of judges */
+        for (int i = k; i > 0 && tn->jsec[o[i]] > tn->jsec[o[i - 1]]; i--) {
+            int s = o[i];
+            o[i] = o[i - 1];
+            o[i - 1] = s;
         }
-        pthread_mutex_unlock(&w->lock);
-    }
-    return NULL;
 }
 
-/* Figures, cost and normalised constraint values g (<= 0 met) at x. Returns the status. */
+/* Figures, cost and normalised constraint values g (<= 0 met) at x. Returns the status: that
+ * of the first judge in file order that failed, whatever ran it and whenever it finished. */
 static int evaluate_point(tuner *tn, const double *x, double *fig, double *cost, double *g, double *viol,
                           char *msg, size_t len)
 {
     const std_tune *t = tn->t;
-    point_work w = {.tn = tn, .x = x, .fig = fig};
-    pthread_mutex_init(&w.lock, NULL);
-    int nth = tn->jobs < t->njudges ? tn->jobs : t->njudges;
-    pthread_t th[64];
-    int started = 0;
-    for (int k = 1; k < nth && k < 64; k++)
-        if (pthread_create(&th[started], NULL, judge_worker, &w) == 0) started++;
-    judge_worker(&w); /* this thread works too */
-    for (int k = 0; k < started; k++) pthread_join(th[k], NULL);
-    pthread_mutex_destroy(&w.lock);
-    snprintf(msg, len, "%s", w.msg);
+    std_point_judges pj = {.x = x, .off = tn->off, .order = tn->order, .fig = fig, .status = tn->jstatus,
+                           .msg = tn->jmsg, .seconds = tn->jsec};
+    for (int j = 0; j < t->njudges; j++) {
+        tn->jstatus[j] = SCN_ERR_INTERNAL; /* until its runner says otherwise */
+        snprintf(tn->jmsg[j], STD_JUDGE_MSG, "not run");
+    }
+    tn->jr->run(tn->jr->user, t, &pj);
+    order_by_time(tn);
+    int status = 0;
+    msg[0] = '\0';
+    for (int j = 0; j < t->njudges && !status; j++)
+        if (tn->jstatus[j]) {
+            status = tn->jstatus[j];
+            snprintf(msg, len, "%s: %s", t->judges[j].name, tn->jmsg[j]);
+        }
     *cost = 0;
     for (int c = 0; c < t->ncost; c++) *cost += t->cost[c].weight * fig[tn->off[t->cost[c].judge] + t->cost[c].figure];
     *viol = -HUGE_VAL;
@@ -97,12 +90,12 @@ static int evaluate_point(tuner *tn, const double *x, double *fig, double *cost,
         *viol = fmax(*viol, g[c]);
     }
     if (t->nconstraints == 0) *viol = 0;
-    if (w.status || !isfinite(*cost)) {
+    if (status || !isfinite(*cost)) {
         *cost = FAILED_COST;
         for (int c = 0; c < t->nconstraints; c++) g[c] = FAILED_VIOLATION;
         *viol = FAILED_VIOLATION;
-        if (!w.status) snprintf(msg, len, "the cost is not a finite number");
-        return w.status ? w.status : SCN_ERR_INTERNAL;
+        if (!status) snprintf(msg, len, "the cost is not a finite number");
+        return status ? status : SCN_ERR_INTERNAL;
     }
     return 0;
 }
@@ -219,7 +212,8 @@ static int write_header(tuner *tn)
     return fputc('\n', tn->csv) == EOF ? -1 : 0;
 }
 
-int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result *res, char *err, size_t errlen)
+int std_tune_run_on(const std_tune *t, const std_tune_options *opt, const std_judge_runner *jr, std_tune_result *res,
+                    char *err, size_t errlen)
 {
     memset(res, 0, sizeof *res);
     double t0 = std_now_s();
@@ -227,10 +221,16 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
         snprintf(err, errlen, "at most 64 parameters and 64 constraints");
         return -1;
     }
-    tuner tn = {.t = t, .opt = opt, .jobs = opt->jobs > 0 ? opt->jobs : std_core_count()};
+    tuner tn = {.t = t, .opt = opt, .jr = jr};
     tn.nfig = std_tune_figure_offsets(t, NULL);
-    tn.off = calloc((size_t)t->njudges, sizeof *tn.off);
-    std_tune_figure_offsets(t, tn.off);
+    size_t nj = (size_t)t->njudges + 1;
+    tn.off = calloc(nj, sizeof *tn.off);
+    tn.jstatus = calloc(nj, sizeof *tn.jstatus);
+    tn.order = calloc(nj, sizeof *tn.order);
+    tn.jmsg = calloc(nj, sizeof *tn.jmsg);
+    tn.jsec = calloc(nj, sizeof *tn.jsec);
+    if (tn.off) std_tune_figure_offsets(t, tn.off);
+    for (int j = 0; tn.order && j < t->njudges; j++) tn.order[j] = j; /* file order until timed */
     tn.hist_cap = 1 + t->global_evals + t->local_evals + 16;
     tn.last_u = calloc((size_t)t->nparams, sizeof(double));
     tn.last_fig = calloc((size_t)tn.nfig + 1, sizeof(double));
@@ -244,7 +244,7 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
     res->fig_start = calloc((size_t)tn.nfig + 1, sizeof(double));
     int rc = -1;
     char path[1300];
-    if (!tn.off || !tn.last_u || !tn.last_fig || !tn.last_g || !tn.best_x || !tn.best_fig || !tn.hist_cost ||
+    if (!tn.off || !tn.jstatus || !tn.order || !tn.jmsg || !tn.jsec || !tn.last_u || !tn.last_fig || !tn.last_g || !tn.best_x || !tn.best_fig || !tn.hist_cost ||
         !tn.hist_viol || !res->x_best || !res->fig_best || !res->fig_start) {
         snprintf(err, errlen, "out of memory");
         goto out;
@@ -274,6 +274,7 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
     res->violation_best = tn.best_viol;
     res->feasible = tn.best_viol <= 0;
     res->evaluations = tn.evals;
+    res->workers = jr->workers;
     /* the scene with the best values written in */
     char msg[600];
     scn_scene *best = std_tune_scene(t, t->base, tn.best_x, msg, sizeof msg);
@@ -297,6 +298,10 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
 out:
     if (tn.csv) fclose(tn.csv);
     free(tn.off);
+    free(tn.jstatus);
+    free(tn.order);
+    free(tn.jmsg);
+    free(tn.jsec);
     free(tn.last_u);
     free(tn.last_fig);
     free(tn.last_g);
@@ -306,4 +311,22 @@ out:
     free(tn.hist_viol);
     res->wall_s = std_now_s() - t0;
     return rc;
+}
+
+typedef struct thread_runner {
+    const char *out_dir;
+    int jobs;
+} thread_runner;
+
+static void run_on_threads(void *user, const std_tune *t, std_point_judges *p)
+{
+    const thread_runner *r = user;
+    std_judges_on_threads(t, p, r->out_dir, r->jobs);
+}
+
+int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result *res, char *err, size_t errlen)
+{
+    thread_runner r = {opt->out_dir, opt->jobs > 0 ? opt->jobs : std_core_count()};
+    std_judge_runner jr = {run_on_threads, &r, r.jobs < t->njudges ? r.jobs : t->njudges};
+    return std_tune_run_on(t, opt, &jr, res, err, errlen);
 }

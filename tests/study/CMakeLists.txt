@@ -18,3 +18,11 @@ endif()
 scansim_add_test(NAME tune_closed_form SOURCES tune_closed_form.c LIBS scansim_study TIMEOUT 60)
 # A real tuning run (65 evaluations of five judges): the slowest test of the module.
 scansim_add_test(NAME tune_real SOURCES tune_real.c LIBS scansim_study TIMEOUT 300)
+if(SCANSIM_HAVE_MPI)
+  # The same tuning serially, on 2 threads and on MPI ranks: identical history and best scene
+  # (the environment as for sweep_mpi).
+  add_test(NAME tune_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_mpi.sh
+    $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tune_mpi ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(tune_mpi PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;ASAN_OPTIONS=detect_leaks=0")
+endif()
