@@ -13,6 +13,12 @@
 
 #define RESULT_MAX 2048
 
+/* a task (a judge index and at most 64 parameters, std_tune_run_on's limit) fits the farm's
+ * task, and a result (status, time, figures, message) this file's */
+_Static_assert(sizeof(int) + 64 * sizeof(double) <= STD_FARM_TASK_MAX, "a tune task must fit a farm task");
+_Static_assert(sizeof(int) + sizeof(double) * (1 + STD_JUDGE_FIGURES_MAX) + STD_JUDGE_MSG <= RESULT_MAX,
+               "a judge's result must fit RESULT_MAX");
+
 /* A worker's side: run one judge at the point it was sent. */
 typedef struct judge_worker {
     const std_tune *t;
