@@ -32,8 +32,9 @@ int std_farm_open(std_farm *f, size_t result_cap)
     return 0;
 }
 
-/* Receive one message from a worker if one is there (else nap); returns its rank or -1. */
-static int receive(std_farm *f, int *len)
+/* Receive one message from a worker if one is there (else nap); returns its rank or -1.
+ * *t_start: when the receive began (the master's time for the task starts there). */
+static int receive(std_farm *f, int *len, double *t_start)
 {
     int flag = 0;
     MPI_Status st;
@@ -42,6 +43,7 @@ static int receive(std_farm *f, int *len)
         nap();
         return -1;
     }
+    *t_start = std_now_s();
     MPI_Recv(f->result, (int)f->result_cap, MPI_BYTE, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &st);
     MPI_Get_count(&st, MPI_BYTE, len);
     return st.MPI_SOURCE;
@@ -69,9 +71,8 @@ int std_farm_run(std_farm *f, const std_farm_batch *b)
         }
         f->master_s += std_now_s() - ta;
         if (!more && f->busy == 0) return 0;
-        int len = 0, r = receive(f, &len);
+        int len = 0, r = receive(f, &len, &ta);
         if (r < 0) continue;
-        ta = std_now_s();
         if (f->held[r] >= 0) { /* a result; an empty message from an idle rank is its first request */
             b->take(b->user, f->held[r], f->result, len);
             f->held[r] = -1;
