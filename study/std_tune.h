@@ -51,7 +51,8 @@ typedef struct std_judge {
     double hz;             /* scan frequency (Hz) */
     double until;          /* simulated time (s) */
     srv_loop loop;         /* bode */
-    scn_scene *scene;      /* scene judge: its base scene (with the tune's `set:`); else NULL */
+    scn_scene *scene;      /* scene judge: its scene file as it is, or (no file named) a copy of the
+                            * tune's scene with `set:`; else NULL */
     std_figure *figures;   /* scene judge's figures */
     int nfigures;
     int line;

@@ -66,10 +66,11 @@ static int evaluate_point(tuner *tn, const double *x, double *fig, double *cost,
     const std_tune *t = tn->t;
     std_point_judges pj = {.x = x, .off = tn->off, .order = tn->order, .fig = fig, .status = tn->jstatus,
                            .msg = tn->jmsg, .seconds = tn->jsec};
-    for (int j = 0; j < t->njudges; j++) {
-        tn->jstatus[j] = SCN_ERR_INTERNAL; /* until its runner says otherwise */
+    for (int j = 0; j < t->njudges; j++) { /* until its runner says otherwise */
+        tn->jstatus[j] = SCN_ERR_INTERNAL;
         snprintf(tn->jmsg[j], STD_JUDGE_MSG, "not run");
     }
+    for (int k = 0; k < tn->nfig; k++) fig[k] = NAN; /* no figure is left from the last point */
     tn->jr->run(tn->jr->user, t, &pj);
     order_by_time(tn);
     int status = 0;
@@ -244,8 +245,9 @@ int std_tune_run_on(const std_tune *t, const std_tune_options *opt, const std_ju
     res->fig_start = calloc((size_t)tn.nfig + 1, sizeof(double));
     int rc = -1;
     char path[1300];
-    if (!tn.off || !tn.jstatus || !tn.order || !tn.jmsg || !tn.jsec || !tn.last_u || !tn.last_fig || !tn.last_g || !tn.best_x || !tn.best_fig || !tn.hist_cost ||
-        !tn.hist_viol || !res->x_best || !res->fig_best || !res->fig_start) {
+    if (!tn.off || !tn.jstatus || !tn.order || !tn.jmsg || !tn.jsec || !tn.last_u || !tn.last_fig || !tn.last_g ||
+        !tn.best_x || !tn.best_fig || !tn.hist_cost || !tn.hist_viol || !res->x_best || !res->fig_best ||
+        !res->fig_start) {
         snprintf(err, errlen, "out of memory");
         goto out;
     }

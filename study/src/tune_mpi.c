@@ -80,7 +80,7 @@ static void take_judge(void *user, long id, const char *result, int len)
     size_t nf = (size_t)std_judge_figure_names(&m->t->judges[j], names), head = sizeof status + sizeof(double);
     if (len <= 0 || (size_t)len <= head + nf * sizeof(double)) {
         p->status[j] = SCN_ERR_NOMEM;
-        snprintf(p->msg[j], STD_JUDGE_MSG, "its rank could not run it (out of memory)");
+        snprintf(p->msg[j], STD_JUDGE_MSG, "its rank could not run it (out of memory, or a task it could not read)");
         return;
     }
     memcpy(&status, result, sizeof status);
