@@ -86,6 +86,9 @@ int cmd_tune(int argc, char **argv)
            r.evaluations, r.global_evaluations, t->global, t->local, r.workers,
            mpi && size > 1 ? "worker ranks" : "threads", r.wall_s, r.cost_start, r.cost_best,
            r.feasible ? "" : " (NO POINT MEETS EVERY CONSTRAINT)");
+    if (mpi && size > 1)
+        printf("scansim tune: master: %ld judges handed out, %.3g s handling them (%.3g us per judge)\n", r.tasks,
+               r.master_s, r.tasks ? 1e6 * r.master_s / r.tasks : 0.0);
     printf("%-28s %14s %14s\n", "parameter", "start", "tuned");
     for (int i = 0; i < t->nparams; i++)
         printf("%-28s %14.6g %14.6g\n", t->params[i].name, t->params[i].base, r.x_best[i]);

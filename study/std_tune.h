@@ -139,6 +139,8 @@ typedef struct std_tune_result {
     long evaluations;
     long global_evaluations;
     int workers;           /* threads, or worker ranks under MPI, that ran the judges */
+    long tasks;            /* MPI: judges handed out to the worker ranks (0 on threads) */
+    double master_s;       /* MPI: rank 0's time spent receiving results and handing out judges */
     double wall_s;
 } std_tune_result;
 

@@ -128,6 +128,8 @@ int std_tune_run_mpi(const std_tune *t, const std_tune_options *opt, std_tune_re
         judge_master m = {.t = t, .farm = &f};
         std_judge_runner jr = {run_on_ranks, &m, size - 1 < t->njudges ? size - 1 : t->njudges};
         rc = std_tune_run_on(t, opt, &jr, res, err, errlen);
+        res->tasks = f.handed;
+        res->master_s = f.master_s;
     }
     std_farm_close(&f); /* the workers wait for an answer whatever happened */
     return rc;

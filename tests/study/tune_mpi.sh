@@ -18,6 +18,8 @@ rm -rf "$out"; mkdir -p "$out"
   > "$out/mpi1.log" 2>&1 || fail "mpirun -np 1: $(cat "$out/mpi1.log")"
 grep -q "on 2 worker ranks" "$out/mpi.log" || fail "mpirun -np 3 did not run on 2 worker ranks: $(cat "$out/mpi.log")"
 grep -q "on 2 threads" "$out/j2.log" || fail "-j 2 did not run on 2 threads: $(cat "$out/j2.log")"
+# every judge of every point went through the farm: 32 evaluations x 4 judges
+grep -q "master: 128 judges handed out" "$out/mpi.log" || fail "not 128 judges handed out: $(cat "$out/mpi.log")"
 for run in j2 mpi mpi1; do
   for f in results.csv best.yaml; do
     cmp "$out/serial/$f" "$out/$run/$f" || fail "$run: $f differs from the serial run"
