@@ -56,7 +56,8 @@ typedef struct msn_pointing_memory {
 /* Defaults above. p must not be NULL. */
 void msn_pointing_params_default(msn_pointing_params *p);
 
-/* Returns 0, or -1 with "scan.<field>: message" in err (may be NULL): each scan within the
+/* Returns 0, or -1 with "<scene key>: message" in err (may be NULL; pointing.* for the scans
+ * and blends, servo.<axis>.travel and .rate_max for the limits): each scan within the
  * travel and its peak rate within rate_max. */
 int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t errlen);
 

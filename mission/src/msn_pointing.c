@@ -28,33 +28,35 @@ int msn_pointing_params_check(const msn_pointing_params *p, char *err, size_t le
 {
     static const char *const axis[2] = {"azimuth", "elevation"};
     char f[64];
-    if (!p) return msn_fail(err, len, "scan", "no parameters");
+    /* fields are named by the scene keys they come from: the scans and blends are the
+     * scene's `pointing` section, the travel and rate limit the servos' */
+    if (!p) return msn_fail(err, len, "pointing", "no parameters");
     if (!(isfinite(p->rate_max) && p->rate_max > 0))
-        return msn_fail(err, len, "scan.rate_max", "must be > 0 (rad/s)");
+        return msn_fail(err, len, "servo.azimuth.rate_max", "must be > 0 (rad/s)");
     if (!(isfinite(p->accel_max) && p->accel_max > 0))
-        return msn_fail(err, len, "scan.accel_max", "must be > 0 (rad/s^2)");
+        return msn_fail(err, len, "pointing.accel_max", "must be > 0 (rad/s^2)");
     if (!(isfinite(p->blend_min) && p->blend_min > 0))
-        return msn_fail(err, len, "scan.blend_min", "must be > 0 s");
+        return msn_fail(err, len, "pointing.blend_min", "must be > 0 s");
     for (int a = 0; a < 2; a++) {
         const msn_scan_axis *s = &p->scan[a];
-        snprintf(f, sizeof f, "scan.travel[%d]", a);
+        snprintf(f, sizeof f, "servo.%s.travel", axis[a]);
         if (!(p->travel[a] > 0 && p->travel[a] < SCN_PI / 2))
             return msn_fail(err, len, f, "must be in (0, 90) deg");
-        snprintf(f, sizeof f, "scan.%s.amplitude", axis[a]);
+        snprintf(f, sizeof f, "pointing.%s.amplitude", axis[a]);
         if (!(isfinite(s->amplitude) && s->amplitude >= 0))
             return msn_fail(err, len, f, "must be >= 0");
         if (!(isfinite(s->center) && fabs(s->center) + s->amplitude <= p->travel[a]))
             return msn_fail(err, len, f,
                             "|center| + amplitude must stay within the %.1f deg travel",
                             p->travel[a] * 180 / SCN_PI);
-        snprintf(f, sizeof f, "scan.%s.frequency", axis[a]);
+        snprintf(f, sizeof f, "pointing.%s.frequency", axis[a]);
         if (!(isfinite(s->frequency) && s->frequency >= 0))
             return msn_fail(err, len, f, "must be >= 0 Hz");
         const double peak = s->amplitude * 2 * SCN_PI * s->frequency;
         if (peak > p->rate_max)
             return msn_fail(err, len, f, "peak scan rate %.1f deg/s above rate_max %.1f deg/s",
                             peak * 180 / SCN_PI, p->rate_max * 180 / SCN_PI);
-        snprintf(f, sizeof f, "scan.%s.phase", axis[a]);
+        snprintf(f, sizeof f, "pointing.%s.phase", axis[a]);
         if (!isfinite(s->phase)) return msn_fail(err, len, f, "must be finite");
     }
     return 0;

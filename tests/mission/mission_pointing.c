@@ -167,11 +167,11 @@ static void test_bad_parameters(void **state)
     (void)state;
     msn_pointing_params p, q;
     msn_pointing_params_default(&p);
-    q = p, q.scan[0].amplitude = 70 * DEG, expect_bad(q, "scan.azimuth.amplitude");
-    q = p, q.scan[1].center = 55 * DEG, expect_bad(q, "scan.elevation.amplitude");
-    q = p, q.scan[0].frequency = 0.5, expect_bad(q, "scan.azimuth.frequency"); /* 173 deg/s */
-    q = p, q.blend_min = 0, expect_bad(q, "scan.blend_min");
-    q = p, q.rate_max = -1, expect_bad(q, "scan.rate_max");
+    q = p, q.scan[0].amplitude = 70 * DEG, expect_bad(q, "pointing.azimuth.amplitude");
+    q = p, q.scan[1].center = 55 * DEG, expect_bad(q, "pointing.elevation.amplitude");
+    q = p, q.scan[0].frequency = 0.5, expect_bad(q, "pointing.azimuth.frequency"); /* 173 deg/s */
+    q = p, q.blend_min = 0, expect_bad(q, "pointing.blend_min");
+    q = p, q.rate_max = -1, expect_bad(q, "servo.azimuth.rate_max");
 }
 
 int main(void)
