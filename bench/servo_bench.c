@@ -1,6 +1,7 @@
 /* Servo benchmark: prints the median cost of one srv_axis_deriv call (ns) and of one rig run
  * (5 deg position step on the rigid load, 1 s simulated, CVODE BDF rtol 1e-8) per axis, with
- * CVODE's step and right-hand-side counts. Figures, not a test. */
+ * CVODE's counters (steps, right-hand sides, Jacobians, factorisations, Newton iterations,
+ * error-test and convergence failures). Figures, not a test. */
 #define _POSIX_C_SOURCE 200809L
 #include "servo/rig/srv_rig.h"
 
@@ -68,9 +69,12 @@ int main(void)
         }
         bench_median(run, REPS);
         printf("%s: srv_axis_deriv median %.1f ns/call (min %.1f); rig 5 deg step, 1 s: median "
-               "%.2f ms, %ld steps, %ld rhs calls (checksum %g)\n",
+               "%.2f ms (min %.2f), %ld steps, %ld rhs calls, %ld Jacobians (%ld rhs), %ld "
+               "factorisations, %ld Newton iterations, %ld error-test and %ld convergence "
+               "failures (checksum %g)\n",
                axis == 0 ? "azimuth" : "elevation", per[REPS / 2], per[0], run[REPS / 2] * 1e3,
-               res.n_steps, res.n_rhs, sink);
+               run[0] * 1e3, res.n_steps, res.n_rhs, res.n_jac, res.n_rhs_jac, res.n_lin_setups,
+               res.n_newton_iters, res.n_err_fails, res.n_conv_fails, sink);
     }
     return 0;
 }

@@ -106,6 +106,20 @@ static int observe(const srv_rig_config *cfg, srv_mode mode, double t, const dou
     return obs(&s, obs_user);
 }
 
+/* Add CVODE's counters since the last (re)initialisation to res: CVodeReInit zeroes them. */
+static void add_counters(void *mem, srv_rig_result *res)
+{
+    long v = 0;
+    if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS) res->n_steps += v;
+    if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS) res->n_rhs += v;
+    if (CVodeGetNumJacEvals(mem, &v) == CV_SUCCESS) res->n_jac += v;
+    if (CVodeGetNumLinRhsEvals(mem, &v) == CV_SUCCESS) res->n_rhs_jac += v;
+    if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS) res->n_lin_setups += v;
+    if (CVodeGetNumNonlinSolvIters(mem, &v) == CV_SUCCESS) res->n_newton_iters += v;
+    if (CVodeGetNumErrTestFails(mem, &v) == CV_SUCCESS) res->n_err_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(mem, &v) == CV_SUCCESS) res->n_conv_fails += v;
+}
+
 static int check_config(const srv_rig_config *cfg, char *err, size_t len)
 {
     char msg[160];
@@ -278,16 +292,13 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
                 goto done;
             }
         }
+        if (restart) add_counters(mem, &res);
         if (restart && CVodeReInit(mem, t, y) != 0) {
             status = fail(err, len, "CVodeReInit failed", t, 0);
             goto done;
         }
     }
-    long ns = 0, nf = 0;
-    CVodeGetNumSteps(mem, &ns);
-    CVodeGetNumRhsEvals(mem, &nf);
-    res.n_steps += ns;
-    res.n_rhs += nf;
+    add_counters(mem, &res);
     memcpy(res.x_end, yy, sizeof res.x_end);
     res.mode_end = c.mode;
 done:

@@ -89,7 +89,16 @@ typedef struct srv_rig_result {
     double x_end[SRV_RIG_NSTATE]; /* final rig state */
     srv_mode mode_end;            /* final mode */
     int n_switches;               /* mode switches applied */
-    long n_steps, n_rhs;          /* CVODE steps and right-hand-side calls */
+    long n_steps, n_rhs;          /* CVODE steps and right-hand-side calls (the Newton
+                                     iterations' and the error tests'), summed over the
+                                     restarts of the run */
+    long n_jac;                   /* Newton Jacobians formed */
+    long n_rhs_jac;               /* right-hand sides spent on the Jacobians' difference
+                                     quotients (not in n_rhs) */
+    long n_lin_setups;            /* Newton matrix factorisations */
+    long n_newton_iters;          /* Newton iterations */
+    long n_err_fails;             /* error-test failures (rejected steps) */
+    long n_conv_fails;            /* Newton convergence failures */
     double max_u_jump;            /* largest |u(after) - u(before)| over the switches (V) */
     double E_stored0;             /* axis stored energy + load kinetic energy at t0 (J) */
 } srv_rig_result;
