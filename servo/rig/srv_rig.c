@@ -1,6 +1,7 @@
 /* One servo axis on a rigid load inertia, integrated with CVODE BDF and root finding for the
  * mode switches. The maths is in srv_rig.h. */
 #include "servo/rig/srv_rig.h"
+#include "srv_rig_vector.h" /* internal to the rig */
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -186,6 +187,8 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     int status = 0;
     if (SUNContext_Create(NULL, &ctx) != 0) return fail(err, len, "SUNContext_Create failed", 0, 0);
     y = N_VNew_Serial(SRV_RIG_NSTATE, ctx);
+    /* before any clone: CVODE's work vectors copy the table (srv_rig_vector.h) */
+    if (y) srv_rig_vector_use_fast_ops(y);
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
     LS = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
