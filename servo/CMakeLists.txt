@@ -13,7 +13,7 @@ target_link_libraries(scansim_servo PUBLIC ${MATH_LIBRARY})
 # with `ld -r` and every symbol except the rig's public srv_* API is made local
 # (scansim_prelink_sundials, cmake/ScansimHelpers.cmake). Its CVODE calls are then bound
 # inside the object whatever the final link order.
-add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c rig/srv_rig_vector.c rig/srv_bode.c
+add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c rig/srv_rig_vector.c rig/srv_rig_linsol.c rig/srv_bode.c
   rig/srv_metrics.c)
 add_library(scansim_servo_rig_door INTERFACE) # the rig's door, for its objects and its library
 scansim_door(scansim_servo_rig_door NAME servo/rig HEADERS rig/srv_rig.h rig/srv_bode.h rig/srv_metrics.h)

@@ -1,12 +1,12 @@
 /* One servo axis on a rigid load inertia, integrated with CVODE BDF and root finding for the
  * mode switches. The maths is in srv_rig.h. */
 #include "servo/rig/srv_rig.h"
+#include "srv_rig_linsol.h" /* internal to the rig */
 #include "srv_rig_vector.h" /* internal to the rig */
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <math.h>
@@ -190,7 +190,9 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     /* before any clone: CVODE's work vectors copy the table (srv_rig_vector.h) */
     if (y) srv_rig_vector_use_fast_ops(y);
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
-    LS = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
+    /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing:
+     * the Newton matrix is block triangular and only the coupled states need an LU */
+    LS = A ? srv_rig_linsol_new(ctx, SRV_RIG_PSI, SRV_RIG_NSTATE) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
     if (!mem) {
         status = fail(err, len, "CVODE or dense solver creation failed", 0, 0);
