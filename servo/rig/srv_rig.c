@@ -13,10 +13,16 @@
 #include <stdio.h>
 #include <string.h>
 
+/* The states from SRV_RIG_PSI on are integrals that the right-hand side never reads. */
+enum { RIG_NCOUPLED = SRV_RIG_PSI };
+
 typedef struct rig_ctx {
     const srv_rig_config *cfg;
     srv_mode mode;
     int stopped; /* a callback asked to stop */
+    void *mem;   /* CVODE's memory (the Jacobian's increments need its weights and step) */
+    double jac[RIG_NCOUPLED][SRV_RIG_NSTATE]; /* last Jacobian: column j = df/dy_j */
+    long n_rhs_jac;                           /* right-hand sides spent on Jacobians */
 } rig_ctx;
 
 /* Axis inputs and the external torque at (t, y). Returns 0 or < 0 if the demand stopped. */
@@ -67,6 +73,56 @@ static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
     return rc < 0 ? -1 : 0;
 }
 
+/* CVODE's linear system A = I - gamma J (CVodeSetLinSysFn). J is re-formed when CVODE asks
+ * (jok false) by forward differences of rig_deriv with CVODE's own increments
+ * (cvLsDenseDQJac: max(sqrt(uround) |y_j|, min_inc / ewt_j)), over the coupled columns only: the
+ * integrals' columns are exactly zero (nothing reads them), so theirs are the identity's. On
+ * plain arrays in this library's code, without CVODE's vector calls. */
+static int cv_linsys(sunrealtype t, N_Vector yv, N_Vector fyv, SUNMatrix A, sunbooleantype jok,
+                     sunbooleantype *jcur, sunrealtype gamma, void *ud, N_Vector tmp1,
+                     N_Vector tmp2, N_Vector tmp3)
+{
+    (void)tmp2;
+    (void)tmp3;
+    rig_ctx *c = ud;
+    const int n = SRV_RIG_NSTATE;
+    if (!jok) {
+        const double *y0 = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fyv);
+        double h = 0.0;
+        if (CVodeGetErrWeights(c->mem, tmp1) != CV_SUCCESS) return -1;
+        CVodeGetCurrentStep(c->mem, &h);
+        const double *ewt = N_VGetArrayPointer(tmp1);
+        const double uround = SUN_UNIT_ROUNDOFF, srur = sqrt(uround);
+        double fnorm = 0.0;
+        for (int i = 0; i < n; i++)
+            fnorm += (f0[i] * ewt[i]) * (f0[i] * ewt[i]);
+        fnorm = sqrt(fnorm / n);
+        const double min_inc = fnorm != 0.0 ? 1000.0 * fabs(h) * uround * n * fnorm : 1.0;
+        double y[SRV_RIG_NSTATE], f[SRV_RIG_NSTATE];
+        memcpy(y, y0, sizeof y);
+        for (int j = 0; j < RIG_NCOUPLED; j++) {
+            double inc = fmax(srur * fabs(y0[j]), min_inc / ewt[j]);
+            y[j] = y0[j] + inc;
+            srv_inputs in;
+            int rc = rig_deriv(c->cfg, c->mode, t, y, f, &in, NULL, NULL);
+            c->n_rhs_jac++;
+            y[j] = y0[j];
+            if (rc == -1) c->stopped = 1;
+            if (rc < 0) return -1;
+            for (int i = 0; i < n; i++)
+                c->jac[j][i] = (f[i] - f0[i]) / inc;
+        }
+        *jcur = SUNTRUE;
+    } else {
+        *jcur = SUNFALSE;
+    }
+    double *a = SM_DATA_D(A); /* column-major n x n */
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            a[j * n + i] = (j < RIG_NCOUPLED ? -gamma * c->jac[j][i] : 0.0) + (i == j ? 1.0 : 0.0);
+    return 0;
+}
+
 static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 {
     rig_ctx *c = ud;
@@ -114,7 +170,6 @@ static void add_counters(void *mem, srv_rig_result *res)
     if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS) res->n_steps += v;
     if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS) res->n_rhs += v;
     if (CVodeGetNumJacEvals(mem, &v) == CV_SUCCESS) res->n_jac += v;
-    if (CVodeGetNumLinRhsEvals(mem, &v) == CV_SUCCESS) res->n_rhs_jac += v;
     if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS) res->n_lin_setups += v;
     if (CVodeGetNumNonlinSolvIters(mem, &v) == CV_SUCCESS) res->n_newton_iters += v;
     if (CVodeGetNumErrTestFails(mem, &v) == CV_SUCCESS) res->n_err_fails += v;
@@ -175,7 +230,7 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     if (check_config(cfg, err, len) < 0) return -1;
     srv_rig_result res;
     memset(&res, 0, sizeof res);
-    rig_ctx c = {cfg, cfg->mode0, 0};
+    rig_ctx c = {.cfg = cfg, .mode = cfg->mode0};
     double dt_out = cfg->dt_out > 0 ? cfg->dt_out : 1e-3;
     double rtol = cfg->rtol > 0 ? cfg->rtol : 1e-8, atol = cfg->atol > 0 ? cfg->atol : 1e-10;
 
@@ -192,8 +247,9 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
     /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing:
      * the Newton matrix is block triangular and only the coupled states need an LU */
-    LS = A ? srv_rig_linsol_new(ctx, SRV_RIG_PSI, SRV_RIG_NSTATE) : NULL;
+    LS = A ? srv_rig_linsol_new(ctx, RIG_NCOUPLED, SRV_RIG_NSTATE) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
+    c.mem = mem;
     if (!mem) {
         status = fail(err, len, "CVODE or dense solver creation failed", 0, 0);
         goto done;
@@ -232,6 +288,7 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
      * not the accuracy, would limit the step (sim/src/engine_simbody.c) */
     rc |= CVodeSetStabLimDet(mem, SUNTRUE);
     rc |= CVodeSetLinearSolver(mem, LS, A);
+    rc |= CVodeSetLinSysFn(mem, cv_linsys);
     if (cfg->h_max > 0) rc |= CVodeSetMaxStep(mem, cfg->h_max);
     rc |= CVodeSetMaxNumSteps(mem, 200000);
     if (cfg->auto_switch) {
@@ -304,6 +361,7 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
         }
     }
     add_counters(mem, &res);
+    res.n_rhs_jac = c.n_rhs_jac; /* CVODE counts only its own difference quotients' calls */
     memcpy(res.x_end, yy, sizeof res.x_end);
     res.mode_end = c.mode;
 done:
