@@ -137,6 +137,25 @@ static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
     return 0;
 }
 
+/* Undamped rate of the gearbox mode on the rigid load, sqrt(k_s (1/J_m + N_2^2/J_L)) (rad/s):
+ * the motor inertia against the load's reflected through the gearing (servo_resonance). */
+static double gear_mode_rate(const srv_params *p, double J_L)
+{
+    return sqrt(p->k_s * (1.0 / p->J_m + p->N_2 * p->N_2 / J_L));
+}
+
+/* Whether CVODE's stability limit detection is wanted after a step h (s), with omega_gear the
+ * gearbox mode's rate (rad/s) and on its present state. BDF of order 3 to 5 goes unstable on
+ * a lightly damped mode only at h omega of order 1 (the unstable lobes of their stability
+ * regions lie beyond |h lambda| ~ 0.3 near the imaginary axis); below, the detection only costs
+ * (about 15 % of a step: its norms and cvSLdet every step at order >= 3). On from
+ * h omega_gear > 0.1, off again below 0.05, so that it does not flicker. */
+static int stab_lim_det_wanted(double h, double omega_gear, int on)
+{
+    double x = fabs(h) * omega_gear;
+    return on ? x > 0.05 : x > 0.1;
+}
+
 static int fail(char *err, size_t len, const char *msg, double t, int code)
 {
     if (err && len) {
@@ -285,8 +304,10 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     rc |= av ? CVodeSVtolerances(mem, rtol, av) : -1;
     N_VDestroy(av); /* CVODE keeps its own copy */
     /* the gearbox mode is lightly damped: let CVODE lower the BDF order where its stability,
-     * not the accuracy, would limit the step (sim/src/engine_simbody.c) */
-    rc |= CVodeSetStabLimDet(mem, SUNTRUE);
+     * not the accuracy, would limit the step (sim/src/engine_simbody.c); only where the step is
+     * long enough for that to happen (stab_lim_det_wanted) */
+    int stab_on = 0;
+    const double omega_gear = gear_mode_rate(cfg->p, cfg->J_L);
     rc |= CVodeSetLinearSolver(mem, LS, A);
     rc |= CVodeSetLinSysFn(mem, cv_linsys);
     if (cfg->h_max > 0) rc |= CVodeSetMaxStep(mem, cfg->h_max);
@@ -315,6 +336,12 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
         CVodeSetStopTime(mem, seg_end);
         double tret = t;
         int flag = CVode(mem, tout, y, &tret, CV_NORMAL);
+        double h_last = 0.0;
+        CVodeGetLastStep(mem, &h_last);
+        if (stab_lim_det_wanted(h_last, omega_gear, stab_on) != stab_on) {
+            stab_on = !stab_on;
+            CVodeSetStabLimDet(mem, stab_on ? SUNTRUE : SUNFALSE);
+        }
         if (flag < 0) {
             status = fail(err, len, c.stopped ? "a callback stopped the run" : "CVODE failed", tret,
                           flag);
