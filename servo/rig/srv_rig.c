@@ -254,7 +254,7 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     double rtol = cfg->rtol > 0 ? cfg->rtol : 1e-8, atol = cfg->atol > 0 ? cfg->atol : 1e-10;
 
     SUNContext ctx = NULL;
-    N_Vector y = NULL;
+    N_Vector y = NULL, ys = NULL; /* the state; a sample between CVODE's returns */
     SUNMatrix A = NULL;
     SUNLinearSolver LS = NULL;
     void *mem = NULL;
@@ -269,7 +269,8 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     LS = A ? srv_rig_linsol_new(ctx, RIG_NCOUPLED, SRV_RIG_NSTATE) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
     c.mem = mem;
-    if (!mem) {
+    ys = mem && obs ? N_VClone(y) : NULL;
+    if (!mem || (obs && !ys)) {
         status = fail(err, len, "CVODE or dense solver creation failed", 0, 0);
         goto done;
     }
@@ -328,14 +329,17 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     int ib = 0;
     while (ib < cfg->n_breaks && cfg->t_breaks[ib] <= t)
         ib++;
+    /* CVODE steps on its own (CV_ONE_STEP, stopping only at the segment's end and at roots);
+     * the samples between two returns come from the last step's interpolating polynomial
+     * (CVodeGetDky: the same values CV_NORMAL would return at each output time, without a
+     * return, a root check and an interpolation of its own per sample), and none are formed
+     * when there is no observer */
     while (t < cfg->t_end) {
         double seg_end =
             ib < cfg->n_breaks && cfg->t_breaks[ib] < cfg->t_end ? cfg->t_breaks[ib] : cfg->t_end;
-        double tout = k_out * dt_out;
-        if (tout > seg_end) tout = seg_end;
         CVodeSetStopTime(mem, seg_end);
         double tret = t;
-        int flag = CVode(mem, tout, y, &tret, CV_NORMAL);
+        int flag = CVode(mem, seg_end, y, &tret, CV_ONE_STEP);
         double h_last = 0.0;
         CVodeGetLastStep(mem, &h_last);
         if (stab_lim_det_wanted(h_last, omega_gear, stab_on) != stab_on) {
@@ -346,6 +350,18 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
             status = fail(err, len, c.stopped ? "a callback stopped the run" : "CVODE failed", tret,
                           flag);
             goto done;
+        }
+        /* the output times this return passed, strictly before tret */
+        double tout = fmin(k_out * dt_out, seg_end);
+        while (tout < tret - 1e-12 * (1.0 + fabs(tret))) {
+            if (obs && (CVodeGetDky(mem, tout, 0, ys) != CV_SUCCESS ||
+                        observe(cfg, c.mode, tout, N_VGetArrayPointer(ys), 0, obs, obs_user) < 0)) {
+                status = fail(err, len, "the observer stopped the run (or CVodeGetDky failed)",
+                              tout, 0);
+                goto done;
+            }
+            k_out++;
+            tout = fmin(k_out * dt_out, seg_end);
         }
         t = tret;
         int restart = 0;
@@ -396,6 +412,7 @@ done:
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
+    N_VDestroy(ys);
     N_VDestroy(y);
     SUNContext_Free(&ctx);
     return status;

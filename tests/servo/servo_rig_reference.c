@@ -11,7 +11,7 @@
  * loop damps the slow errors over its settling time (0.1 to 0.3 s, ~100 to 300 steps, each
  * error well under the tolerance on average) and nothing grows them, so the carried error
  * stays a few tens of tolerances at most; 100 leaves room for the restarts and the mode
- * switches (each root located to the tolerance). The measured ratios are printed (0.4 to 21
+ * switches (each root located to the tolerance). The measured ratios are printed (0.4 to 26
  * when this test was written: the load rate and the current carry the most). The cases: the 5 deg steps of servo_bench (azimuth), the
  * elevation taking up the antenna's weight during a step (a load torque from t = 0, i = 0), and
  * a 50 deg scan that switches position <-> velocity (CVODE restarts at every switch).
