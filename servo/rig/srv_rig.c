@@ -145,11 +145,13 @@ static double gear_mode_rate(const srv_params *p, double J_L)
 }
 
 /* Whether CVODE's stability limit detection is wanted after a step h (s), with omega_gear the
- * gearbox mode's rate (rad/s) and on its present state. BDF of order 3 to 5 goes unstable on
- * a lightly damped mode only at h omega of order 1 (the unstable lobes of their stability
- * regions lie beyond |h lambda| ~ 0.3 near the imaginary axis); below, the detection only costs
- * (about 15 % of a step: its norms and cvSLdet every step at order >= 3). On from
- * h omega_gear > 0.1, off again below 0.05, so that it does not flicker. */
+ * gearbox mode's rate (rad/s) and on its present state. On a mode of damping ratio zeta, BDF
+ * of order 3, 4, 5 is unstable from h omega = 0.23, 0.40, 0.74 at zeta = 0.003 (the default
+ * gearbox: 0.0028), 0.16 for BDF3 at zeta = 0.001, 0.11 at 0.0003 (where the boundary locus
+ * rho/sigma(e^i theta) passes left of the eigenvalue's ray). Below that the detection only
+ * costs (about 15 % of a step: its norms and cvSLdet every step at order >= 3); an error it
+ * would have prevented is still caught by the error test. On from h omega_gear > 0.1, off again
+ * below 0.05, so that it does not flicker. */
 static int stab_lim_det_wanted(double h, double omega_gear, int on)
 {
     double x = fabs(h) * omega_gear;
