@@ -91,8 +91,9 @@ int main(void)
                "Jacobians (%ld rhs), %ld factorisations, %ld Newton iterations, %ld error-test "
                "and %ld convergence failures (checksum %g)\n",
                axis == 0 ? "azimuth" : "elevation", per[REPS / 2], per[0], run[REPS / 2] * 1e3,
-               run[0] * 1e3, run_obs[REPS / 2] * 1e3, res.n_steps, res.n_rhs, res.n_jac, res.n_rhs_jac, res.n_lin_setups,
-               res.n_newton_iters, res.n_err_fails, res.n_conv_fails, sink + obs_sink);
+               run[0] * 1e3, run_obs[REPS / 2] * 1e3, res.n_steps, res.n_rhs, res.n_jac,
+               res.n_rhs_jac, res.n_lin_setups, res.n_newton_iters, res.n_err_fails,
+               res.n_conv_fails, sink + obs_sink);
     }
     return 0;
 }

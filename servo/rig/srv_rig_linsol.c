@@ -8,11 +8,11 @@
 #include <stdlib.h>
 
 typedef struct rig_linsol {
-    int nc, n;           /* coupled states, all states */
-    sunrealtype *lu;     /* M11, then its LU factors, column-major nc x nc */
-    sunrealtype **cols;  /* column pointers into lu (SUNDlsMat's layout) */
-    sunindextype *piv;   /* row pivots of the LU */
-    sunrealtype *m21;    /* M21, row-major (n - nc) x nc */
+    int nc, n;          /* coupled states, all states */
+    sunrealtype *lu;    /* M11, then its LU factors, column-major nc x nc */
+    sunrealtype **cols; /* column pointers into lu (SUNDlsMat's layout) */
+    sunindextype *piv;  /* row pivots of the LU */
+    sunrealtype *m21;   /* M21, row-major (n - nc) x nc */
     sunindextype last_flag;
 } rig_linsol;
 

@@ -74,14 +74,6 @@ static int hold(double t, double *th, double *rd, double *ue, void *user)
     return 0;
 }
 
-static double gravity(double t, double e, double Om, void *user)
-{
-    (void)t;
-    (void)Om;
-    (void)user;
-    return -9.0 * 9.80665 * (0.06 * cos(e) + 0.01 * sin(e));
-}
-
 typedef struct {
     double peak;
 } obs_t;
@@ -107,14 +99,14 @@ static void test_gravity_hold(void **state)
     c.t_end = 40.0;
     c.dt_out = 1e-2;
     c.demand = hold;
-    c.load = gravity;
+    c.load = srv_test_gravity_elevation;
     c.auto_switch = 1;
     srv_rig_result r;
     obs_t o = {0};
     char err[256];
     assert_int_equal(srv_rig_run(&c, observer, &o, &r, err, sizeof err), 0);
     double e = r.x_end[SRV_RIG_THETA_L] - 10 * SRV_TEST_DEG;
-    double tau_g = gravity(0, 10 * SRV_TEST_DEG, 0, NULL);
+    double tau_g = srv_test_gravity_elevation(0, 10 * SRV_TEST_DEG, 0, NULL);
     double i_static = -tau_g / (p.N_2 * p.K_t);
     print_message(
         "gravity hold (elevation, %.3f N m): peak sag %.4f deg, error after 40 s %.2e deg, "

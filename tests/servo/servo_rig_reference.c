@@ -12,11 +12,11 @@
  * error well under the tolerance on average) and nothing grows them, so the carried error
  * stays a few tens of tolerances at most; 100 leaves room for the restarts and the mode
  * switches (each root located to the tolerance). The measured ratios are printed (0.4 to 26
- * when this test was written: the load rate and the current carry the most). The cases: the 5 deg steps of servo_bench (azimuth), the
- * elevation taking up the antenna's weight during a step (a load torque from t = 0, i = 0), and
- * a 50 deg scan that switches position <-> velocity (CVODE restarts at every switch).
- * Also checked: the counters the rig reports are consistent (Jacobians formed, failures counted
- * over the restarts). */
+ * when this test was written: the load rate and the current carry the most). The cases: the 5 deg
+ * steps of servo_bench (azimuth), the elevation taking up the antenna's weight during a step (a
+ * load torque from t = 0, i = 0), and a 50 deg scan that switches position <-> velocity (CVODE
+ * restarts at every switch). Also checked: the counters the rig reports are consistent (Jacobians
+ * formed, failures counted over the restarts). */
 #include "servo/rig/srv_rig.h"
 #include "servo/srv_axis.h"
 #include "servo_test_util.h"
@@ -32,9 +32,9 @@ typedef struct run_rec {
 } run_rec;
 
 typedef struct demand_def {
-    double theta0;    /* start (rad) */
-    double step;      /* step to theta0 + step (rad), or 0 */
-    double scan_amp;  /* scan amplitude (rad) at 0.5 Hz, or 0 */
+    double theta0;   /* start (rad) */
+    double step;     /* step to theta0 + step (rad), or 0 */
+    double scan_amp; /* scan amplitude (rad) at 0.5 Hz, or 0 */
 } demand_def;
 
 static int demand(double t, double *th, double *rd, double *ue, void *user)
@@ -45,15 +45,6 @@ static int demand(double t, double *th, double *rd, double *ue, void *user)
     *rd = d->scan_amp * w * cos(w * t);
     *ue = 0;
     return 0;
-}
-
-/* the elevation antenna's unbalance under 1 g (servo_rest_state) */
-static double gravity(double t, double e, double Om, void *user)
-{
-    (void)t;
-    (void)Om;
-    (void)user;
-    return -9.0 * 9.80665 * (0.06 * cos(e) + 0.01 * sin(e));
 }
 
 static int record(const srv_rig_sample *s, void *user)
@@ -105,7 +96,7 @@ static void check_case(const char *name, int elevation, const demand_def *d, int
         c.rtol = k == 0 ? rtol : rtol / 100;
         c.atol = k == 0 ? atol : atol / 100;
         c.demand = demand;
-        c.load = with_load ? gravity : NULL;
+        c.load = with_load ? srv_test_gravity_elevation : NULL;
         c.user = (void *)d;
         c.auto_switch = 1;
         char err[256];
@@ -119,11 +110,13 @@ static void check_case(const char *name, int elevation, const demand_def *d, int
     compare(run.theta, ref.theta, run.n, &dth, &pth);
     compare(run.omega, ref.omega, run.n, &dom, &pom);
     compare(run.i, ref.i, run.n, &di, &pi);
-    double tol_th = rtol * pth + atol, tol_om = rtol * pom + atol, tol_i = rtol * pi + a_axis[SRV_I];
-    print_message("%s: %zu samples, %d/%d switches, %ld steps (reference %ld); max |d theta_L| "
-                  "%.2e rad = %.1f tol, |d Omega_L| %.2e rad/s = %.1f tol, |d i| %.2e A = %.1f tol\n",
-                  name, run.n, res[0].n_switches, res[1].n_switches, res[0].n_steps, res[1].n_steps,
-                  dth, dth / tol_th, dom, dom / tol_om, di, di / tol_i);
+    double tol_th = rtol * pth + atol, tol_om = rtol * pom + atol,
+           tol_i = rtol * pi + a_axis[SRV_I];
+    print_message(
+        "%s: %zu samples, %d/%d switches, %ld steps (reference %ld); max |d theta_L| "
+        "%.2e rad = %.1f tol, |d Omega_L| %.2e rad/s = %.1f tol, |d i| %.2e A = %.1f tol\n",
+        name, run.n, res[0].n_switches, res[1].n_switches, res[0].n_steps, res[1].n_steps, dth,
+        dth / tol_th, dom, dom / tol_om, di, di / tol_i);
     assert_true(dth <= K * tol_th);
     assert_true(dom <= K * tol_om);
     assert_true(di <= K * tol_i);

@@ -58,4 +58,15 @@ static inline void srv_test_rk4(srv_test_rhs f, double *y, int n, double h, void
         y[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
 
+/* The elevation antenna's static unbalance under 1 g as a rig load torque (N m) at elevation e
+ * (rad), a srv_rig_load_fn: -m g (0.06 cos e + 0.01 sin e) with m = 9 kg, the CG's offsets from
+ * the axis in m (about -5.3 N m at e = 10 deg). */
+static inline double srv_test_gravity_elevation(double t, double e, double Om, void *user)
+{
+    (void)t;
+    (void)Om;
+    (void)user;
+    return -9.0 * 9.80665 * (0.06 * cos(e) + 0.01 * sin(e));
+}
+
 #endif
