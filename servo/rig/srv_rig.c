@@ -356,10 +356,12 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
         /* the output times this return passed, strictly before tret */
         double tout = fmin(k_out * dt_out, seg_end);
         while (tout < tret - 1e-12 * (1.0 + fabs(tret))) {
-            if (obs && (CVodeGetDky(mem, tout, 0, ys) != CV_SUCCESS ||
-                        observe(cfg, c.mode, tout, N_VGetArrayPointer(ys), 0, obs, obs_user) < 0)) {
-                status =
-                    fail(err, len, "the observer stopped the run (or CVodeGetDky failed)", tout, 0);
+            if (obs && CVodeGetDky(mem, tout, 0, ys) != CV_SUCCESS) {
+                status = fail(err, len, "CVodeGetDky failed", tout, 0);
+                goto done;
+            }
+            if (obs && observe(cfg, c.mode, tout, N_VGetArrayPointer(ys), 0, obs, obs_user) < 0) {
+                status = fail(err, len, "the observer stopped the run", tout, 0);
                 goto done;
             }
             k_out++;
