@@ -1,21 +1,28 @@
 /* One servo axis on a rigid load inertia, integrated with CVODE BDF and root finding for the
  * mode switches. The maths is in srv_rig.h. */
 #include "servo/rig/srv_rig.h"
+#include "srv_rig_linsol.h" /* internal to the rig */
+#include "srv_rig_vector.h" /* internal to the rig */
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+/* The states from SRV_RIG_PSI on are integrals that the right-hand side never reads. */
+enum { RIG_NCOUPLED = SRV_RIG_PSI };
+
 typedef struct rig_ctx {
     const srv_rig_config *cfg;
     srv_mode mode;
     int stopped; /* a callback asked to stop */
+    void *mem;   /* CVODE's memory (the Jacobian's increments need its weights and step) */
+    double jac[RIG_NCOUPLED][SRV_RIG_NSTATE]; /* last Jacobian: column j = df/dy_j */
+    long n_rhs_jac;                           /* right-hand sides spent on Jacobians */
 } rig_ctx;
 
 /* Axis inputs and the external torque at (t, y). Returns 0 or < 0 if the demand stopped. */
@@ -66,6 +73,56 @@ static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
     return rc < 0 ? -1 : 0;
 }
 
+/* CVODE's linear system A = I - gamma J (CVodeSetLinSysFn). J is re-formed when CVODE asks
+ * (jok false) by forward differences of rig_deriv with CVODE's own increments
+ * (cvLsDenseDQJac: max(sqrt(uround) |y_j|, min_inc / ewt_j)), over the coupled columns only: the
+ * integrals' columns are exactly zero (nothing reads them), so theirs are the identity's. On
+ * plain arrays in this library's code, without CVODE's vector calls. */
+static int cv_linsys(sunrealtype t, N_Vector yv, N_Vector fyv, SUNMatrix A, sunbooleantype jok,
+                     sunbooleantype *jcur, sunrealtype gamma, void *ud, N_Vector tmp1,
+                     N_Vector tmp2, N_Vector tmp3)
+{
+    (void)tmp2;
+    (void)tmp3;
+    rig_ctx *c = ud;
+    const int n = SRV_RIG_NSTATE;
+    if (!jok) {
+        const double *y0 = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fyv);
+        double h = 0.0;
+        if (CVodeGetErrWeights(c->mem, tmp1) != CV_SUCCESS) return -1;
+        CVodeGetCurrentStep(c->mem, &h);
+        const double *ewt = N_VGetArrayPointer(tmp1);
+        const double uround = SUN_UNIT_ROUNDOFF, srur = sqrt(uround);
+        double fnorm = 0.0;
+        for (int i = 0; i < n; i++)
+            fnorm += (f0[i] * ewt[i]) * (f0[i] * ewt[i]);
+        fnorm = sqrt(fnorm / n);
+        const double min_inc = fnorm != 0.0 ? 1000.0 * fabs(h) * uround * n * fnorm : 1.0;
+        double y[SRV_RIG_NSTATE], f[SRV_RIG_NSTATE];
+        memcpy(y, y0, sizeof y);
+        for (int j = 0; j < RIG_NCOUPLED; j++) {
+            double inc = fmax(srur * fabs(y0[j]), min_inc / ewt[j]);
+            y[j] = y0[j] + inc;
+            srv_inputs in;
+            int rc = rig_deriv(c->cfg, c->mode, t, y, f, &in, NULL, NULL);
+            c->n_rhs_jac++;
+            y[j] = y0[j];
+            if (rc == -1) c->stopped = 1;
+            if (rc < 0) return -1;
+            for (int i = 0; i < n; i++)
+                c->jac[j][i] = (f[i] - f0[i]) / inc;
+        }
+        *jcur = SUNTRUE;
+    } else {
+        *jcur = SUNFALSE;
+    }
+    double *a = SM_DATA_D(A); /* column-major n x n */
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            a[j * n + i] = (j < RIG_NCOUPLED ? -gamma * c->jac[j][i] : 0.0) + (i == j ? 1.0 : 0.0);
+    return 0;
+}
+
 static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 {
     rig_ctx *c = ud;
@@ -78,6 +135,27 @@ static int cv_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
     }
     srv_axis_switch_functions(c->cfg->p, c->mode, yy, &in, g);
     return 0;
+}
+
+/* Undamped rate of the gearbox mode on the rigid load, sqrt(k_s (1/J_m + N_2^2/J_L)) (rad/s):
+ * the motor inertia against the load's reflected through the gearing (servo_resonance). */
+static double gear_mode_rate(const srv_params *p, double J_L)
+{
+    return sqrt(p->k_s * (1.0 / p->J_m + p->N_2 * p->N_2 / J_L));
+}
+
+/* Whether CVODE's stability limit detection is wanted after a step h (s), with omega_gear the
+ * gearbox mode's rate (rad/s) and on its present state. On a mode of damping ratio zeta, BDF
+ * of order 3, 4, 5 is unstable from h omega = 0.23, 0.40, 0.74 at zeta = 0.003 (the default
+ * gearbox: 0.0028), 0.16 for BDF3 at zeta = 0.001, 0.11 at 0.0003 (where the boundary locus
+ * rho/sigma(e^i theta) passes left of the eigenvalue's ray). Below that the detection only
+ * costs (about 15 % of a step: its norms and cvSLdet every step at order >= 3); an error it
+ * would have prevented is still caught by the error test. On from h omega_gear > 0.1, off again
+ * below 0.05, so that it does not flicker. */
+static int stab_lim_det_wanted(double h, double omega_gear, int on)
+{
+    double x = fabs(h) * omega_gear;
+    return on ? x > 0.05 : x > 0.1;
 }
 
 static int fail(char *err, size_t len, const char *msg, double t, int code)
@@ -104,6 +182,19 @@ static int observe(const srv_rig_config *cfg, srv_mode mode, double t, const dou
     if (rig_deriv(cfg, mode, t, y, yd, &in, &out, &te) < 0) return -1;
     srv_rig_sample s = {t, mode, y, &in, &out, te, event};
     return obs(&s, obs_user);
+}
+
+/* Add CVODE's counters since the last (re)initialisation to res: CVodeReInit zeroes them. */
+static void add_counters(void *mem, srv_rig_result *res)
+{
+    long v = 0;
+    if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS) res->n_steps += v;
+    if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS) res->n_rhs += v;
+    if (CVodeGetNumJacEvals(mem, &v) == CV_SUCCESS) res->n_jac += v;
+    if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS) res->n_lin_setups += v;
+    if (CVodeGetNumNonlinSolvIters(mem, &v) == CV_SUCCESS) res->n_newton_iters += v;
+    if (CVodeGetNumErrTestFails(mem, &v) == CV_SUCCESS) res->n_err_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(mem, &v) == CV_SUCCESS) res->n_conv_fails += v;
 }
 
 static int check_config(const srv_rig_config *cfg, char *err, size_t len)
@@ -160,22 +251,28 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     if (check_config(cfg, err, len) < 0) return -1;
     srv_rig_result res;
     memset(&res, 0, sizeof res);
-    rig_ctx c = {cfg, cfg->mode0, 0};
+    rig_ctx c = {.cfg = cfg, .mode = cfg->mode0};
     double dt_out = cfg->dt_out > 0 ? cfg->dt_out : 1e-3;
     double rtol = cfg->rtol > 0 ? cfg->rtol : 1e-8, atol = cfg->atol > 0 ? cfg->atol : 1e-10;
 
     SUNContext ctx = NULL;
-    N_Vector y = NULL;
+    N_Vector y = NULL, ys = NULL; /* the state; a sample between CVODE's returns */
     SUNMatrix A = NULL;
     SUNLinearSolver LS = NULL;
     void *mem = NULL;
     int status = 0;
     if (SUNContext_Create(NULL, &ctx) != 0) return fail(err, len, "SUNContext_Create failed", 0, 0);
     y = N_VNew_Serial(SRV_RIG_NSTATE, ctx);
+    /* before any clone: CVODE's work vectors copy the table (srv_rig_vector.h) */
+    if (y) srv_rig_vector_use_fast_ops(y);
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
-    LS = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
+    /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing:
+     * the Newton matrix is block triangular and only the coupled states need an LU */
+    LS = A ? srv_rig_linsol_new(ctx, RIG_NCOUPLED, SRV_RIG_NSTATE) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
-    if (!mem) {
+    c.mem = mem;
+    ys = mem && obs ? N_VClone(y) : NULL;
+    if (!mem || (obs && !ys)) {
         status = fail(err, len, "CVODE or dense solver creation failed", 0, 0);
         goto done;
     }
@@ -210,9 +307,12 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     rc |= av ? CVodeSVtolerances(mem, rtol, av) : -1;
     N_VDestroy(av); /* CVODE keeps its own copy */
     /* the gearbox mode is lightly damped: let CVODE lower the BDF order where its stability,
-     * not the accuracy, would limit the step (sim/src/engine_simbody.c) */
-    rc |= CVodeSetStabLimDet(mem, SUNTRUE);
+     * not the accuracy, would limit the step (sim/src/engine_simbody.c); only where the step is
+     * long enough for that to happen (stab_lim_det_wanted) */
+    int stab_on = 0;
+    const double omega_gear = gear_mode_rate(cfg->p, cfg->J_L);
     rc |= CVodeSetLinearSolver(mem, LS, A);
+    rc |= CVodeSetLinSysFn(mem, cv_linsys);
     if (cfg->h_max > 0) rc |= CVodeSetMaxStep(mem, cfg->h_max);
     rc |= CVodeSetMaxNumSteps(mem, 200000);
     if (cfg->auto_switch) {
@@ -231,18 +331,41 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     int ib = 0;
     while (ib < cfg->n_breaks && cfg->t_breaks[ib] <= t)
         ib++;
+    /* CVODE steps on its own (CV_ONE_STEP, stopping only at the segment's end and at roots);
+     * the samples between two returns come from the last step's interpolating polynomial
+     * (CVodeGetDky: the same values CV_NORMAL would return at each output time, without a
+     * return, a root check and an interpolation of its own per sample), and none are formed
+     * when there is no observer */
     while (t < cfg->t_end) {
         double seg_end =
             ib < cfg->n_breaks && cfg->t_breaks[ib] < cfg->t_end ? cfg->t_breaks[ib] : cfg->t_end;
-        double tout = k_out * dt_out;
-        if (tout > seg_end) tout = seg_end;
         CVodeSetStopTime(mem, seg_end);
         double tret = t;
-        int flag = CVode(mem, tout, y, &tret, CV_NORMAL);
+        int flag = CVode(mem, seg_end, y, &tret, CV_ONE_STEP);
+        double h_last = 0.0;
+        CVodeGetLastStep(mem, &h_last);
+        if (stab_lim_det_wanted(h_last, omega_gear, stab_on) != stab_on) {
+            stab_on = !stab_on;
+            CVodeSetStabLimDet(mem, stab_on ? SUNTRUE : SUNFALSE);
+        }
         if (flag < 0) {
             status = fail(err, len, c.stopped ? "a callback stopped the run" : "CVODE failed", tret,
                           flag);
             goto done;
+        }
+        /* the output times this return passed, strictly before tret */
+        double tout = fmin(k_out * dt_out, seg_end);
+        while (tout < tret - 1e-12 * (1.0 + fabs(tret))) {
+            if (obs && CVodeGetDky(mem, tout, 0, ys) != CV_SUCCESS) {
+                status = fail(err, len, "CVodeGetDky failed", tout, 0);
+                goto done;
+            }
+            if (obs && observe(cfg, c.mode, tout, N_VGetArrayPointer(ys), 0, obs, obs_user) < 0) {
+                status = fail(err, len, "the observer stopped the run", tout, 0);
+                goto done;
+            }
+            k_out++;
+            tout = fmin(k_out * dt_out, seg_end);
         }
         t = tret;
         int restart = 0;
@@ -278,16 +401,14 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
                 goto done;
             }
         }
+        if (restart) add_counters(mem, &res);
         if (restart && CVodeReInit(mem, t, y) != 0) {
             status = fail(err, len, "CVodeReInit failed", t, 0);
             goto done;
         }
     }
-    long ns = 0, nf = 0;
-    CVodeGetNumSteps(mem, &ns);
-    CVodeGetNumRhsEvals(mem, &nf);
-    res.n_steps += ns;
-    res.n_rhs += nf;
+    add_counters(mem, &res);
+    res.n_rhs_jac = c.n_rhs_jac; /* CVODE counts only its own difference quotients' calls */
     memcpy(res.x_end, yy, sizeof res.x_end);
     res.mode_end = c.mode;
 done:
@@ -295,6 +416,7 @@ done:
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
+    N_VDestroy(ys);
     N_VDestroy(y);
     SUNContext_Free(&ctx);
     return status;
