@@ -53,6 +53,7 @@ add_library(scansim_units INTERFACE)
 scansim_door(scansim_units NAME scansim HEADERS c_api/include/scansim/units.h)
 
 # ---- modules, bottom-up (each folder is one static library with one header door)
+add_subdirectory(numerics)  # sources the SUNDIALS users compile in (before servo/, sim/, bondgraph/)
 add_subdirectory(servo)
 add_subdirectory(mission)
 add_subdirectory(plant_simbody)

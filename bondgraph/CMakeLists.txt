@@ -8,10 +8,10 @@
 # local (scansim_prelink_sundials, cmake/ScansimHelpers.cmake).
 set(BG_SOURCES src/expr.c src/model.c src/load_yaml.c src/causality.c src/equations.c
   src/zcp.c src/eval.c src/analyze.c src/analysis_free.c src/jacobian.c src/vexpr.c src/simulate.c src/initial.c src/report.c)
-add_library(scansim_bg_objs OBJECT ${BG_SOURCES})
+add_library(scansim_bg_objs OBJECT ${BG_SOURCES} ${SCANSIM_NUM_NVECTOR_SOURCES})
 # its sources name their private headers "bondgraph/src/...": the folder's parent, privately
 target_include_directories(scansim_bg_objs PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(scansim_bg_objs PRIVATE PkgConfig::YAML SUNDIALS::ida_static scansim_units)
+target_link_libraries(scansim_bg_objs PRIVATE PkgConfig::YAML SUNDIALS::ida_static scansim_units scansim_numerics)
 scansim_warnings(scansim_bg_objs)
 scansim_prelink_sundials(NAME scansim_bg OBJECTS scansim_bg_objs KEEP "bg_*" OUTPUT_VAR BG_PRELINKED)
 add_library(scansim_bg STATIC ${BG_PRELINKED})

@@ -13,11 +13,12 @@ target_link_libraries(scansim_servo PUBLIC ${MATH_LIBRARY})
 # with `ld -r` and every symbol except the rig's public srv_* API is made local
 # (scansim_prelink_sundials, cmake/ScansimHelpers.cmake). Its CVODE calls are then bound
 # inside the object whatever the final link order.
-add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c rig/srv_rig_vector.c rig/srv_rig_linsol.c rig/srv_bode.c
+add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c ${SCANSIM_NUM_NVECTOR_SOURCES} rig/srv_rig_linsol.c rig/srv_bode.c
   rig/srv_metrics.c)
 add_library(scansim_servo_rig_door INTERFACE) # the rig's door, for its objects and its library
 scansim_door(scansim_servo_rig_door NAME servo/rig HEADERS rig/srv_rig.h rig/srv_bode.h rig/srv_metrics.h)
-target_link_libraries(scansim_servo_rig_objs PRIVATE SUNDIALS::cvode_static scansim_servo scansim_servo_rig_door)
+target_link_libraries(scansim_servo_rig_objs PRIVATE SUNDIALS::cvode_static scansim_servo scansim_servo_rig_door
+  scansim_numerics)
 scansim_warnings(scansim_servo_rig_objs)
 scansim_prelink_sundials(NAME scansim_servo_rig OBJECTS scansim_servo_rig_objs
   KEEP "srv_*" OUTPUT_VAR SRV_RIG_PRELINKED)

@@ -17,6 +17,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "numerics/num_nvector.h"
+
 struct bg_sim {
     bg_model *m;
     int n;         /* unknowns */
@@ -273,9 +275,12 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         return NULL;
     }
     s->y = N_VNew_Serial(n, s->ctx);
-    s->yp = N_VNew_Serial(n, s->ctx);
-    s->id = N_VNew_Serial(n, s->ctx);
-    s->ewt = N_VNew_Serial(n, s->ctx);
+    /* before any clone (IDA's work vectors copy the table): the library's vector loops are
+     * compiled without optimisation (numerics/num_nvector.h) */
+    if (s->y) num_nvector_use_fast_ops(s->y);
+    s->yp = s->y ? N_VClone(s->y) : NULL;
+    s->id = s->y ? N_VClone(s->y) : NULL;
+    s->ewt = s->y ? N_VClone(s->y) : NULL;
     s->A = SUNDenseMatrix(n, n, s->ctx);
     s->mem = IDACreate(s->ctx);
     /* grouped difference quotients unless asked for IDA's own, or when nothing is gained (as

@@ -2,7 +2,7 @@
  * mode switches. The maths is in srv_rig.h. */
 #include "servo/rig/srv_rig.h"
 #include "srv_rig_linsol.h" /* internal to the rig */
-#include "srv_rig_vector.h" /* internal to the rig */
+#include "numerics/num_nvector.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -263,8 +263,8 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     int status = 0;
     if (SUNContext_Create(NULL, &ctx) != 0) return fail(err, len, "SUNContext_Create failed", 0, 0);
     y = N_VNew_Serial(SRV_RIG_NSTATE, ctx);
-    /* before any clone: CVODE's work vectors copy the table (srv_rig_vector.h) */
-    if (y) srv_rig_vector_use_fast_ops(y);
+    /* before any clone: CVODE's work vectors copy the table (numerics/num_nvector.h) */
+    if (y) num_nvector_use_fast_ops(y);
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
     /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing:
      * the Newton matrix is block triangular and only the coupled states need an LU */

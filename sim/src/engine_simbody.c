@@ -17,6 +17,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "numerics/num_nvector.h"
+
 #include "error_internal.h"
 #include "sb_internal.h"
 
@@ -155,7 +157,10 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     if (SUNContext_Create(NULL, &e->ctx) != 0)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "SUNContext_Create failed");
     e->y = N_VNew_Serial(e->ny, e->ctx);
-    e->atol = N_VNew_Serial(e->ny, e->ctx);
+    /* before any clone (CVODE's work vectors copy the table): the library's vector loops are
+     * compiled without optimisation (numerics/num_nvector.h) */
+    if (e->y) num_nvector_use_fast_ops(e->y);
+    e->atol = e->y ? N_VClone(e->y) : NULL;
     e->scratch = e->y ? N_VClone(e->y) : NULL;
     e->ewt = e->y ? N_VClone(e->y) : NULL;
     if (!e->y || !e->atol || !e->scratch || !e->ewt)

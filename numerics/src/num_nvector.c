@@ -1,7 +1,7 @@
-/* The rig's serial vector operations (why: srv_rig_vector.h). Each follows the semantics of
+/* Serial vector operations compiled with the project's flags (why: numerics/num_nvector.h). Each follows the semantics of
  * its NVECTOR_SERIAL counterpart, including the aliasing that CVODE relies on (z may be x
  * or y; in the linear combination z may be X[0]). */
-#include "srv_rig_vector.h" /* internal to the rig */
+#include "numerics/num_nvector.h"
 
 #include <math.h>
 
@@ -119,7 +119,7 @@ static int vec_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y
     return 0;
 }
 
-int srv_rig_vector_use_fast_ops(N_Vector v)
+int num_nvector_use_fast_ops(N_Vector v)
 {
     if (!v || !v->ops) return -1;
     v->ops->nvlinearsum = vec_linear_sum;
