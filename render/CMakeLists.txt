@@ -10,10 +10,10 @@ find_package(Threads REQUIRED)
 find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CSV tables
 # csv_number.cpp wraps double-conversion (C++) behind a C function for csv.c
 scansim_module(scansim_render SOURCES
-  src/plot.c src/figure.c src/csv.c src/csv_number.cpp src/png.c src/files.c
+  src/plot.c src/figure.c src/envelope.c src/csv.c src/csv_number.cpp src/png.c src/files.c
   src/table.c src/run_info.c src/replay.c
   src/frame_state.c src/math3.c src/views.c src/models_gl.c src/scene_gl.c src/hud.c src/frames.c
-  DOOR render HEADERS csv.h plot.h figure.h files.h frames.h png.h replay.h table.h)
+  DOOR render HEADERS csv.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)
 target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::OSMESA PkgConfig::CAIRO
   PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY}
   PRIVATE double-conversion::double-conversion)

@@ -66,10 +66,25 @@ typedef struct rnd_axes {
 /* The palette: 0 blue, 1 red, 2 green, 3 purple, 4 orange, 5 cyan, 6 grey, 7 olive. */
 enum { RND_PALETTE_SIZE = 8 };
 
+/* The pixels of figures drawn one after another: a series of figures drawn on one canvas
+ * reuses its memory, because a fresh 5 MB image costs more in page faults than in drawing.
+ * Draw on one canvas from one thread at a time. */
+typedef struct rnd_canvas rnd_canvas;
+
+/* An empty canvas (it grows to the largest figure drawn on it). NULL if out of memory. */
+rnd_canvas *rnd_canvas_create(void);
+
+/* Free the canvas; safe on NULL. */
+void rnd_canvas_destroy(rnd_canvas *canvas);
+
 /* Write png_path (width x height pixels) with naxes axes stacked top to bottom. Returns 0, or
  * < 0 with a message naming the file in err (may be NULL): nothing to plot, cannot write. */
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                   char *err, size_t errlen);
+
+/* rnd_plot_axes drawn on canvas (NULL: a fresh image for this figure only). */
+int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int height,
+                     const rnd_axes *axes, int naxes, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -40,6 +40,7 @@ typedef struct rnd_figure {
     int width, height;   /* pixels; 0 takes 1000 x (260 per panel + 80) */
     const rnd_vline *vlines; /* vertical markers drawn on every panel (crossovers) */
     int nvlines;
+    rnd_canvas *canvas;  /* pixels shared with other figures (render/figure.h); NULL: none */
 } rnd_figure;
 
 /* Write png_path with the panels over x[0..n-1]. Returns 0 on success; on failure

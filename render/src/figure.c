@@ -1,11 +1,75 @@
-/* PLplot (pngcairo) implementation of rnd_plot_axes (see render/figure.h). */
+/* PLplot implementation of rnd_plot_axes (see render/figure.h). PLplot draws through its
+ * extcairo driver into a cairo image surface of ours, which render/png.h then writes: PLplot's
+ * pngcairo driver writes with cairo's PNG writer at zlib's default level and adaptive filters,
+ * which took a third of a run's wall time for three plots; a plot (flat colours, thin lines)
+ * compresses nearly as well at a low level with the "up" filter, in a fraction of the time.
+ * Each curve is thinned to its envelope per pixel column (render/envelope.h) before cairo
+ * strokes it. */
+#define _DEFAULT_SOURCE /* madvise, posix_memalign */
 #include "render/figure.h"
 
+#include <cairo.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+
+#include "render/envelope.h"
+#include "render/png.h"
+
+/* The PNG's zlib level and filter (render/png.h): measured on the plots of maneuver-hold
+ * (docs/solver-speed.md, "Output"). */
+enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
+
+struct rnd_canvas {
+    unsigned char *pixels;
+    size_t size; /* bytes */
+};
+
+rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
+
+void rnd_canvas_destroy(rnd_canvas *canvas)
+{
+    if (!canvas) return;
+    free(canvas->pixels);
+    free(canvas);
+}
+
+/* A cairo image of width x height on the canvas's pixels (grown if need be), cleared to
+ * white. NULL if out of memory. */
+static cairo_surface_t *canvas_surface(rnd_canvas *canvas, int width, int height)
+{
+    int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
+    size_t need = (size_t)stride * (size_t)height;
+    if (stride <= 0) return NULL;
+    if (need > canvas->size) {
+        free(canvas->pixels);
+        canvas->pixels = NULL;
+        canvas->size = 0;
+        /* in whole 2 MiB huge pages where the kernel gives them: a fresh 5 MB image in 4 KiB
+         * pages takes 1 300 page faults, measured at 15 to 40 ms on a virtual machine, against
+         * about 1 ms in three huge pages */
+        const size_t huge = (size_t)2 << 20;
+        size_t size = (need + huge - 1) / huge * huge;
+        void *p = NULL;
+        if (posix_memalign(&p, huge, size) != 0) return NULL;
+#ifdef MADV_HUGEPAGE
+        (void)madvise(p, size, MADV_HUGEPAGE); /* advice only: 4 KiB pages still work */
+#endif
+        canvas->pixels = p;
+        canvas->size = size;
+    }
+    memset(canvas->pixels, 0xff, need); /* the background, white */
+    cairo_surface_t *s = cairo_image_surface_create_for_data(canvas->pixels, CAIRO_FORMAT_RGB24,
+                                                             width, height, stride);
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return NULL;
+    }
+    return s;
+}
 
 static const int palette[RND_PALETTE_SIZE][3] = {
     {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
@@ -69,7 +133,18 @@ static void window_of(const rnd_axes *a, double vw, double vh, double w[4])
     w[0] = xlo - 0.03 * dx, w[1] = xhi + 0.03 * dx, w[2] = ylo - 0.05 * dy, w[3] = yhi + 0.05 * dy;
 }
 
-static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLFLT *bx, PLFLT *by)
+/* Nonzero if v[0..n-1] never decreases. */
+static int non_decreasing(const double *v, size_t n)
+{
+    for (size_t i = 1; i < n; i++)
+        if (v[i] < v[i - 1]) return 0;
+    return 1;
+}
+
+/* Draw one curve in the window w (x0, x1, y0, y1) that spans `columns` pixels across; bx, by
+ * have room for the curve's points. */
+static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, const double w[4],
+                       int columns, PLFLT *bx, PLFLT *by)
 {
     static const PLINT marks[] = {4, 7, 5, 3, 6}; /* Hershey symbols via plpoin codes */
     plcol0(2 + colour_of(c->colour));
@@ -91,6 +166,8 @@ static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLF
                 plssym(0.0, 1.6);
                 plpoin((PLINT)run, bx, by, marks[c->mark % 5]);
             } else if (run > 1) {
+                if (non_decreasing(bx, run)) /* a trace over time or frequency: its envelope */
+                    run = rnd_envelope(bx, by, run, w[0], w[1], columns, bx, by);
                 plline((PLINT)run, bx, by);
             }
             run = 0;
@@ -163,6 +240,12 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                   char *err, size_t errlen)
 {
+    return rnd_plot_axes_on(NULL, png_path, width, height, axes, naxes, err, errlen);
+}
+
+int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int height,
+                     const rnd_axes *axes, int naxes, char *err, size_t errlen)
+{
     size_t nmax = 2;
     int points = 0;
     for (int a = 0; axes && a < naxes; a++)
@@ -175,16 +258,24 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
         if (err) snprintf(err, errlen, "%s: nothing to plot", png_path ? png_path : "(null)");
         return -1;
     }
-    FILE *probe = fopen(png_path, "wb"); /* PLplot reports open failures only on stderr */
+    FILE *probe = fopen(png_path, "wb"); /* fail before drawing, with the file's name */
     if (!probe) {
         if (err) snprintf(err, errlen, "%s: cannot open for writing", png_path);
         return -3;
     }
     fclose(probe);
     PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
-    if (!bx || !by) {
+    /* RGB24 pixels are 0x00RRGGBB words: BGRX bytes on this little-endian target, what
+     * render/png.h takes (the frame writer's overlay relies on the same) */
+    rnd_canvas own = {0};
+    cairo_surface_t *surface = canvas_surface(canvas ? canvas : &own, width, height);
+    cairo_t *cr = surface ? cairo_create(surface) : NULL;
+    if (!bx || !by || !cr || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
         free(bx);
         free(by);
+        if (cr) cairo_destroy(cr);
+        cairo_surface_destroy(surface);
+        free(own.pixels);
         if (err) snprintf(err, errlen, "%s: out of memory", png_path);
         return -2;
     }
@@ -192,11 +283,11 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
     snprintf(geometry, sizeof geometry, "%dx%d", width, height);
     PLINT stream;
     plmkstrm(&stream); /* a fresh stream: no state leaks between figures */
-    plsdev("pngcairo");
-    plsfnam(png_path);
+    plsdev("extcairo");
     plsetopt("geometry", geometry);
     set_colours();
     plinit();
+    pl_cmd(PLESC_DEVINIT, cr);
     pladv(0);
     plschr(0.0, 0.8);
     /* margins in pixels: the title above, the x label below, tick labels between axes that
@@ -279,11 +370,19 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
                    1, 0, right_half ? 1.0 : 0.0, a->vlines[v].label ? a->vlines[v].label : "");
             plschr(0.0, 0.8);
         }
-        for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, bx, by);
+        const int columns = (int)ceil((right - left) * width);
+        for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, w, columns, bx, by);
         draw_legend(a, y1, y0, h * height, right);
     }
     plend1();
     free(bx);
     free(by);
-    return 0;
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    int rc = rnd_png_write_bgrx(png_path, cairo_image_surface_get_data(surface), width, height,
+                                (size_t)cairo_image_surface_get_stride(surface), PLOT_PNG_LEVEL,
+                                PLOT_PNG_FILTER, err, errlen);
+    cairo_surface_destroy(surface);
+    free(own.pixels);
+    return rc ? -3 : 0;
 }

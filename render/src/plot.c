@@ -42,7 +42,7 @@ int rnd_plot_panels(const char *png_path, const rnd_figure *fig, const double *x
     }
     int width = fig->width > 0 ? fig->width : 1000;
     int height = fig->height > 0 ? fig->height : 260 * npanels + 80;
-    int rc = rnd_plot_axes(png_path, width, height, axes, npanels, err, errlen);
+    int rc = rnd_plot_axes_on(fig->canvas, png_path, width, height, axes, npanels, err, errlen);
     free(axes);
     free(curves);
     return rc;

@@ -56,7 +56,9 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     int rc = 0;
     for (int k = 0; k < NCOLS && !rc; k++)
         if (!(c[k] = column(col, n, want[k].name, want[k].scale))) rc = -1;
-    if (rc) {
+    rnd_canvas *canvas = rnd_canvas_create(); /* the three figures share their pixels */
+    if (rc || !canvas) {
+        rc = -1;
         snprintf(err, errlen, "out of memory");
         goto done;
     }
@@ -78,7 +80,7 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
         np = 5;
     }
     snprintf(head, sizeof head, "%s: scanner", title);
-    rnd_figure fig = {.title = head, .xlabel = "t (s)"};
+    rnd_figure fig = {.title = head, .xlabel = "t (s)", .canvas = canvas};
     snprintf(path, sizeof path, "%s/scanner.png", dir);
     if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, scanner, np, err, errlen))) goto done;
 
@@ -99,8 +101,9 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     rnd_axes map = {.title = head, .xlabel = "east (m)", .ylabel = "north (m)", .equal = 1,
                     .curves = &track, .ncurves = 1};
     snprintf(path, sizeof path, "%s/track.png", dir);
-    rc = rnd_plot_axes(path, 800, 800, &map, 1, err, errlen);
+    rc = rnd_plot_axes_on(canvas, path, 800, 800, &map, 1, err, errlen);
 done:
+    rnd_canvas_destroy(canvas);
     for (int k = 0; k < NCOLS; k++) free(c[k]);
     return rc;
 }

@@ -12,3 +12,5 @@ set_tests_properties(render_cli PROPERTIES TIMEOUT 120)
 # Nothing of a plot is cut off at the image's edges (issue 16).
 scansim_add_test(NAME render_not_clipped SOURCES render_not_clipped.c LIBS scansim_render PkgConfig::PNG
   TIMEOUT 60)
+# The plots' per-pixel-column envelope keeps every column's extremes (issue 15).
+scansim_add_test(NAME render_envelope SOURCES render_envelope.c LIBS scansim_render TIMEOUT 60)
