@@ -3,14 +3,20 @@
  * (plant, controls and servo, linear algebra, Jacobian forming, the rest: CVODE itself), with
  * the floor: plant evaluations times the measured cost of one. Then the same runs with the
  * scene's default outputs written (timeseries.csv, events.csv, summary.json, plots) into a
- * temporary directory, as `scansim run` writes them, and the 2 kHz PID controller of
- * examples/pid_2khz.c against the built-in control on the servo-step scene.
+ * temporary directory, as `scansim run` writes them: each output kind alone (timeseries.csv,
+ * events.csv, summary.json, the plots) as its cost over the run without outputs, then all of
+ * them; then the whole `scansim run SCENE --out DIR` process (start-up, scene, run, outputs,
+ * exit) with the default outputs and with none, and `scansim --help` (start-up and exit
+ * alone), as wall and CPU time medians; and the 2 kHz PID controller of examples/pid_2khz.c
+ * against the built-in control on the servo-step scene.
  * Usage: sim_bench_scenes [SCENE.yaml ...] (default: the shipped servo-step and maneuver-hold). */
-#define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* wait4 */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -19,6 +25,8 @@
 #include "scansim/scansim.h"
 
 #define RUNS 7
+
+extern char **environ;
 
 typedef struct run_figures {
     double wall; /* median (s) */
@@ -82,6 +90,60 @@ static int measure(const scn_scene *scene, const char *dir, int pid_on, run_figu
     return 0;
 }
 
+/* Run argv (argv[0] a path) RUNS times with its output to /dev/null; the medians of its wall
+ * and CPU (user + system) time. Returns 0, or 1 if it could not run or failed. */
+static int measure_process(char *const *argv, double *wall_s, double *cpu_s)
+{
+    double wall[RUNS], cpu[RUNS];
+    for (int r = 0; r < RUNS; r++) {
+        double t0 = bench_now();
+        pid_t pid = fork();
+        if (pid < 0) return 1;
+        if (pid == 0) {
+            if (!freopen("/dev/null", "w", stdout)) _exit(126);
+            execve(argv[0], argv, environ);
+            _exit(127);
+        }
+        int status = 0;
+        struct rusage ru;
+        if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            fprintf(stderr, "%s %s: failed (status %d)\n", argv[0], argv[1], status);
+            return 1;
+        }
+        wall[r] = bench_now() - t0;
+        cpu[r] = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+                 (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+    }
+    *wall_s = bench_median(wall, RUNS);
+    *cpu_s = bench_median(cpu, RUNS);
+    return 0;
+}
+
+/* The whole `scansim run` process on path, with the default outputs and with none, and
+ * `scansim --help`. Returns 0 or 1. */
+static int measure_cli(const char *name, const char *path, const char *dir, double T)
+{
+    char exe[] = SCANSIM_BINARY_DIR "/bin/scansim";
+    char run[] = "run", out[] = "--out", set[] = "--set", help[] = "--help";
+    char scene[1024], outdir[1024];
+    char off[4][32] = {"output.timeseries=false", "output.events=false", "output.summary=false",
+                       "output.plots=false"};
+    snprintf(scene, sizeof scene, "%s", path);
+    snprintf(outdir, sizeof outdir, "%s/cli", dir);
+    char *with[] = {exe, run, scene, out, outdir, NULL};
+    char *none[] = {exe, run, scene, out, outdir, set, off[0], set, off[1], set, off[2], set, off[3], NULL};
+    char *start[] = {exe, help, NULL};
+    double w[3], c[3];
+    if (measure_process(with, &w[0], &c[0]) || measure_process(none, &w[1], &c[1]) ||
+        measure_process(start, &w[2], &c[2]))
+        return 1;
+    printf("%-14s scansim run (whole process, median of %d): default outputs %.4f s wall "
+           "(%.0fx real time), %.4f s CPU; no outputs %.4f s wall, %.4f s CPU; start-up and "
+           "exit (scansim --help) %.4f s wall, %.4f s CPU\n",
+           name, RUNS, w[0], T / w[0], c[0], w[1], c[1], w[2], c[2]);
+    return 0;
+}
+
 static void print_row(const char *name, const char *jac, double T, const run_figures *f)
 {
     const scn_stats *s = &f->st;
@@ -132,19 +194,26 @@ int main(int argc, char **argv)
         if (bad) break;
         print_row(scn_scene_name(scene), "difference", T, &dq);
         print_row(scn_scene_name(scene), "structured", T, &plain);
-        /* the outputs as `scansim run` writes them: first without the plots (the CSV tables and
-         * the summary, written while the run goes), then with the scene's defaults */
-        run_figures tables;
-        scn_scene_set(scene, "output.plots", 0, &err);
-        bad = measure(scene, dir, 0, &tables);
-        scn_scene_set(scene, "output.plots", 1, &err);
+        /* the outputs as `scansim run` writes them: each kind alone, then all (the scene's
+         * defaults) */
+        static const char *const kinds[] = {"output.timeseries", "output.events",
+                                            "output.summary", "output.plots"};
+        double alone[4] = {0};
+        for (int k = 0; k < 4 && !bad; k++) {
+            run_figures one;
+            for (int o = 0; o < 4; o++) scn_scene_set(scene, kinds[o], o == k, &err);
+            bad = measure(scene, dir, 0, &one);
+            alone[k] = one.wall - plain.wall;
+        }
+        for (int o = 0; o < 4; o++) scn_scene_set(scene, kinds[o], 1, &err);
         if (!bad) bad = measure(scene, dir, 0, &outs);
         if (!bad)
-            printf("%-14s outputs: tables %.4f s (%.0fx real time, +%.1f ms), with the plots "
-                   "%.4f s (%.0fx, plots +%.1f ms)\n",
-                   scn_scene_name(scene), tables.wall, T / tables.wall,
-                   1e3 * (tables.wall - plain.wall), outs.wall, T / outs.wall,
-                   1e3 * (outs.wall - tables.wall));
+            printf("%-14s outputs over the run alone (+ms): timeseries.csv %.1f, events.csv %.1f, "
+                   "summary.json %.1f, plots %.1f; all (the defaults) %.4f s (%.0fx real time, "
+                   "+%.1f ms)\n",
+                   scn_scene_name(scene), 1e3 * alone[0], 1e3 * alone[1], 1e3 * alone[2],
+                   1e3 * alone[3], outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall));
+        if (!bad) bad = measure_cli(scn_scene_name(scene), path, dir, T);
         if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step")) {
             run_figures pidf;
             bad = measure(scene, NULL, 1, &pidf);
