@@ -19,7 +19,8 @@ static void usage(FILE *to)
             "       scansim bg equations FILE\n"
             "       scansim bg dot FILE [--power]  (render with: dot -Tpng -o bg.png)\n"
             "       scansim bg simulate FILE --until T [--rtol R] [--atol A] [--dt D] [--out DIR]\n"
-            "simulate writes DIR/bg.csv (t, the outputs, E_stored, P_dissipated) and DIR/bg.png;\n"
+            "simulate writes DIR/bg.csv (t, the outputs, E_stored, P_dissipated; units in\n"
+            "bg.units.csv) and DIR/bg.png;\n"
             "DIR defaults to out/bg. Every command takes --set NAME=VALUE (repeatable) to\n"
             "override a parameter of the file. scansim bg SUBCOMMAND --help says what each does.\n");
 }
@@ -175,6 +176,39 @@ static int observe(void *user, double t, const double *out, int n)
 }
 
 
+/* bg.units.csv: a bond graph has no physical domains, so an output's unit is the SI unit of
+ * what it refers to in the bond's domain (an effort is V, N or N m ...), named by its kind;
+ * an expression's is that of the expression. */
+static int write_output_units(const char *csvpath, const char *const *names, int ncols, char *err,
+                              size_t errlen)
+{
+    static const struct { char prefix[3]; const char *unit, *what; } kinds[] = {
+        {"e(", "SI effort", "effort (V, N, N m, Pa by the bond's domain)"},
+        {"f(", "SI flow", "flow (A, m/s, rad/s, m^3/s by the bond's domain)"},
+        {"q(", "SI displacement", "displacement of a C element (C, m, rad, m^3)"},
+        {"p(", "SI momentum", "momentum of an I element (V s, N s, N m s, Pa s)"},
+        {"s(", "SI", "output of a signal block, in the unit of its expression"}};
+    rnd_csv_column *cols = malloc(sizeof *cols * (size_t)ncols);
+    if (!cols) {
+        snprintf(err, errlen, "%s: out of memory", csvpath);
+        return -1;
+    }
+    for (int c = 0; c < ncols; c++) {
+        const char *nm = names[c];
+        cols[c] = (rnd_csv_column){nm, "SI", "an output expression, in the SI unit of what it computes"};
+        size_t len = strlen(nm);
+        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+            if (!strncmp(nm, kinds[k].prefix, 2) && nm[len - 1] == ')' && !strpbrk(nm + 2, "()+-*/^ "))
+                cols[c].unit = kinds[k].unit, cols[c].description = kinds[k].what;
+        if (c == 0) cols[c] = (rnd_csv_column){nm, "s", "time"};
+        else if (!strcmp(nm, "E_stored")) cols[c] = (rnd_csv_column){nm, "J", "energy stored in the C and I elements"};
+        else if (!strcmp(nm, "P_dissipated")) cols[c] = (rnd_csv_column){nm, "W", "power dissipated in the R elements"};
+    }
+    int rc = rnd_csv_write_units(csvpath, cols, ncols, err, errlen);
+    free(cols);
+    return rc;
+}
+
 static int simulate(const char *path, int argc, char **argv)
 {
     bg_sim_options opt = {0};
@@ -224,7 +258,7 @@ static int simulate(const char *path, int argc, char **argv)
     if (!m) return 2;
     int n = bg_model_output_count(m);
     const char **names = malloc(sizeof(char *) * (size_t)(n + 1));
-    char csvpath[1100], pngpath[1100], err[512];
+    char csvpath[1100], pngpath[1100], err[1300];
     snprintf(csvpath, sizeof csvpath, "%s/bg.csv", dir);
     snprintf(pngpath, sizeof pngpath, "%s/bg.png", dir);
     rows r = {0};
@@ -238,7 +272,8 @@ static int simulate(const char *path, int argc, char **argv)
     names[0] = "t";
     for (int k = 0; k < n; k++)
         names[k + 1] = bg_model_output_name(m, k);
-    if (!(r.csv = rnd_csv_open(csvpath, names, n + 1, err, sizeof err))) {
+    if (!(r.csv = rnd_csv_open(csvpath, names, n + 1, err, sizeof err)) ||
+        write_output_units(csvpath, names, n + 1, err, sizeof err)) {
         fprintf(stderr, "scansim bg simulate: %s\n", err);
         rc = 1;
         goto done;

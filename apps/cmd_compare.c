@@ -114,7 +114,11 @@ int cmd_compare(int argc, char **argv)
         fprintf(stderr, "scansim compare: %s: cannot write\n", path);
         return 1;
     }
-    cmd_cmp_csv_header(csv);
+    if (cmd_cmp_csv_header(csv, path, err, sizeof err)) {
+        fprintf(stderr, "scansim compare: %s\n", err);
+        fclose(csv);
+        return 1;
+    }
     cmd_cmp_csv_rows(csv, NULL, rows, ng);
     fclose(csv);
     double largest = 0; /* runs without events.csv are compared without them */

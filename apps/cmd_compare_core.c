@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/csv.h"
 #include "render/figure.h"
 
 static void group(cmd_cmp_group *g, const char *name, const char *unit, const char *c0,
@@ -257,9 +258,27 @@ void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
     }
 }
 
-void cmd_cmp_csv_header(FILE *csv)
+int cmd_cmp_csv_header(FILE *csv, const char *path, char *err, size_t errlen)
 {
-    fprintf(csv, "scene,group,unit,column,max_abs_diff,t,scale,tolerance,pass\n");
+    /* one row per signal group: the differences are in the unit the row names */
+    static const rnd_csv_column cols[] = {
+        {"scene", "-", "scene file (validate; empty in compare)"},
+        {"group", "-", "signal group"},
+        {"unit", "-", "the unit of this row's max_abs_diff, scale and tolerance"},
+        {"column", "-", "timeseries.csv column with the largest difference in the group"},
+        {"max_abs_diff", "row's unit", "largest |A - B| of that column over the run"},
+        {"t", "s", "time of the largest difference"},
+        {"scale", "row's unit", "largest |value| of that column in either run"},
+        {"tolerance", "row's unit", "allowed difference; empty when none was asked"},
+        {"pass", "1", "1 within the tolerance, 0 over it"}};
+    enum { NCOLS = sizeof cols / sizeof cols[0] };
+    for (int c = 0; c < NCOLS; c++)
+        if (fprintf(csv, c ? ",%s" : "%s", cols[c].name) < 0) return -1;
+    if (fputc('\n', csv) == EOF) {
+        snprintf(err, errlen, "%s: cannot write", path);
+        return -1;
+    }
+    return rnd_csv_write_units(path, cols, NCOLS, err, errlen);
 }
 
 void cmd_cmp_csv_rows(FILE *csv, const char *scene, const cmd_cmp_row *rows, int n)

@@ -60,8 +60,11 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
 /* Print the rows as a table to out (the scene's name heading them when scene is not NULL). */
 void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n);
 
+/* Write the header of the comparison table csv (open on path: validate.csv, compare.csv) and
+ * its units sidecar (render/csv.h). Returns 0, or < 0 with a message naming the file in err. */
+int cmd_cmp_csv_header(FILE *csv, const char *path, char *err, size_t errlen);
+
 /* Append the rows to an open CSV (header written by the caller with cmd_cmp_csv_header). */
-void cmd_cmp_csv_header(FILE *csv);
 void cmd_cmp_csv_rows(FILE *csv, const char *scene, const cmd_cmp_row *rows, int n);
 
 /* Compare the events of two runs (dir_a/events.csv and dir_b/events.csv: t,kind,detail): the

@@ -35,9 +35,11 @@ static void usage(FILE *to)
             "One servo axis on the rigid load of the scanner's bodies (docs/servo.md).\n"
             "step: position mode steps the position demand by D deg; velocity mode steps the\n"
             "      rate demand by D deg/s. T is the simulated time in s (default 1). Writes\n"
-            "      DIR/step.csv and DIR/step.png, prints overshoot, rise and settling.\n"
-            "bode: the linearised loop: DIR/bode.csv and DIR/bode.png (the margins marked),\n"
-            "      prints the margins, crossover, bandwidth and closed-loop peak.\n"
+            "      DIR/step.csv (units in step.units.csv) and DIR/step.png, prints overshoot, rise\n"
+            "      and settling.\n"
+            "bode: the linearised loop: DIR/bode.csv (units in bode.units.csv) and DIR/bode.png\n"
+            "      (the margins marked), prints the margins, crossover, bandwidth and closed-loop\n"
+            "      peak.\n"
             "--scene FILE takes the axis' parameters (servo.<axis>.*) and the load inertia (the\n"
             "      gimbal's and antenna's mass properties) from a scene; --set KEY=VALUE changes\n"
             "      any scene key first, with the scene file's checks (servo.azimuth.K_p=120).\n"
@@ -54,10 +56,26 @@ typedef struct step_data {
     int csv_failed;
 } step_data;
 
-static const char *const step_names[18] = {
-    "t_s",   "mode",  "theta_d_deg", "theta_L_deg", "rate_d_deg_s",  "rate_m_deg_s",
-    "u_V",   "i_A",   "v_m_V",       "tau_L_Nm",    "omega_m_rad_s", "delta_rad",
-    "u_i_V", "x_b_V", "P_in_W",      "P_diss_W",    "P_load_W",      "E_stored_J"};
+/* step.csv's columns; their units go to step.units.csv (render/csv.h) */
+static const rnd_csv_column step_columns[18] = {
+    {"t", "s", "time from the step"},
+    {"mode", "1", "servo mode (0 position, 1 velocity)"},
+    {"theta_d", "deg", "angle demand"},
+    {"theta_L", "deg", "load (joint) angle"},
+    {"rate_d", "deg/s", "rate demand"},
+    {"rate_m", "deg/s", "measured load rate (tachometer over N_2)"},
+    {"u", "V", "controller command"},
+    {"i", "A", "motor current"},
+    {"v_m", "V", "motor voltage"},
+    {"tau_L", "N m", "torque on the load"},
+    {"omega_m", "rad/s", "motor rate"},
+    {"delta", "rad", "gearbox twist (motor side)"},
+    {"u_i", "V", "position loop integrator"},
+    {"x_b", "V", "velocity loop integrator"},
+    {"P_in", "W", "electrical power in"},
+    {"P_diss", "W", "power dissipated"},
+    {"P_load", "W", "power into the load"},
+    {"E_stored", "J", "energy stored in the axis"}};
 
 static int step_demand(double t, double *th, double *rd, double *ue, void *user)
 {
@@ -285,7 +303,7 @@ static int cmd_step(int argc, char **argv)
     d.velocity = velocity;
     d.target = deg * SCN_DEG;
     snprintf(path, sizeof path, "%s/step.csv", dir);
-    d.csv = rnd_csv_open(path, step_names, 18, err, sizeof err);
+    d.csv = rnd_csv_open_columns(path, step_columns, 18, err, sizeof err);
     if (!d.csv) {
         fprintf(stderr, "scansim servo step: %s\n", err);
         return 1;
@@ -379,9 +397,14 @@ static int cmd_bode(int argc, char **argv)
         free(cols);
         return 1;
     }
-    static const char *const names[5] = {"f_hz", "L_db", "L_phase_deg", "T_db", "T_phase_deg"};
+    static const rnd_csv_column bode_columns[5] = {
+        {"f", "Hz", "frequency"},
+        {"L_mag", "dB", "open loop L: magnitude"},
+        {"L_phase", "deg", "open loop L: phase, unwrapped"},
+        {"T_mag", "dB", "closed loop T: magnitude"},
+        {"T_phase", "deg", "closed loop T: phase, in (-180, 180]"}};
     snprintf(path, sizeof path, "%s/bode.csv", dir);
-    rnd_csv *csv = rnd_csv_open(path, names, 5, err, sizeof err);
+    rnd_csv *csv = rnd_csv_open_columns(path, bode_columns, 5, err, sizeof err);
     int code = 0;
     if (!csv) {
         fprintf(stderr, "scansim servo bode: %s\n", err);

@@ -13,6 +13,7 @@
 
 #include "cmd_compare_core.h"
 #include "commands.h"
+#include "render/csv.h"
 #include "render/files.h"
 #include "scansim/scansim.h"
 
@@ -96,7 +97,20 @@ static int run_one(const char *path, const char *engine, double rtol, double unt
         scn_sim_destroy(sim);
         return 1;
     }
+    static const rnd_csv_column energy_cols[4] = {
+        {"t", "s", "simulated time"},
+        {"E_kinetic", "J", "kinetic energy of the aircraft, gimbal and antenna"},
+        {"E_potential", "J", "potential energy (gravity)"},
+        {"E_servo", "J", "energy stored in both servo axes"}};
+    char uerr[2200];
     fprintf(ef, "t,E_kinetic,E_potential,E_servo\n");
+    if (rnd_csv_write_units(epath, energy_cols, 4, uerr, sizeof uerr)) {
+        fprintf(stderr, "scansim validate: %s\n", uerr);
+        fclose(ef);
+        scn_results_close(res, sim, SCN_ERR_IO, "", 0.0, NULL);
+        scn_sim_destroy(sim);
+        return 1;
+    }
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     rc = 0;
@@ -242,7 +256,13 @@ int cmd_validate(int argc, char **argv)
         free(scenes);
         return 1;
     }
-    cmd_cmp_csv_header(csv);
+    char herr[1300];
+    if (cmd_cmp_csv_header(csv, cpath, herr, sizeof herr)) {
+        fprintf(stderr, "scansim validate: %s\n", herr);
+        fclose(csv);
+        free(scenes);
+        return 1;
+    }
     int worst = 0;
     for (int k = 0; k < ns; k++) {
         int rc = validate_scene(scenes[k], rtol, until, out, csv);

@@ -5,6 +5,12 @@
  * in a 64 KiB block and written a block of whole rows at a time, so the file never holds half
  * a row: a run that stops early (solver failure, observer stop) and closes the writer keeps
  * every row; rnd_csv_flush() writes the rows so far at any time.
+ *
+ * Units: every table the project writes, NAME.csv, has its units beside it in NAME.units.csv
+ * (rnd_csv_write_units), a table "column,unit,description" with one row per column in the
+ * table's order. The column names stay bare (alpha, not alpha_deg); the unit is SI or what
+ * the value is in (deg where a table is in degrees), "1" for a pure number or a count, and
+ * "-" for text (a status, a kind, a message).
  */
 #ifndef SCANSIM_RENDER_CSV_H
 #define SCANSIM_RENDER_CSV_H
@@ -16,6 +22,28 @@ extern "C" {
 #endif
 
 typedef struct rnd_csv rnd_csv;
+
+/* One column of a table: its name in the header, its unit and what it is. */
+typedef struct rnd_csv_column {
+    const char *name;
+    const char *unit;        /* "1" a pure number, "-" text; NULL is written as "-" */
+    const char *description; /* may be NULL */
+} rnd_csv_column;
+
+/* The units sidecar's path of table csv_path (NAME.csv -> NAME.units.csv; a name not ending
+ * in .csv gets .units.csv appended) into out (outlen bytes). Returns out. */
+char *rnd_csv_units_path(const char *csv_path, char *out, size_t outlen);
+
+/* Write the units sidecar of the table csv_path: a header "column,unit,description" and one
+ * row per column of cols[0..ncols-1] (descriptions quoted). Returns 0, or < 0 with a message
+ * naming the sidecar in err (may be NULL). */
+int rnd_csv_write_units(const char *csv_path, const rnd_csv_column *cols, int ncols, char *err,
+                        size_t errlen);
+
+/* rnd_csv_open with the header made of cols' names, and its units sidecar written
+ * (rnd_csv_write_units). NULL on failure, with a message naming the file in err. */
+rnd_csv *rnd_csv_open_columns(const char *path, const rnd_csv_column *cols, int ncols, char *err,
+                              size_t errlen);
 
 /* Create path and write the header line (ncols names). Returns NULL on failure and
  * writes a message naming the file into err (may be NULL). */

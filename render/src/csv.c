@@ -1,7 +1,8 @@
 /* CSV writer: numbers in their shortest round-trip form (csv_number.h), whole rows gathered in
  * a block buffer and written a block of whole rows at a time, so the file never holds half a
  * row and a run that stops early (closed as it stops) keeps every row. A block that fails
- * half-written (a full disk) is cut off again, so the file still ends with a complete row. */
+ * half-written (a full disk) is cut off again, so the file still ends with a complete row.
+ * Also each table's units sidecar (NAME.units.csv), written from its column table. */
 #define _POSIX_C_SOURCE 200809L /* fileno, dup, ftruncate, ftello */
 #include "render/csv.h"
 
@@ -116,4 +117,60 @@ int rnd_csv_close(rnd_csv *csv)
     if (csv->f && fclose(csv->f) != 0) rc = -1;
     free(csv);
     return rc;
+}
+
+char *rnd_csv_units_path(const char *csv_path, char *out, size_t outlen)
+{
+    size_t n = strlen(csv_path);
+    if (n >= 4 && !strcmp(csv_path + n - 4, ".csv")) n -= 4;
+    snprintf(out, outlen, "%.*s.units.csv", (int)n, csv_path);
+    return out;
+}
+
+/* A CSV field in double quotes, inner quotes doubled. Returns < 0 if a write failed. */
+static int put_quoted(FILE *f, const char *s)
+{
+    int bad = fputc('"', f) == EOF;
+    for (; s && *s && !bad; s++) bad = (*s == '"' && fputc('"', f) == EOF) || fputc(*s, f) == EOF;
+    return bad || fputc('"', f) == EOF ? -1 : 0;
+}
+
+int rnd_csv_write_units(const char *csv_path, const rnd_csv_column *cols, int ncols, char *err,
+                        size_t errlen)
+{
+    char path[1200];
+    if (!csv_path || !cols || ncols < 1) {
+        if (err) snprintf(err, errlen, "%s: no columns", csv_path ? csv_path : "(null)");
+        return -1;
+    }
+    rnd_csv_units_path(csv_path, path, sizeof path);
+    FILE *f = fopen(path, "w");
+    int bad = !f || fputs("column,unit,description\n", f) < 0;
+    for (int c = 0; c < ncols && !bad; c++)
+        bad = fprintf(f, "%s,%s,", cols[c].name, cols[c].unit && cols[c].unit[0] ? cols[c].unit : "-") < 0 ||
+              put_quoted(f, cols[c].description) < 0 || fputc('\n', f) == EOF;
+    int saved = errno;
+    if (f && fclose(f) != 0) bad = 1, saved = errno;
+    if (bad) {
+        if (err) snprintf(err, errlen, "%s: cannot write: %s", path, strerror(saved ? saved : EIO));
+        return -1;
+    }
+    return 0;
+}
+
+rnd_csv *rnd_csv_open_columns(const char *path, const rnd_csv_column *cols, int ncols, char *err,
+                              size_t errlen)
+{
+    const char *names[256];
+    if (!cols || ncols < 1 || ncols > 256) {
+        if (err) snprintf(err, errlen, "%s: no columns, or too many", path ? path : "(null)");
+        return NULL;
+    }
+    for (int c = 0; c < ncols; c++) names[c] = cols[c].name;
+    rnd_csv *csv = rnd_csv_open(path, names, ncols, err, errlen);
+    if (csv && rnd_csv_write_units(path, cols, ncols, err, errlen) < 0) {
+        rnd_csv_close(csv);
+        return NULL;
+    }
+    return csv;
 }

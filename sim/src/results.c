@@ -165,29 +165,20 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         return NULL;
     }
     if (r->outs.timeseries) {
-        const char *names[64];
-        for (int c = 0; c < sim_sample_count; c++) names[c] = sim_sample_table[c].name;
-        char msg[600];
+        /* the columns and their units (timeseries.units.csv) from the sample table */
+        rnd_csv_column cols[64];
+        for (int c = 0; c < sim_sample_count; c++)
+            cols[c] = (rnd_csv_column){sim_sample_table[c].name, sim_sample_table[c].unit,
+                                       sim_sample_table[c].description};
+        char msg[1300];
         snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
-        r->ts = rnd_csv_open(path, names, sim_sample_count, msg, sizeof msg);
+        r->ts = rnd_csv_open_columns(path, cols, sim_sample_count, msg, sizeof msg);
         if (!r->ts) {
-            /* rnd_csv_open says "path: why"; the record names the path already */
-            size_t n = strlen(path);
-            const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
-            results_free(r);
-            return NULL;
-        }
-        /* its units, from the same table: timeseries.units.csv (column, unit, description) */
-        snprintf(path, sizeof path, "%s/timeseries.units.csv", r->dir);
-        FILE *u = fopen(path, "w");
-        int bad = !u || fprintf(u, "column,unit,description\n") < 0;
-        for (int c = 0; !bad && c < sim_sample_count; c++)
-            bad = fprintf(u, "%s,%s,\"%s\"\n", sim_sample_table[c].name, sim_sample_table[c].unit,
-                          sim_sample_table[c].description) < 0;
-        if (u && fclose(u) != 0) bad = 1;
-        if (bad) {
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno ? errno : EIO));
+            /* the writer says "file: why"; the record names the file apart */
+            const char *why = strstr(msg, ": ");
+            char file[1200];
+            snprintf(file, sizeof file, "%.*s", why ? (int)(why - msg) : (int)strlen(msg), msg);
+            scn_error_set(err, SCN_ERR_IO, file, 0, NULL, "%s", why ? why + 2 : msg);
             results_free(r);
             return NULL;
         }
@@ -197,6 +188,16 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         r->events = fopen(path, "w");
         if (!r->events || fprintf(r->events, "t,kind,detail\n") < 0 || fflush(r->events) != 0) {
             scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+            results_free(r);
+            return NULL;
+        }
+        static const rnd_csv_column event_cols[3] = {
+            {"t", "s", "simulated time of the event"},
+            {"kind", "-", "what happened (step, demand, mode, turn, bank, phase, radar, detection, loss, shot, controller)"},
+            {"detail", "-", "the event in words"}};
+        char msg[1300];
+        if (rnd_csv_write_units(path, event_cols, 3, msg, sizeof msg) < 0) {
+            scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "%s", msg);
             results_free(r);
             return NULL;
         }

@@ -5,6 +5,7 @@
  * keeps a line only if it ends in '\n' and has the right number of fields. */
 #define _POSIX_C_SOURCE 200809L
 #include "journal.h"
+#include "units_internal.h"
 #include "render/files.h"
 #include "study/std_run.h"
 
@@ -148,8 +149,8 @@ int std_journal_open(const std_sweep *sw, const char *dir, std_journal *j, char 
             j->f = NULL;
         }
     }
-    if (!j->f) {
-        snprintf(err, len, "%s: cannot write: %s", j->path, strerror(errno));
+    if (!j->f || std_sweep_write_units(sw, j->path, err, len)) { /* journal.units.csv */
+        if (!j->f) snprintf(err, len, "%s: cannot write: %s", j->path, strerror(errno));
         return -1;
     }
     return 0;
@@ -205,6 +206,7 @@ int std_journal_results(const std_sweep *sw, std_journal *j, long *failed, char 
         snprintf(err, len, "%s: cannot write: %s", path, strerror(errno));
         goto out;
     }
+    if (std_sweep_write_units(sw, path, err, len)) goto out; /* results.units.csv */
     *failed = c.failed;
     rc = 0;
 out:

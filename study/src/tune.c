@@ -9,6 +9,7 @@
 #include "study/std_run.h"
 #include "study/std_tune.h"
 #include "tune_internal.h"
+#include "units_internal.h"
 
 #include <math.h>
 #include <nlopt.h>
@@ -254,6 +255,7 @@ int std_tune_run(const std_tune *t, const std_tune_options *opt, std_tune_result
         snprintf(err, errlen, "%s: cannot write", path);
         goto out;
     }
+    if (std_tune_write_units(t, path, err, errlen)) goto out; /* results.units.csv */
     nlopt_srand(t->seed);
     double u[64];
     for (int i = 0; i < t->nparams; i++) u[i] = (t->params[i].base - t->params[i].lo) / (t->params[i].hi - t->params[i].lo);

@@ -17,3 +17,7 @@ add_test(NAME sim_cli_run_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_ru
 add_test(NAME sim_cli_run_write_failure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_write_failure.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_failure)
 set_tests_properties(sim_cli_run_signal sim_cli_run_write_failure PROPERTIES TIMEOUT 300)
+# Every table a command writes has its units sidecar (issue 16, item 5).
+add_test(NAME sim_cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/units)
+set_tests_properties(sim_cli_units PROPERTIES TIMEOUT 300)
