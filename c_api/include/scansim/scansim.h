@@ -379,7 +379,8 @@ SCN_API int scn_sim_set_state(scn_sim *sim, const double *y, int n);
  * What `scansim run` writes, for any C program: DIR/scene.resolved.yaml at open;
  * timeseries.csv (one row per output sample, columns from the sample table, written whole and
  * flushed so a run that stops early leaves complete rows) and events.csv while the
- * simulation runs; summary.json and the plots at close. The scene's output section says which
+ * simulation runs, each with its units in NAME.units.csv (column, unit, description), written
+ * at open; summary.json and the plots at close. The scene's output section says which
  * files are written. */
 typedef struct scn_results scn_results;
 
