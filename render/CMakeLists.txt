@@ -12,8 +12,27 @@ find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CS
 scansim_module(scansim_render SOURCES
   src/plot.c src/figure.c src/envelope.c src/csv.c src/csv_number.cpp src/png.c src/files.c
   src/table.c src/run_info.c src/replay.c
-  src/frame_state.c src/math3.c src/views.c src/models_gl.c src/scene_gl.c src/hud.c src/frames.c
+  src/frame_state.c src/math3.c src/views.c src/gl_module.c src/hud.c src/frames.c
   DOOR render HEADERS csv.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)
-target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::OSMESA PkgConfig::CAIRO
-  PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY}
+target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO
+  PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY} ${CMAKE_DL_LIBS}
   PRIVATE double-conversion::double-conversion)
+
+# The OpenGL drawer (OSMesa, and through it LLVM) as a module the frame writer loads when it
+# opens (render_internal.h, gl_module.c): linked into every program it cost each scansim
+# command ~85 ms of start-up. It is looked for in scansim/ beside lib/ (the build tree's
+# <build>/lib/scansim/, an install's <libdir>/scansim/), found from the file that holds the
+# loader. Only its entry point (gl_entry.c) is exported.
+include(GNUInstallDirs)
+add_library(scansim_render_gl MODULE src/gl_entry.c src/scene_gl.c src/models_gl.c src/math3.c
+  src/views.c)
+set_target_properties(scansim_render_gl PROPERTIES C_VISIBILITY_PRESET hidden PREFIX "lib"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/scansim)
+target_link_libraries(scansim_render_gl PRIVATE PkgConfig::OSMESA scansim_units ${MATH_LIBRARY})
+target_include_directories(scansim_render_gl PRIVATE ${CMAKE_BINARY_DIR}/doors/scansim_render)
+scansim_warnings(scansim_render_gl)
+add_dependencies(scansim_render scansim_render_gl) # whatever links render can draw frames
+install(TARGETS scansim_render_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/scansim)
+file(RELATIVE_PATH SCANSIM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+target_compile_definitions(scansim_render PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
+  SCANSIM_GL_MODULE_NAME="libscansim_render_gl.so")

@@ -37,6 +37,7 @@ typedef struct timings {
 struct rnd_frames {
     rnd_frame_options o;
     char *frames_dir;
+    const rnd_gl_api *gl_api; /* the drawer module's functions */
     rnd_gl *gl;
     double t_open;
 
@@ -202,7 +203,7 @@ static int check_writable(const char *dir, char *err, size_t errlen)
 static void destroy(rnd_frames *w)
 {
     if (!w) return;
-    rnd_gl_destroy(w->gl);
+    if (w->gl) w->gl_api->destroy(w->gl);
     for (int i = 0; w->slots && i < w->nslots; i++)
         free(w->slots[i].pixels);
     free(w->slots);
@@ -262,7 +263,8 @@ rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *e
     if (rnd_mkdir_p(w->frames_dir, err, errlen) < 0 ||
         clear_old_frames(w->frames_dir, err, errlen) < 0 ||
         check_writable(w->frames_dir, err, errlen) < 0 ||
-        !(w->gl = rnd_gl_create(opt.width, opt.height, err, errlen))) {
+        !(w->gl_api = rnd_gl_module_load(err, errlen)) ||
+        !(w->gl = w->gl_api->create(opt.width, opt.height, err, errlen))) {
         destroy(w);
         return NULL;
     }
@@ -334,7 +336,7 @@ static int draw_frame(rnd_frames *w, const rnd_frame_state *in, double tk)
                                dt, &w->cam, d->views);
     d->nlabels = 0;
     double t0 = now_s();
-    const uint8_t *px = rnd_gl_draw(w->gl, d->views, d->nviews, s, &w->trail_ac, &w->trail_tg,
+    const uint8_t *px = w->gl_api->draw(w->gl, d->views, d->nviews, s, &w->trail_ac, &w->trail_tg,
                                     w->o.layers, d->labels, &d->nlabels);
     double t1 = now_s();
     memcpy(sl->pixels, px, (size_t)w->o.width * w->o.height * 4);

@@ -88,6 +88,28 @@ const uint8_t *rnd_gl_draw(rnd_gl *g, const rnd_view *views, int nviews, const r
                            const rnd_trail *aircraft, const rnd_trail *target, unsigned layers,
                            rnd_label *labels, int *nlabels);
 
+/* ---- the OpenGL drawer as a loadable module (gl_entry.c in it, gl_module.c loads it)
+ * OSMesa brings LLVM (llvmpipe): linked into the program it cost every scansim command ~85 ms
+ * of start-up, drawing frames or not. So scene_gl.c and models_gl.c are built into
+ * libscansim_render_gl.so, which the frame writer loads when it opens. */
+typedef struct rnd_gl_api {
+    int version; /* RND_GL_API_VERSION of the module */
+    rnd_gl *(*create)(int w, int h, char *err, size_t errlen);
+    void (*destroy)(rnd_gl *g);
+    const uint8_t *(*draw)(rnd_gl *g, const rnd_view *views, int nviews, const rnd_frame_state *s,
+                           const rnd_trail *aircraft, const rnd_trail *target, unsigned layers,
+                           rnd_label *labels, int *nlabels);
+} rnd_gl_api;
+
+#define RND_GL_API_VERSION 1
+#define RND_GL_MODULE_ENTRY "rnd_gl_module_api" /* const rnd_gl_api *rnd_gl_module_api(void) */
+
+/* The drawer's functions from the module: found in "scansim/" beside the library or program
+ * that holds this code (lib/scansim/ for an installed or built program, whose bin/ or tests/
+ * is beside lib/), loaded once and never unloaded. NULL with a message naming what was looked
+ * for in err. */
+const rnd_gl_api *rnd_gl_module_load(char *err, size_t errlen);
+
 /* ---- the heads-up overlay through cairo (hud.c) */
 #define RND_STRIP_POINTS 256
 typedef struct rnd_hud_data {
