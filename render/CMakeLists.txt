@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CSV tables
 # csv_number.cpp wraps double-conversion (C++) behind a C function for csv.c
 scansim_module(scansim_render SOURCES
-  src/plot.c src/figure.c src/envelope.c src/csv.c src/csv_number.cpp src/png.c src/files.c
+  src/plot.c src/figure.c src/canvas.c src/envelope.c src/csv.c src/csv_number.cpp src/png.c src/files.c
   src/table.c src/run_info.c src/replay.c
   src/frame_state.c src/math3.c src/views.c src/gl_module.c src/hud.c src/frames.c
   DOOR render HEADERS csv.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)

@@ -67,14 +67,21 @@ typedef struct rnd_axes {
 enum { RND_PALETTE_SIZE = 8 };
 
 /* The pixels of figures drawn one after another: a series of figures drawn on one canvas
- * reuses its memory, because a fresh 5 MB image costs more in page faults than in drawing.
- * Draw on one canvas from one thread at a time. */
+ * reuses its memory (a fresh 5 MB image costs more in page faults than in drawing), and each
+ * figure's PNG is written on a thread of its own while the next is drawn. Draw on one canvas
+ * from one thread at a time. */
 typedef struct rnd_canvas rnd_canvas;
 
-/* An empty canvas (it grows to the largest figure drawn on it). NULL if out of memory. */
+/* An empty canvas (its pages grow to the largest figure drawn on them). NULL if out of
+ * memory. */
 rnd_canvas *rnd_canvas_create(void);
 
-/* Free the canvas; safe on NULL. */
+/* Wait until every figure drawn on canvas is written. Returns 0, or < 0 with the first
+ * failure's message (naming the file) in err (may be NULL). Safe on NULL. */
+int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen);
+
+/* Wait for the figures (their failures unreported: call rnd_canvas_finish first to see
+ * them) and free the canvas; safe on NULL. */
 void rnd_canvas_destroy(rnd_canvas *canvas);
 
 /* Write png_path (width x height pixels) with naxes axes stacked top to bottom. Returns 0, or
@@ -82,7 +89,9 @@ void rnd_canvas_destroy(rnd_canvas *canvas);
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                   char *err, size_t errlen);
 
-/* rnd_plot_axes drawn on canvas (NULL: a fresh image for this figure only). */
+/* rnd_plot_axes drawn on canvas (NULL: a fresh image for this figure only, as rnd_plot_axes).
+ * On a canvas the file is written on a thread: it is complete, and a failure to write it is
+ * reported, when rnd_canvas_finish returns (a file that cannot be opened is reported here). */
 int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int height,
                      const rnd_axes *axes, int naxes, char *err, size_t errlen);
 

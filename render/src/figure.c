@@ -1,11 +1,9 @@
 /* PLplot implementation of rnd_plot_axes (see render/figure.h). PLplot draws through its
- * extcairo driver into a cairo image surface of ours, which render/png.h then writes: PLplot's
- * pngcairo driver writes with cairo's PNG writer at zlib's default level and adaptive filters,
- * which took a third of a run's wall time for three plots; a plot (flat colours, thin lines)
- * compresses nearly as well at a low level with the "up" filter, in a fraction of the time.
- * Each curve is thinned to its envelope per pixel column (render/envelope.h) before cairo
- * strokes it. */
-#define _DEFAULT_SOURCE /* madvise, posix_memalign */
+ * extcairo driver onto a page of ours (canvas.c), which is then written with render/png.h at
+ * a low zlib level, on a thread of its own when the figure is drawn on a canvas: PLplot's
+ * pngcairo driver wrote with cairo's PNG writer at zlib's default level and adaptive filters,
+ * a third of a run's wall time for three plots. Each curve is thinned to its envelope per
+ * pixel column (render/envelope.h) before cairo strokes it. */
 #include "render/figure.h"
 
 #include <cairo.h>
@@ -14,62 +12,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 
+#include "canvas_internal.h"
 #include "render/envelope.h"
-#include "render/png.h"
-
-/* The PNG's zlib level and filter (render/png.h): measured on the plots of maneuver-hold
- * (docs/solver-speed.md, "Output"). */
-enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
-
-struct rnd_canvas {
-    unsigned char *pixels;
-    size_t size; /* bytes */
-};
-
-rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
-
-void rnd_canvas_destroy(rnd_canvas *canvas)
-{
-    if (!canvas) return;
-    free(canvas->pixels);
-    free(canvas);
-}
-
-/* A cairo image of width x height on the canvas's pixels (grown if need be), cleared to
- * white. NULL if out of memory. */
-static cairo_surface_t *canvas_surface(rnd_canvas *canvas, int width, int height)
-{
-    int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
-    size_t need = (size_t)stride * (size_t)height;
-    if (stride <= 0) return NULL;
-    if (need > canvas->size) {
-        free(canvas->pixels);
-        canvas->pixels = NULL;
-        canvas->size = 0;
-        /* in whole 2 MiB huge pages where the kernel gives them: a fresh 5 MB image in 4 KiB
-         * pages takes 1 300 page faults, measured at 15 to 40 ms on a virtual machine, against
-         * about 1 ms in three huge pages */
-        const size_t huge = (size_t)2 << 20;
-        size_t size = (need + huge - 1) / huge * huge;
-        void *p = NULL;
-        if (posix_memalign(&p, huge, size) != 0) return NULL;
-#ifdef MADV_HUGEPAGE
-        (void)madvise(p, size, MADV_HUGEPAGE); /* advice only: 4 KiB pages still work */
-#endif
-        canvas->pixels = p;
-        canvas->size = size;
-    }
-    memset(canvas->pixels, 0xff, need); /* the background, white */
-    cairo_surface_t *s = cairo_image_surface_create_for_data(canvas->pixels, CAIRO_FORMAT_RGB24,
-                                                             width, height, stride);
-    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(s);
-        return NULL;
-    }
-    return s;
-}
 
 static const int palette[RND_PALETTE_SIZE][3] = {
     {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
@@ -265,17 +210,15 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     }
     fclose(probe);
     PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
-    /* RGB24 pixels are 0x00RRGGBB words: BGRX bytes on this little-endian target, what
-     * render/png.h takes (the frame writer's overlay relies on the same) */
-    rnd_canvas own = {0};
-    cairo_surface_t *surface = canvas_surface(canvas ? canvas : &own, width, height);
+    cairo_surface_t *surface = NULL;
+    rnd_canvas_page *page = rnd_canvas_page_get(canvas, width, height, &surface);
     cairo_t *cr = surface ? cairo_create(surface) : NULL;
     if (!bx || !by || !cr || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
         free(bx);
         free(by);
         if (cr) cairo_destroy(cr);
         cairo_surface_destroy(surface);
-        free(own.pixels);
+        rnd_canvas_page_drop(canvas, page);
         if (err) snprintf(err, errlen, "%s: out of memory", png_path);
         return -2;
     }
@@ -379,10 +322,6 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     free(by);
     cairo_destroy(cr);
     cairo_surface_flush(surface);
-    int rc = rnd_png_write_bgrx(png_path, cairo_image_surface_get_data(surface), width, height,
-                                (size_t)cairo_image_surface_get_stride(surface), PLOT_PNG_LEVEL,
-                                PLOT_PNG_FILTER, err, errlen);
     cairo_surface_destroy(surface);
-    free(own.pixels);
-    return rc ? -3 : 0;
+    return rnd_canvas_page_write(canvas, page, png_path, err, errlen);
 }

@@ -103,6 +103,7 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     snprintf(path, sizeof path, "%s/track.png", dir);
     rc = rnd_plot_axes_on(canvas, path, 800, 800, &map, 1, err, errlen);
 done:
+    if (rnd_canvas_finish(canvas, rc ? NULL : err, errlen) && !rc) rc = -3; /* the PNGs written */
     rnd_canvas_destroy(canvas);
     for (int k = 0; k < NCOLS; k++) free(c[k]);
     return rc;

@@ -1,0 +1,153 @@
+/* rnd_canvas (render/figure.h): the pages figures are drawn on, reused from figure to figure,
+ * and their PNG encoding on a thread per page, so that one figure is written while PLplot
+ * draws the next (PLplot itself keeps global state and draws on one thread only). */
+#define _DEFAULT_SOURCE /* madvise, posix_memalign */
+#include "canvas_internal.h"
+
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+
+#include "render/png.h"
+
+/* The PNG's zlib level and filter (render/png.h), measured on the plots of maneuver-hold
+ * (docs/solver-speed.md, "Output"): level 1 without a filter encodes scanner.png in about a
+ * third of the time of zlib's default level with adaptive filters, 10 % larger. */
+enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
+
+/* Pages in flight: a figure is drawn on one while the two before it are encoded. */
+enum { CANVAS_PAGES = 3 };
+
+struct rnd_canvas_page {
+    unsigned char *pixels;
+    size_t size;            /* bytes allocated */
+    int width, height, stride;
+    int encoding;           /* a thread is writing it */
+    pthread_t thread;
+    char path[1100];
+    int rc;
+    char err[1300];
+};
+
+struct rnd_canvas {
+    rnd_canvas_page pages[CANVAS_PAGES];
+    int next;
+    int rc;                 /* the first failure of a finished encoding */
+    char err[1300];
+};
+
+rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
+
+/* Wait for the page's encoding, keeping the canvas's first failure. */
+static void page_wait(rnd_canvas *c, rnd_canvas_page *p)
+{
+    if (!p->encoding) return;
+    pthread_join(p->thread, NULL);
+    p->encoding = 0;
+    if (p->rc && !c->rc) {
+        c->rc = p->rc;
+        snprintf(c->err, sizeof c->err, "%s", p->err);
+    }
+}
+
+int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen)
+{
+    if (!canvas) return 0;
+    for (int i = 0; i < CANVAS_PAGES; i++) page_wait(canvas, &canvas->pages[i]);
+    int rc = canvas->rc;
+    if (rc && err) snprintf(err, errlen, "%s", canvas->err);
+    canvas->rc = 0;
+    return rc;
+}
+
+void rnd_canvas_destroy(rnd_canvas *canvas)
+{
+    if (!canvas) return;
+    rnd_canvas_finish(canvas, NULL, 0);
+    for (int i = 0; i < CANVAS_PAGES; i++) free(canvas->pages[i].pixels);
+    free(canvas);
+}
+
+/* Room for need bytes on p, in whole 2 MiB huge pages where the kernel gives them: a fresh
+ * 5 MB image in 4 KiB pages takes 1 300 page faults, measured at 15 to 40 ms on a virtual
+ * machine, against about 1 ms in three huge pages. Returns 0 or -1. */
+static int page_reserve(rnd_canvas_page *p, size_t need)
+{
+    if (need <= p->size) return 0;
+    free(p->pixels);
+    p->pixels = NULL;
+    p->size = 0;
+    const size_t huge = (size_t)2 << 20;
+    size_t size = (need + huge - 1) / huge * huge;
+    void *mem = NULL;
+    if (posix_memalign(&mem, huge, size) != 0) return -1;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(mem, size, MADV_HUGEPAGE); /* advice only: 4 KiB pages still work */
+#endif
+    p->pixels = mem;
+    p->size = size;
+    return 0;
+}
+
+rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
+                                     cairo_surface_t **surface)
+{
+    *surface = NULL;
+    int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
+    if (stride <= 0) return NULL;
+    rnd_canvas_page *p;
+    if (canvas) {
+        p = &canvas->pages[canvas->next];
+        canvas->next = (canvas->next + 1) % CANVAS_PAGES;
+        page_wait(canvas, p);
+    } else if (!(p = calloc(1, sizeof *p))) {
+        return NULL;
+    }
+    size_t need = (size_t)stride * (size_t)height;
+    if (page_reserve(p, need) < 0) {
+        if (!canvas) free(p);
+        return NULL;
+    }
+    p->width = width, p->height = height, p->stride = stride;
+    memset(p->pixels, 0xff, need); /* the background, white */
+    *surface = cairo_image_surface_create_for_data(p->pixels, CAIRO_FORMAT_RGB24, width, height, stride);
+    if (cairo_surface_status(*surface) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(*surface);
+        *surface = NULL;
+        if (!canvas) free(p->pixels), free(p);
+        return NULL;
+    }
+    return p;
+}
+
+void rnd_canvas_page_drop(rnd_canvas *canvas, rnd_canvas_page *page)
+{
+    if (page && !canvas) free(page->pixels), free(page);
+}
+
+static void *encode_main(void *arg)
+{
+    rnd_canvas_page *p = arg;
+    p->rc = rnd_png_write_bgrx(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
+                               PLOT_PNG_LEVEL, PLOT_PNG_FILTER, p->err, sizeof p->err) ? -3 : 0;
+    return NULL;
+}
+
+int rnd_canvas_page_write(rnd_canvas *canvas, rnd_canvas_page *page, const char *png_path,
+                          char *err, size_t errlen)
+{
+    snprintf(page->path, sizeof page->path, "%s", png_path);
+    page->rc = 0;
+    page->err[0] = '\0';
+    if (canvas && pthread_create(&page->thread, NULL, encode_main, page) == 0) {
+        page->encoding = 1;
+        return 0;
+    }
+    encode_main(page); /* no canvas, or no thread: now */
+    int rc = page->rc;
+    if (rc && err) snprintf(err, errlen, "%s", page->err);
+    if (!canvas) free(page->pixels), free(page);
+    return rc;
+}
