@@ -17,8 +17,9 @@
  * third of the time of zlib's default level with adaptive filters, 10 % larger. */
 enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
 
-/* Pages in flight: a figure is drawn on one while the two before it are encoded. */
-enum { CANVAS_PAGES = 3 };
+/* Pages in flight: a figure is drawn on one while the one before it is encoded (each fresh
+ * page costs its first-touch page faults: two, not more). */
+enum { CANVAS_PAGES = 2 };
 
 struct rnd_canvas_page {
     unsigned char *pixels;
