@@ -53,7 +53,7 @@ struct scn_results {
     FILE *events;
     long rows;
     /* kept columns for the plots */
-    double *col[64];
+    double *col[64];          /* into one block: one allocation, one release */
     size_t n, stride, skipped;
     int failed;
     char error[1700];
@@ -117,7 +117,7 @@ static void results_free(scn_results *r)
     rnd_csv_close(r->ts);
     rnd_frames_close(r->frames, NULL, NULL, 0);
     if (r->events) fclose(r->events);
-    for (int c = 0; c < sim_sample_count; c++) free(r->col[c]);
+    free(r->col[0]);
     free(r->mission);
     free(r);
 }
@@ -248,8 +248,12 @@ static int keep_for_plots(scn_results *r, const scn_sensors *s)
     }
     r->skipped = 0;
     if (!r->col[0]) {
-        for (int c = 0; c < sim_sample_count; c++)
-            if (!(r->col[c] = malloc(PLOT_POINTS_MAX * sizeof(double)))) return -1;
+        /* one block, not a block per column: each column's 128 KiB was an mmap of its own,
+         * and their munmaps at close (TLB flushes on every core, once the PNG threads run)
+         * cost ~5 ms */
+        double *block = malloc((size_t)sim_sample_count * PLOT_POINTS_MAX * sizeof(double));
+        if (!block) return -1;
+        for (int c = 0; c < sim_sample_count; c++) r->col[c] = block + (size_t)c * PLOT_POINTS_MAX;
     }
     if (r->n == PLOT_POINTS_MAX) {
         for (int c = 0; c < sim_sample_count; c++)
