@@ -272,9 +272,9 @@ int cmd_cmp_csv_header(FILE *csv, const char *path, char *err, size_t errlen)
         {"tolerance", "row's unit", "allowed difference; empty when none was asked"},
         {"pass", "1", "1 within the tolerance, 0 over it"}};
     enum { NCOLS = sizeof cols / sizeof cols[0] };
-    for (int c = 0; c < NCOLS; c++)
-        if (fprintf(csv, c ? ",%s" : "%s", cols[c].name) < 0) return -1;
-    if (fputc('\n', csv) == EOF) {
+    int bad = 0;
+    for (int c = 0; c < NCOLS && !bad; c++) bad = fprintf(csv, c ? ",%s" : "%s", cols[c].name) < 0;
+    if (bad || fputc('\n', csv) == EOF) {
         snprintf(err, errlen, "%s: cannot write", path);
         return -1;
     }
