@@ -16,6 +16,7 @@ else()
 endif()
 
 scansim_module(scansim_study SOURCES
+  src/units.c # the units sidecars of results.csv and journal.csv
   src/ydoc.c src/parse_common.c src/sweep_load.c src/design.c src/summary.c src/evaluate.c
   src/journal.c src/runner.c ${STD_MPI_SOURCE} src/plots.c
   src/tune_load.c src/tune_judges.c src/tune_threads.c src/tune.c src/tune_plots.c

@@ -1,11 +1,20 @@
-/* PLplot (pngcairo) implementation of rnd_plot_axes (see render/figure.h). */
+/* PLplot implementation of rnd_plot_axes (see render/figure.h). PLplot draws through its
+ * extcairo driver onto a page of ours (canvas.c), which is then written with render/png.h at
+ * a low zlib level, on a thread of its own when the figure is drawn on a canvas: PLplot's
+ * pngcairo driver wrote with cairo's PNG writer at zlib's default level and adaptive filters,
+ * a third of a run's wall time for three plots. Each curve is thinned to its envelope per
+ * pixel column (render/envelope.h) before cairo strokes it. */
 #include "render/figure.h"
 
+#include <cairo.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "canvas_internal.h"
+#include "render/envelope.h"
 
 static const int palette[RND_PALETTE_SIZE][3] = {
     {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
@@ -69,7 +78,18 @@ static void window_of(const rnd_axes *a, double vw, double vh, double w[4])
     w[0] = xlo - 0.03 * dx, w[1] = xhi + 0.03 * dx, w[2] = ylo - 0.05 * dy, w[3] = yhi + 0.05 * dy;
 }
 
-static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLFLT *bx, PLFLT *by)
+/* Nonzero if v[0..n-1] never decreases. */
+static int non_decreasing(const double *v, size_t n)
+{
+    for (size_t i = 1; i < n; i++)
+        if (v[i] < v[i - 1]) return 0;
+    return 1;
+}
+
+/* Draw one curve in the window w (x0, x1, y0, y1) that spans `columns` pixels across; bx, by
+ * have room for the curve's points. */
+static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, const double w[4],
+                       int columns, PLFLT *bx, PLFLT *by)
 {
     static const PLINT marks[] = {4, 7, 5, 3, 6}; /* Hershey symbols via plpoin codes */
     plcol0(2 + colour_of(c->colour));
@@ -91,6 +111,8 @@ static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, PLF
                 plssym(0.0, 1.6);
                 plpoin((PLINT)run, bx, by, marks[c->mark % 5]);
             } else if (run > 1) {
+                if (non_decreasing(bx, run)) /* a trace over time or frequency: its envelope */
+                    run = rnd_envelope(bx, by, run, w[0], w[1], columns, bx, by);
                 plline((PLINT)run, bx, by);
             }
             run = 0;
@@ -163,6 +185,12 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                   char *err, size_t errlen)
 {
+    return rnd_plot_axes_on(NULL, png_path, width, height, axes, naxes, err, errlen);
+}
+
+int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int height,
+                     const rnd_axes *axes, int naxes, char *err, size_t errlen)
+{
     size_t nmax = 2;
     int points = 0;
     for (int a = 0; axes && a < naxes; a++)
@@ -175,16 +203,22 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
         if (err) snprintf(err, errlen, "%s: nothing to plot", png_path ? png_path : "(null)");
         return -1;
     }
-    FILE *probe = fopen(png_path, "wb"); /* PLplot reports open failures only on stderr */
+    FILE *probe = fopen(png_path, "wb"); /* fail before drawing, with the file's name */
     if (!probe) {
         if (err) snprintf(err, errlen, "%s: cannot open for writing", png_path);
         return -3;
     }
     fclose(probe);
     PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
-    if (!bx || !by) {
+    cairo_surface_t *surface = NULL;
+    rnd_canvas_page *page = rnd_canvas_page_get(canvas, width, height, &surface);
+    cairo_t *cr = surface ? cairo_create(surface) : NULL;
+    if (!bx || !by || !cr || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
         free(bx);
         free(by);
+        if (cr) cairo_destroy(cr);
+        cairo_surface_destroy(surface);
+        rnd_canvas_page_drop(canvas, page);
         if (err) snprintf(err, errlen, "%s: out of memory", png_path);
         return -2;
     }
@@ -192,11 +226,11 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
     snprintf(geometry, sizeof geometry, "%dx%d", width, height);
     PLINT stream;
     plmkstrm(&stream); /* a fresh stream: no state leaks between figures */
-    plsdev("pngcairo");
-    plsfnam(png_path);
+    plsdev("extcairo");
     plsetopt("geometry", geometry);
     set_colours();
     plinit();
+    pl_cmd(PLESC_DEVINIT, cr);
     pladv(0);
     plschr(0.0, 0.8);
     /* margins in pixels: the title above, the x label below, tick labels between axes that
@@ -279,11 +313,15 @@ int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *a
                    1, 0, right_half ? 1.0 : 0.0, a->vlines[v].label ? a->vlines[v].label : "");
             plschr(0.0, 0.8);
         }
-        for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, bx, by);
+        const int columns = (int)ceil((right - left) * width);
+        for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, w, columns, bx, by);
         draw_legend(a, y1, y0, h * height, right);
     }
     plend1();
     free(bx);
     free(by);
-    return 0;
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    cairo_surface_destroy(surface);
+    return rnd_canvas_page_write(canvas, page, png_path, err, errlen);
 }

@@ -53,7 +53,7 @@ struct scn_results {
     FILE *events;
     long rows;
     /* kept columns for the plots */
-    double *col[64];
+    double *col[64];          /* into one block: one allocation, one release */
     size_t n, stride, skipped;
     int failed;
     char error[1700];
@@ -117,7 +117,7 @@ static void results_free(scn_results *r)
     rnd_csv_close(r->ts);
     rnd_frames_close(r->frames, NULL, NULL, 0);
     if (r->events) fclose(r->events);
-    for (int c = 0; c < sim_sample_count; c++) free(r->col[c]);
+    free(r->col[0]);
     free(r->mission);
     free(r);
 }
@@ -165,29 +165,20 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         return NULL;
     }
     if (r->outs.timeseries) {
-        const char *names[64];
-        for (int c = 0; c < sim_sample_count; c++) names[c] = sim_sample_table[c].name;
-        char msg[600];
+        /* the columns and their units (timeseries.units.csv) from the sample table */
+        rnd_csv_column cols[64];
+        for (int c = 0; c < sim_sample_count; c++)
+            cols[c] = (rnd_csv_column){sim_sample_table[c].name, sim_sample_table[c].unit,
+                                       sim_sample_table[c].description};
+        char msg[1300];
         snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
-        r->ts = rnd_csv_open(path, names, sim_sample_count, msg, sizeof msg);
+        r->ts = rnd_csv_open_columns(path, cols, sim_sample_count, msg, sizeof msg);
         if (!r->ts) {
-            /* rnd_csv_open says "path: why"; the record names the path already */
-            size_t n = strlen(path);
-            const char *why = !strncmp(msg, path, n) && !strncmp(msg + n, ": ", 2) ? msg + n + 2 : msg;
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "%s", why);
-            results_free(r);
-            return NULL;
-        }
-        /* its units, from the same table: timeseries.units.csv (column, unit, description) */
-        snprintf(path, sizeof path, "%s/timeseries.units.csv", r->dir);
-        FILE *u = fopen(path, "w");
-        int bad = !u || fprintf(u, "column,unit,description\n") < 0;
-        for (int c = 0; !bad && c < sim_sample_count; c++)
-            bad = fprintf(u, "%s,%s,\"%s\"\n", sim_sample_table[c].name, sim_sample_table[c].unit,
-                          sim_sample_table[c].description) < 0;
-        if (u && fclose(u) != 0) bad = 1;
-        if (bad) {
-            scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno ? errno : EIO));
+            /* the writer says "file: why"; the record names the file apart */
+            const char *why = strstr(msg, ": ");
+            char file[1200];
+            snprintf(file, sizeof file, "%.*s", why ? (int)(why - msg) : (int)strlen(msg), msg);
+            scn_error_set(err, SCN_ERR_IO, file, 0, NULL, "%s", why ? why + 2 : msg);
             results_free(r);
             return NULL;
         }
@@ -197,6 +188,16 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
         r->events = fopen(path, "w");
         if (!r->events || fprintf(r->events, "t,kind,detail\n") < 0 || fflush(r->events) != 0) {
             scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot write: %s", strerror(errno));
+            results_free(r);
+            return NULL;
+        }
+        static const rnd_csv_column event_cols[3] = {
+            {"t", "s", "simulated time of the event"},
+            {"kind", "-", "what happened (step, demand, mode, turn, bank, phase, radar, detection, loss, shot, controller)"},
+            {"detail", "-", "the event in words"}};
+        char msg[1300];
+        if (rnd_csv_write_units(path, event_cols, 3, msg, sizeof msg) < 0) {
+            scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "%s", msg);
             results_free(r);
             return NULL;
         }
@@ -247,8 +248,12 @@ static int keep_for_plots(scn_results *r, const scn_sensors *s)
     }
     r->skipped = 0;
     if (!r->col[0]) {
-        for (int c = 0; c < sim_sample_count; c++)
-            if (!(r->col[c] = malloc(PLOT_POINTS_MAX * sizeof(double)))) return -1;
+        /* one block, not a block per column: each column's 128 KiB was an mmap of its own,
+         * and their munmaps at close (TLB flushes on every core, once the PNG threads run)
+         * cost ~5 ms */
+        double *block = malloc((size_t)sim_sample_count * PLOT_POINTS_MAX * sizeof(double));
+        if (!block) return -1;
+        for (int c = 0; c < sim_sample_count; c++) r->col[c] = block + (size_t)c * PLOT_POINTS_MAX;
     }
     if (r->n == PLOT_POINTS_MAX) {
         for (int c = 0; c < sim_sample_count; c++)
