@@ -14,7 +14,6 @@
 #include <time.h>
 
 #include <cvode/cvode.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "error_internal.h"
@@ -138,7 +137,6 @@ static void sb_destroy(void *self)
     if (!e) return;
     if (e->cvode) CVodeFree(&e->cvode);
     if (e->LS) SUNLinSolFree(e->LS);
-    if (e->dense_LS) SUNLinSolFree(e->dense_LS);
     if (e->A) SUNMatDestroy(e->A);
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);
@@ -170,8 +168,7 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     memset(N_VGetArrayPointer(e->y), 0, e->ny * sizeof(double));
     e->cvode = CVodeCreate(CV_BDF, e->ctx);
     e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
-    e->dense_LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
-    e->LS = e->dense_LS ? sb_timed_linsol(e->dense_LS, &e->prof.linear, e->ctx) : NULL;
+    e->LS = sb_linsol_create(e->ny, &e->prof.linear, e->ctx);
     if (!e->cvode || !e->A || !e->LS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
     int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);

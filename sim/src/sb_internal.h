@@ -1,6 +1,6 @@
 /* The Simbody engine's private parts, shared by its files (engine_simbody.c: the engine and
  * its CVODE set-up; sb_jacobian.c: the structured Newton Jacobian; sb_linsol.c: the timed
- * linear solver). Internal to sim/.
+ * linear solver on the coupled block). Internal to sim/.
  *
  * The CVODE state y (e->ny doubles) is
  *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
@@ -47,8 +47,7 @@ typedef struct sb_engine {
     SUNContext ctx;
     void *cvode;
     SUNMatrix A;
-    SUNLinearSolver LS;     /* the timed wrapper (sb_linsol.c) around dense_LS */
-    SUNLinearSolver dense_LS;
+    SUNLinearSolver LS;     /* the block LU of sb_linsol.c */
     N_Vector y, atol, scratch;
     N_Vector ewt;             /* error weights, for naming the state at fault on a failure */
     long tiny_steps;          /* steps in a row shorter than SB_MIN_STEP */
@@ -81,8 +80,9 @@ int sb_eval_controls(sb_engine *e, double t, const double *y, sb_eval *ev, doubl
 int sb_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user_data,
                 N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
 
-/* A linear solver that times inner's setup and solve into *linear_s (s). Returns NULL if
- * out of memory; freeing it (SUNLinSolFree) frees only the wrapper. */
-SUNLinearSolver sb_timed_linsol(SUNLinearSolver inner, double *linear_s, SUNContext ctx);
+/* The dense direct solver for n x n dense Newton matrices that factorises only their coupled
+ * block (the columns that are not exactly unit vectors, sb_linsol.c), timing its setups and
+ * solves into *linear_s (s). Returns NULL if out of memory; SUNLinSolFree frees it. */
+SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx);
 
 #endif
