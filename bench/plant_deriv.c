@@ -1,5 +1,6 @@
 /* Benchmark: the cost of one plant_deriv (Simbody realize through the C shim), in
- * microseconds, median over many batches. Reference (docs/architecture.md): one Simbody realize of
+ * microseconds, median over many batches, on the default path and on the reference path
+ * (plant_create_reference) in the same run. Reference (docs/architecture.md): one Simbody realize of
  * this model measured about 9.5 us; a hand-written articulated-body algorithm for 8 degrees
  * of freedom would be well under 1 us. Run: build-plant/bin/plant_bench_deriv [batches] */
 #define _POSIX_C_SOURCE 199309L
@@ -59,15 +60,20 @@ int main(int argc, char **argv)
     int nb = argc > 1 ? atoi(argv[1]) : 2000;
     if (nb < 10) nb = 10;
     char err[256];
-    for (int fixed = 0; fixed <= 1; fixed++) {
+    for (int k = 0; k < 4; k++) {
+        const int fixed = k / 2, reference = k % 2;
         plant_params par = plant_params_default();
         par.fixed_aircraft = fixed;
-        plant *pl = plant_create(&par, err, sizeof err);
+        plant *pl = reference ? plant_create_reference(&par, err, sizeof err)
+                              : plant_create(&par, err, sizeof err);
         if (!pl) {
             fprintf(stderr, "plant_create: %s\n", err);
             return 1;
         }
-        printf("plant_deriv, %s aircraft, %d x 100 calls:\n", fixed ? "fixed" : "free", nb);
+        printf("plant_deriv, %s aircraft, %s, %d x 100 calls:\n", fixed ? "fixed" : "free",
+               reference ? "reference path (force subsystem, realize(Acceleration))"
+                         : "default path (realize(Dynamics), Simbody's forward-dynamics operator)",
+               nb);
         double med = run(pl, nb);
         if (med < 0) {
             fprintf(stderr, "plant_deriv failed: %s\n", plant_last_error(pl));

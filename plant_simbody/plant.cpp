@@ -8,6 +8,17 @@
 //   q_trans = P x_N, u_rot = P omega_N, u_trans = P v_N.
 // The shim converts the physical y of plant.h to Simbody's q, u in place (no State copy)
 // and back; docs/plant.md has the derivation.
+//
+// Two ways to the accelerations (docs/plant.md, "Cost"):
+//  - the default: realize only to Stage::Dynamics (no force subsystem: nothing for it to do)
+//    and take udot from SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints with the
+//    gravity and the loads applied as body and mobility forces into preallocated vectors. With
+//    fixed_aircraft the tree has no Free mobilizer at all: Simbody's Ground is then the
+//    aircraft frame B (the aircraft welded to it), gravity is applied in B as R_NB^T g, and
+//    plant_query maps the poses and momenta back to N: Simbody works on 2 dof, not 8;
+//  - the reference (plant_create_reference): Force::UniformGravity and a Force::Custom in a
+//    force subsystem, realize(Stage::Acceleration), and with fixed_aircraft the Free
+//    mobilizer locked. tests/plant/plant_fast_path.c checks that both agree.
 #include "plant_simbody/plant.h"
 
 #include <Simbody.h>
@@ -87,7 +98,7 @@ struct plant;
 
 namespace
 {
-// Aircraft loads and servo torques, read from the plant's current inputs.
+// Aircraft loads and servo torques, read from the plant's current inputs (reference path).
 class Loads : public Force::Custom::Implementation
 {
   public:
@@ -99,49 +110,74 @@ class Loads : public Force::Custom::Implementation
   private:
     const plant *pl_;
 };
+
+// The aircraft: Free (Euler angles, frames turned by P) in flight and in the reference path;
+// welded to Ground (which is then B) when it is held fixed in the default path.
+MobilizedBody make_aircraft(SimbodyMatterSubsystem &matter, const plant_params &p, bool welded)
+{
+    if (welded) return MobilizedBody::Weld(matter.Ground(), Transform(), make_body(p.aircraft), Transform());
+    return MobilizedBody::Free(matter.Ground(), Transform(perm_rotation()), make_body(p.aircraft),
+                               Transform(perm_rotation()));
+}
 } // namespace
 
 struct plant {
     plant_params par;
     plant_inputs in; // inputs of the evaluation in progress (read by Loads)
+    bool reference;  // the force subsystem and realize(Acceleration) path
+    bool welded;     // fixed aircraft in the default path: Simbody's Ground is B
     MultibodySystem system;
     SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    MobilizedBody::Free air;
+    MobilizedBody air;
     MobilizedBody::Pin gim;
     MobilizedBody::Pin ant;
     State s;
     int qa, ua, qg, ug, qe, ue; // first q/u index of aircraft, gimbal, antenna
     double mass_total;
+    // the default path's applied forces and results, sized once (no allocation per call)
+    Vector mobility_forces;
+    Vector_<SpatialVec> body_forces;
+    Vector udot;
+    Vector_<SpatialVec> body_accelerations;
+    Vec3 g_S;       // gravity in Simbody's Ground of the evaluation in progress
+    Rotation R_NS;  // Simbody's Ground in N (identity unless welded) ...
+    Vec3 p_NS;      // ... and its origin in N
     char err[512];
 
-    explicit plant(const plant_params &p)
-        : par(p), in(), matter(system), forces(system),
-          air(matter.Ground(), Transform(perm_rotation()), make_body(p.aircraft),
-              Transform(perm_rotation())),
+    plant(const plant_params &p, bool ref)
+        : par(p), in(), reference(ref), welded(p.fixed_aircraft && !ref), matter(system),
+          air(make_aircraft(matter, p, welded)),
           gim(air, Transform(Vec3(p.r_S[0], p.r_S[1], p.r_S[2])), make_body(p.gimbal), Transform()),
           ant(gim, Transform(Rotation(-Pi / 2, XAxis)), make_body(p.antenna),
               Transform(Rotation(-Pi / 2, XAxis))),
           qa(0), ua(0), qg(0), ug(0), qe(0), ue(0),
-          mass_total(p.aircraft.mass + p.gimbal.mass + p.antenna.mass)
+          mass_total(p.aircraft.mass + p.gimbal.mass + p.antenna.mass), g_S(0, 0, p.g),
+          R_NS(), p_NS(0)
     {
         err[0] = '\0';
-        Force::UniformGravity(forces, matter, Vec3(0, 0, p.g));
-        Force::Custom(forces, new Loads(this));
+        if (reference) {
+            GeneralForceSubsystem forces(system); // owned by the system
+            Force::UniformGravity(forces, matter, Vec3(0, 0, p.g));
+            Force::Custom(forces, new Loads(this));
+        }
         s = system.realizeTopology();
         matter.setUseEulerAngles(s, true);
         system.realizeModel(s);
-        if (air.getNumQ(s) != 6 || air.getNumU(s) != 6)
+        if (!welded && (air.getNumQ(s) != 6 || air.getNumU(s) != 6))
             throw std::runtime_error("Free mobilizer is not in Euler-angle mode");
-        qa = air.getFirstQIndex(s);
-        ua = air.getFirstUIndex(s);
+        qa = welded ? -1 : air.getFirstQIndex(s);
+        ua = welded ? -1 : air.getFirstUIndex(s);
         qg = gim.getFirstQIndex(s);
         ug = gim.getFirstUIndex(s);
         qe = ant.getFirstQIndex(s);
         ue = ant.getFirstUIndex(s);
-        if (p.fixed_aircraft)
+        if (p.fixed_aircraft && !welded)
             air.lockAt(s, Vector(6, 0.0), Motion::Acceleration); // udot = 0; u set to 0
         system.realize(s, Stage::Instance);
+        mobility_forces.resize(s.getNU());
+        body_forces.resize(matter.getNumBodies());
+        udot.resize(s.getNU());
+        body_accelerations.resize(matter.getNumBodies());
     }
 };
 
@@ -187,6 +223,18 @@ int load_state(plant *pl, const double *y, double R[9])
     cardan_matrix(y[PLANT_Y_PSI], th, y[PLANT_Y_PHI], R);
     Vector &q = pl->s.updQ();
     Vector &u = pl->s.updU();
+    q[pl->qg] = y[PLANT_Y_ALPHA];
+    q[pl->qe] = y[PLANT_Y_EPSILON];
+    if (pl->welded) {
+        // Simbody's Ground is B, held at the pose of y: gravity R_NB^T g in it
+        const Mat33 RNB(R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8]);
+        pl->R_NS = Rotation(RNB, true);
+        pl->p_NS = Vec3(y[PLANT_Y_X], y[PLANT_Y_Y], y[PLANT_Y_Z]);
+        pl->g_S = Vec3(R[6], R[7], R[8]) * pl->par.g; // row z of R_NB times g
+        u[pl->ug] = y[PLANT_Y_ALPHA_DOT];
+        u[pl->ue] = y[PLANT_Y_EPSILON_DOT];
+        return 0;
+    }
     const int qa = pl->qa, ua = pl->ua;
     q[qa + 0] = y[PLANT_Y_PSI];
     q[qa + 1] = -th;
@@ -194,8 +242,6 @@ int load_state(plant *pl, const double *y, double R[9])
     q[qa + 3] = y[PLANT_Y_Z];
     q[qa + 4] = -y[PLANT_Y_Y];
     q[qa + 5] = y[PLANT_Y_X];
-    q[pl->qg] = y[PLANT_Y_ALPHA];
-    q[pl->qe] = y[PLANT_Y_EPSILON];
     if (pl->par.fixed_aircraft) {
         for (int i = 0; i < 6; i++)
             u[ua + i] = 0.0;
@@ -255,10 +301,41 @@ template <class F> int guarded(plant *pl, const char *fn, F &&body)
     return PLANT_ERR_PLANT;
 }
 
-// ydot from the realized State (plant_deriv after enter()).
-int deriv_out(plant *pl, const double *y, const double R[9], double *ydot)
+// The default path's accelerations into pl->udot, from the State realized to Dynamics: the
+// gravity on the three bodies' CGs (g_S: in Simbody's Ground) and the loads as body and
+// mobility forces, as the reference path's force elements apply them, through Simbody's
+// articulated-body operator. Only Simbody's operator allocates (its own temporaries).
+void calc_udot(plant *pl)
 {
-    const Vector &ud = pl->s.getUDot();
+    const State &s = pl->s;
+    const plant_inputs &in = pl->in;
+    pl->mobility_forces = 0.0;
+    pl->body_forces = SpatialVec(Vec3(0), Vec3(0));
+    pl->mobility_forces[pl->ug] = in.tau_az; // the pins' mobility forces: torque and reaction
+    pl->mobility_forces[pl->ue] = in.tau_el;
+    const MobilizedBody *bodies[2] = {&pl->gim, &pl->ant};
+    const plant_body *mass[2] = {&pl->par.gimbal, &pl->par.antenna};
+    for (int b = 0; b < 2; b++) {
+        const Vec3 cg(mass[b]->cg[0], mass[b]->cg[1], mass[b]->cg[2]);
+        pl->matter.addInStationForce(s, bodies[b]->getMobilizedBodyIndex(), cg,
+                                     mass[b]->mass * pl->g_S, pl->body_forces);
+    }
+    if (!pl->par.fixed_aircraft) {
+        // at the aircraft CG (its body origin): weight, F_c + d - c_d v, and R_NB tau_c
+        const Rotation &R = pl->air.getBodyRotation(s);
+        const Vec3 &v = pl->air.getBodyOriginVelocity(s);
+        Vec3 f = Vec3(in.F_c[0] + in.d[0], in.F_c[1] + in.d[1], in.F_c[2] + in.d[2]) -
+                 pl->par.c_d * v + pl->par.aircraft.mass * pl->g_S;
+        Vec3 tq = R * Vec3(in.tau_c[0], in.tau_c[1], in.tau_c[2]);
+        pl->body_forces[pl->air.getMobilizedBodyIndex()] += SpatialVec(tq, f);
+    }
+    pl->matter.calcAccelerationIgnoringConstraints(s, pl->mobility_forces, pl->body_forces,
+                                                   pl->udot, pl->body_accelerations);
+}
+
+// ydot from the accelerations ud (Simbody's udot) and y.
+int deriv_out(plant *pl, const double *y, const double R[9], const Vector &ud, double *ydot)
+{
     const int ua = pl->ua;
     ydot[PLANT_Y_ALPHA] = y[PLANT_Y_ALPHA_DOT];
     ydot[PLANT_Y_EPSILON] = y[PLANT_Y_EPSILON_DOT];
@@ -288,23 +365,30 @@ int deriv_out(plant *pl, const double *y, const double R[9], double *ydot)
     return 0;
 }
 
-// The outputs from the State realized to Velocity (plant_query after enter()).
+// The outputs from the State realized to Velocity (plant_query after enter()). Simbody's
+// Ground is N, or B at the pose of y when the aircraft is welded (X_NS = (R_NS, p_NS); B is at
+// rest, so velocities in N are those in Simbody's Ground turned by R_NS).
 int query_out(plant *pl, const double *y, plant_outputs *out)
 {
     const State &s = pl->s;
-    const Transform &XB = pl->air.getBodyTransform(s);
-    const Transform &XG = pl->gim.getBodyTransform(s);
-    const Transform &XA = pl->ant.getBodyTransform(s);
+    const Transform X_NS(pl->R_NS, pl->p_NS);
+    const Rotation &R_NS = pl->R_NS;
+    const Transform XB = X_NS * pl->air.getBodyTransform(s);
+    const Transform XG = X_NS * pl->gim.getBodyTransform(s);
+    const Transform XA = X_NS * pl->ant.getBodyTransform(s);
     pose_out(XB, &out->aircraft);
     pose_out(XG, &out->gimbal);
     pose_out(XA, &out->antenna);
-    // Cardan angles from Simbody's R_NB (Z-Y-X extraction), kept continuous with y.
+    // Cardan angles from R_NB (Z-Y-X extraction), kept continuous with y.
     const Mat33 &R = XB.R().asMat33();
     double th = std::atan2(-R[2][0], std::sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]));
     out->theta = th;
     out->psi = unwrap_near(std::atan2(R[1][0], R[0][0]), y[PLANT_Y_PSI]);
     out->phi = unwrap_near(std::atan2(R[2][1], R[2][2]), y[PLANT_Y_PHI]);
-    const Vec3 wB = ~XB.R() * pl->air.getBodyAngularVelocity(s);
+    const Vec3 wN_B = R_NS * pl->air.getBodyAngularVelocity(s);
+    const Vec3 wN_G = R_NS * pl->gim.getBodyAngularVelocity(s);
+    const Vec3 wN_A = R_NS * pl->ant.getBodyAngularVelocity(s);
+    const Vec3 wB = ~XB.R() * wN_B;
     for (int i = 0; i < 3; i++)
         out->pqr[i] = wB[i];
     double rates[3];
@@ -317,14 +401,11 @@ int query_out(plant *pl, const double *y, plant_outputs *out)
     const Rotation RGA = ~XG.R() * XA.R();
     out->alpha = unwrap_near(std::atan2(RSG[1][0], RSG[0][0]), y[PLANT_Y_ALPHA]);
     out->epsilon = unwrap_near(std::atan2(RGA[0][2], RGA[0][0]), y[PLANT_Y_EPSILON]);
-    const Vec3 wN_B = pl->air.getBodyAngularVelocity(s);
-    const Vec3 wN_G = pl->gim.getBodyAngularVelocity(s);
-    const Vec3 wN_A = pl->ant.getBodyAngularVelocity(s);
     out->alpha_dot = dot(wN_G - wN_B, XB.R().z());
     out->epsilon_dot = dot(wN_A - wN_G, XG.R().y());
-    const Vec3 &v = pl->air.getBodyOriginVelocity(s);
-    const Vec3 c = pl->matter.calcSystemMassCenterLocationInGround(s);
-    const Vec3 vc = pl->matter.calcSystemMassCenterVelocityInGround(s);
+    const Vec3 v = R_NS * pl->air.getBodyOriginVelocity(s);
+    const Vec3 c = X_NS * pl->matter.calcSystemMassCenterLocationInGround(s);
+    const Vec3 vc = R_NS * pl->matter.calcSystemMassCenterVelocityInGround(s);
     for (int i = 0; i < 3; i++) {
         out->v_cg[i] = v[i];
         out->sys_cg[i] = c[i];
@@ -332,10 +413,13 @@ int query_out(plant *pl, const double *y, plant_outputs *out)
     }
     out->kinetic = pl->matter.calcKineticEnergy(s);
     out->potential = -pl->mass_total * pl->par.g * c[2];
+    // about Simbody's Ground origin in its frame; about N's origin: H_N = R H + p_NS x P_N
     const SpatialVec h = pl->matter.calcSystemMomentumAboutGroundOrigin(s);
+    const Vec3 P = R_NS * h[1];
+    const Vec3 H = R_NS * h[0] + pl->p_NS % P;
     for (int i = 0; i < 3; i++) {
-        out->H[i] = h[0][i];
-        out->P[i] = h[1][i];
+        out->H[i] = H[i];
+        out->P[i] = P[i];
     }
     return 0;
 }
@@ -344,11 +428,13 @@ int query_out(plant *pl, const double *y, plant_outputs *out)
 
 extern "C" {
 
-plant *plant_create(const plant_params *p, char *err, size_t errlen)
+namespace
+{
+plant *create(const plant_params *p, bool reference, char *err, size_t errlen)
 {
     if (plant_params_check(p, err, errlen) != 0) return nullptr;
     try {
-        return new plant(*p);
+        return new plant(*p, reference);
     } catch (const std::exception &e) {
         if (err && errlen)
             std::snprintf(err, errlen, "plant: Simbody model construction failed: %s", e.what());
@@ -356,6 +442,17 @@ plant *plant_create(const plant_params *p, char *err, size_t errlen)
         if (err && errlen) std::snprintf(err, errlen, "plant: Simbody model construction failed");
     }
     return nullptr;
+}
+} // namespace
+
+plant *plant_create(const plant_params *p, char *err, size_t errlen)
+{
+    return create(p, false, err, errlen);
+}
+
+plant *plant_create_reference(const plant_params *p, char *err, size_t errlen)
+{
+    return create(p, true, err, errlen);
 }
 
 void plant_destroy(plant *pl)
@@ -418,8 +515,11 @@ int plant_deriv(plant *pl, double t, const double *y, const plant_inputs *in, do
     (void)t; // autonomous model: every load comes in through in
     return guarded(pl, "plant_deriv", [&]() {
         double R[9];
-        int rc = enter(pl, y, in, Stage::Acceleration, R);
-        return rc != 0 ? rc : deriv_out(pl, y, R, ydot);
+        int rc = enter(pl, y, in, pl->reference ? Stage::Acceleration : Stage::Dynamics, R);
+        if (rc != 0) return rc;
+        if (pl->reference) return deriv_out(pl, y, R, pl->s.getUDot(), ydot);
+        calc_udot(pl);
+        return deriv_out(pl, y, R, pl->udot, ydot);
     });
 }
 
@@ -449,8 +549,8 @@ int plant_static_joint_torques(plant *pl, const double *y, double tau[2])
         const State &s = pl->s;
         const Vec3 pS = pl->gim.getBodyOriginLocation(s);
         const Vec3 zS = pl->air.getBodyRotation(s).z(), yG = pl->gim.getBodyRotation(s).y();
-        const Vec3 FG(0, 0, pl->par.gimbal.mass * pl->par.g);
-        const Vec3 FA(0, 0, pl->par.antenna.mass * pl->par.g);
+        const Vec3 FG = pl->par.gimbal.mass * pl->g_S; // gravity in Simbody's Ground
+        const Vec3 FA = pl->par.antenna.mass * pl->g_S;
         const Vec3 MA = (pl->ant.findMassCenterLocationInGround(s) - pS) % FA;
         const Vec3 MG = (pl->gim.findMassCenterLocationInGround(s) - pS) % FG;
         tau[0] = -dot(MG + MA, zS);

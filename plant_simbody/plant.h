@@ -107,6 +107,15 @@ typedef struct plant plant;
  * message in err (may be NULL). */
 plant *plant_create(const plant_params *p, char *err, size_t errlen);
 
+/* The same plant on the original path, as a reference for tests: Simbody's force subsystem
+ * (Force::UniformGravity and a Force::Custom with the loads), realize(Stage::Acceleration),
+ * and with fixed_aircraft the Free mobilizer locked (8 dof). plant_create's default path
+ * realizes to Stage::Dynamics only, applies gravity and the loads itself through
+ * SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints, and with fixed_aircraft welds
+ * the aircraft (2 dof); every function of this header gives the same values on both, to
+ * rounding (tests/plant/plant_fast_path.c). Returns NULL as plant_create does. */
+plant *plant_create_reference(const plant_params *p, char *err, size_t errlen);
+
 /* Free the plant; safe on NULL. */
 void plant_destroy(plant *pl);
 

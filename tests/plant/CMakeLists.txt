@@ -3,7 +3,7 @@ add_library(plant_testutil STATIC plant_testutil.c)
 target_link_libraries(plant_testutil PUBLIC scansim_plant ${MATH_LIBRARY})
 scansim_warnings(plant_testutil)
 
-foreach(t params cardan tumble freefall pendulum reaction drag loads fixed static)
+foreach(t params cardan tumble freefall pendulum reaction drag loads fixed static fast_path)
   scansim_add_test(NAME plant_${t} SOURCES plant_${t}.c LIBS plant_testutil)
 endforeach()
 
