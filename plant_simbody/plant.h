@@ -12,7 +12,7 @@
  * < 0 failure; the values are those of scn_status (ARGUMENT -1, PARAMETER -6, PLANT -9).
  * No C++ type or exception crosses this header. One plant object is not thread-safe;
  * separate objects are independent. The shim allocates nothing in plant_deriv() (Simbody's
- * realize makes two small allocations per call of its own: see docs/plant.md).
+ * forward-dynamics operator makes small allocations per call of its own: see docs/plant.md).
  */
 #ifndef SCANSIM_PLANT_SIMBODY_PLANT_H
 #define SCANSIM_PLANT_SIMBODY_PLANT_H
@@ -135,7 +135,7 @@ int plant_set_initial(const plant *pl, const plant_initial *ic, double *y, char 
  * non-finite value, < 0 on failure (|theta| > 89 deg, Simbody error): the message is then in
  * plant_last_error(). With fixed_aircraft the aircraft entries of ydot are 0 and the aircraft
  * velocity entries of y are ignored (taken as 0). All exceptions caught. The shim allocates
- * nothing; Simbody 3.7's realize itself makes two small heap allocations (docs/plant.md). */
+ * nothing; Simbody 3.7's operator itself makes 7 small heap allocations (docs/plant.md). */
 int plant_deriv(plant *pl, double t, const double *y, const plant_inputs *in, double *ydot);
 
 /* Pose of one body frame in N: origin (m) and R_N<body>, row-major (R[3*i+j]). */
