@@ -159,7 +159,9 @@ static void too_stiff(const char *axis, double t_min, double t_max, const char *
     assert_non_null(strstr(msg, signal));
     double t_named = strtod(strstr(msg, "t = ") + 4, NULL);
     assert_true(t_named >= t_min && t_named < t_max);
-    assert_true(t_fault >= t_min && t_fault <= t_named);
+    /* the message gives t to 9 significant digits (a relative rounding of at most 5e-9), and
+     * the run stops one step of ~1e-11 s before it: compare within that rounding */
+    assert_true(t_fault >= t_min && t_fault <= t_named * (1.0 + 5e-9));
     assert_true(wall < 60.0); /* unchecked it ran for more than 60 s and had not finished */
     snprintf(path, sizeof path, "%s/timeseries.csv", dir);
     check_table_up_to(path, t_fault);
