@@ -17,5 +17,7 @@ scansim_prelink_sundials(NAME scansim_sim OBJECTS scansim_sim_objs KEEP "scn_*" 
 set(SCN_SIM_PRELINKED ${SCN_SIM_PRELINKED} PARENT_SCOPE)
 add_library(scansim_sim STATIC ${SCN_SIM_PRELINKED})
 set_target_properties(scansim_sim PROPERTIES LINKER_LANGUAGE C)
+# LAPACK and BLAS: the Simbody engine's block LU (src/sb_linsol.c; Debian's SUNDIALS is built unoptimised)
+find_package(LAPACK REQUIRED)
 target_link_libraries(scansim_sim PUBLIC scansim_scene scansim_api scansim_servo scansim_plant
-  scansim_mission scansim_render scansim_bg ${MATH_LIBRARY} PRIVATE scansim_error)
+  scansim_mission scansim_render scansim_bg ${MATH_LIBRARY} PRIVATE scansim_error LAPACK::LAPACK)

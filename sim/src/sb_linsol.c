@@ -1,6 +1,6 @@
-/* The Simbody engine's linear solver: a dense LU (SUNDIALS' own denseGETRF/GETRS) of only the
- * coupled block of the Newton matrix A = I - gamma J, with the wall time of its factorisations
- * and solves added to the engine's profile (bench/ prints the split).
+/* The Simbody engine's linear solver: a dense LU (LAPACK's dgetf2, BLAS's dtrsv) of only the coupled
+ * block of the Newton matrix A = I - gamma J, with the wall time of its factorisations and
+ * solves added to the engine's profile (bench/ prints the split).
  *
  * Many columns of A are exactly a unit vector e_j: no right-hand side depends on state j (the
  * energy integrals; with the aircraft held fixed, its twelve states, whose derivatives are 0
@@ -11,23 +11,36 @@
  * n_r^2 + n_p n_r instead of n^2. The split is found anew at every setup, exactly (a column is
  * taken out only if it is exactly e_j, as I - gamma 0 is), so it is the same LU in exact
  * arithmetic for any Jacobian, difference quotients included; only the pivoting order of the
- * block may differ from a full LU's. */
+ * block may differ from a full LU's.
+ *
+ * LAPACK rather than SUNDIALS' SUNDlsMat_denseGETRF/GETRS: Debian's SUNDIALS 6 packages are
+ * compiled without optimisation (every variable goes through the stack), and those loops cost
+ * ~28 k instructions per solve of a 34 x 34; LAPACK (Debian's reference build, optimised)
+ * does the same partial-pivoting LU (docs/solver-speed.md). */
 #include <stdlib.h>
 #include <string.h>
 
-#include <sundials/sundials_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "sb_internal.h"
+
+/* LAPACK's unblocked LU with partial pivoting (dgetf2: for a few tens of rows the blocked,
+ * recursive dgetrf only adds calls), its row interchanges (dlaswp), and BLAS's triangular
+ * solve for one right-hand side (dtrsv; dgetrs would go through the matrix routine dtrsm).
+ * Fortran interface, column-major. */
+extern void dgetf2_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void dlaswp_(const int *n, double *a, const int *lda, const int *k1, const int *k2,
+                    const int *ipiv, const int *incx);
+extern void dtrsv_(const char *uplo, const char *trans, const char *diag, const int *n,
+                   const double *a, const int *lda, double *x, const int *incx);
 
 typedef struct sb_lu {
     sunindextype n;    /* size of A */
     sunindextype nr;   /* size of the coupled block */
     sunindextype *r;   /* [nr] indices of the coupled block, ascending */
     sunindextype *p;   /* [n - nr] indices of the unit columns, ascending */
-    sunindextype *piv; /* [n] pivots of the block's LU */
+    int *piv;          /* [n] pivots of the block's LU (LAPACK's, 1-based) */
     double *lu;        /* [n * n] the block's LU, column-major, nr x nr used */
-    double **col;      /* [n] column pointers into lu (SUNDIALS' dense routines take them) */
     double *xr;        /* [n] the block's right-hand side and solution */
     double *linear_s;  /* the profile's linear-algebra time (s) */
     sunindextype last_flag;
@@ -75,11 +88,13 @@ static int lu_setup(SUNLinearSolver S, SUNMatrix A)
     }
     c->nr = nr;
     for (sunindextype k = 0; k < nr; k++) {
-        c->col[k] = c->lu + k * nr;
+        double *dst = c->lu + k * nr;
         const double *src = a + c->r[k] * n;
-        for (sunindextype i = 0; i < nr; i++) c->col[k][i] = src[c->r[i]];
+        for (sunindextype i = 0; i < nr; i++) dst[i] = src[c->r[i]];
     }
-    c->last_flag = nr ? SUNDlsMat_denseGETRF(c->col, nr, nr, c->piv) : 0;
+    int m = (int)nr, info = 0;
+    if (m) dgetf2_(&m, &m, c->lu, &m, c->piv, &info);
+    c->last_flag = info; /* > 0: U(info, info) is exactly 0 */
     *c->linear_s += sb_now() - t0;
     return c->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
@@ -93,7 +108,12 @@ static int lu_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, su
     double *x = N_VGetArrayPointer(xv);
     const sunindextype n = c->n, nr = c->nr, np = n - nr;
     for (sunindextype k = 0; k < nr; k++) c->xr[k] = b[c->r[k]];
-    if (nr) SUNDlsMat_denseGETRS(c->col, nr, c->piv, c->xr);
+    int m = (int)nr, one = 1;
+    if (m) { /* x = U^-1 L^-1 P b */
+        dlaswp_(&one, c->xr, &m, &one, &m, c->piv, &one);
+        dtrsv_("L", "N", "U", &m, c->lu, &m, c->xr, &one);
+        dtrsv_("U", "N", "N", &m, c->lu, &m, c->xr, &one);
+    }
     /* x_p = b_p - A_pr x_r, before x is written (x and b may be one vector) */
     for (sunindextype m = 0; m < np; m++) {
         const sunindextype i = c->p[m];
@@ -116,7 +136,6 @@ static void lu_content_free(sb_lu *c)
     free(c->p);
     free(c->piv);
     free(c->lu);
-    free(c->col);
     free(c->xr);
     free(c);
 }
@@ -142,10 +161,9 @@ SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx)
         c->p = malloc(un * sizeof *c->p);
         c->piv = malloc(un * sizeof *c->piv);
         c->lu = malloc(un * un * sizeof *c->lu);
-        c->col = malloc(un * sizeof *c->col);
         c->xr = malloc(un * sizeof *c->xr);
     }
-    if (!c || !c->r || !c->p || !c->piv || !c->lu || !c->col || !c->xr) {
+    if (!c || !c->r || !c->p || !c->piv || !c->lu || !c->xr) {
         lu_content_free(c);
         if (S) SUNLinSolFreeEmpty(S);
         return NULL;
