@@ -81,8 +81,12 @@ typedef struct scene_scanner {
     double alpha_dot, epsilon_dot;  /* initial joint rates (rad/s) */
 } scene_scanner;
 
+/* servo.start: the servo states at t = 0 (docs/model.md section 7). */
+typedef enum scene_servo_start { SCENE_SERVO_START_REST = 0, SCENE_SERVO_START_TRIMMED = 1 } scene_servo_start;
+
 typedef struct scene_servo {
     srv_params azimuth, elevation;
+    int start; /* scene_servo_start */
 } scene_servo;
 
 typedef struct scene_environment {

@@ -156,6 +156,18 @@ int srv_axis_switch(const srv_params *p, srv_mode *mode, srv_mode new_mode, doub
  * is the load angle (not a state of the axis, kept for interface symmetry). */
 void srv_axis_rest_state(const srv_params *p, double theta_L, double tau_L_static, double *x);
 
+/* Trimmed state for initial conditions (docs/model.md section 7, `servo.start: trimmed`): the
+ * rest state's twist delta = tau_L_static / (N_2 k_s), rotor at rest, and the current, the
+ * error amplifier's integrator and the position integrator preset so that the axis holds that
+ * load: i = k_s delta / K_t (the motor torque balances the spring; i' = 0 with
+ * v_m = (R_dc + R_cs) i), x_ea = T_ea v_m / (A_p K_ea) (error amplifier input e = 0, x_ea' = 0),
+ * and in position mode u_i = G_cs R_cs i - (the control law with u_i = 0) at the inputs in, so
+ * that the command u equals the current sensor's voltage (clamped to +-u_i_max; in the other
+ * modes u_i stays 0). With the inputs of a load at rest on its demand x_ea', i' and omega_m'
+ * are then 0. x[SRV_NSTATE]; in may not be NULL. */
+void srv_axis_trim_state(const srv_params *p, srv_mode mode, double tau_L_static,
+                         const srv_inputs *in, double *x);
+
 /* Absolute tolerances a[SRV_NSTATE] of the axis states for an integrator, in their physical
  * units, from atol read as the accuracy wanted of the load's angle (rad) and rate (rad/s).
  * Each state is held to what that accuracy means where it acts: the twist delta and the

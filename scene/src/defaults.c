@@ -28,6 +28,7 @@ void scene_defaults(scn_scene *s)
     s->aircraft.initial.velocity[0] = 250.0;   /* 250 m/s north */
     srv_params_default_azimuth(&s->servo.azimuth);
     srv_params_default_elevation(&s->servo.elevation);
+    s->servo.start = SCENE_SERVO_START_REST;
     s->aircraft.control.attitude_wn = 1.5;
     s->aircraft.control.attitude_zeta = 0.8;
     s->aircraft.control.translation_wn = 0.3;

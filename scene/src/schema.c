@@ -116,9 +116,13 @@ static const scene_key servo_axis_keys[] = {
     SRV(T_bump, 0, "s", "decay time of the bumpless-transfer state"),
     END};
 
+static const char *const servo_starts[] = {"rest", "trimmed", NULL};
 static const scene_key servo_keys[] = {
     SEC(scene_servo, azimuth, servo_axis_keys, "azimuth axis"),
     SEC(scene_servo, elevation, servo_axis_keys, "elevation axis"),
+    ENUM(scene_servo, start, servo_starts,
+         "servo states at t = 0: rest (i = 0, integrators 0) or trimmed (current and integrators "
+         "holding the initial static load)"),
     END};
 
 static const char *const axis_demand_types[] = {"fixed", "steps", "scan", NULL};

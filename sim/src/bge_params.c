@@ -148,9 +148,20 @@ int bge_rest_servos(bge_engine *e, scn_error *err)
     }
     const srv_params *p[2] = {&s->servo.azimuth, &s->servo.elevation};
     const double th[2] = {y[PLANT_Y_ALPHA], y[PLANT_Y_EPSILON]};
+    /* a trimmed start needs the servos' inputs at t = 0: the shared controls there, as the
+     * Simbody engine evaluates them */
+    sim_controls c0;
+    if (s->servo.start == SCENE_SERVO_START_TRIMMED) {
+        double xc0[SIM_MAX_CSTATES] = {0};
+        sim_controls_initial(e->sim, y, xc0);
+        sim_controls_eval(e->sim, 0.0, y, xc0, &c0);
+    }
     for (int a = 0; a < 2; a++) {
         double x[SRV_NSTATE];
-        srv_axis_rest_state(p[a], th[a], tau[a], x);
+        if (s->servo.start == SCENE_SERVO_START_TRIMMED)
+            srv_axis_trim_state(p[a], e->sim->disc.mode[a], tau[a], &c0.in[a], x);
+        else
+            srv_axis_rest_state(p[a], th[a], tau[a], x);
         const char *ax = a ? "el" : "az";
         char nm[32];
         int rc = 0;
@@ -162,6 +173,8 @@ int bge_rest_servos(bge_engine *e, scn_error *err)
         rc |= bg_sim_set_state(e->s, nm, 0, p[a]->J_m * x[SRV_OMEGA_M]);
         snprintf(nm, sizeof nm, "%s_C_1", ax);
         rc |= bg_sim_set_state(e->s, nm, 0, x[SRV_DELTA]);
+        snprintf(nm, sizeof nm, "%s_u_i", ax);
+        rc |= bg_sim_set_state(e->s, nm, 0, x[SRV_U_I]);
         if (rc)
             return scn_error_set(err, SCN_ERR_INPUT, e->model_path, 0, nm,
                                  "cannot set the servo's rest state in the graph");

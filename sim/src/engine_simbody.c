@@ -194,7 +194,8 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
 }
 
 /* The scene's initial state: plant, servos at rest with their gearbox springs holding the
- * static gravity loads (docs/model.md, initial conditions), the plan's initial states. */
+ * static gravity loads, or trimmed (servo.start; docs/model.md, initial conditions), the plan's
+ * initial states. */
 static int sb_initial_state(sb_engine *e, scn_error *err)
 {
     scn_sim *sim = e->sim;
@@ -211,6 +212,15 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     srv_axis_rest_state(&s->servo.azimuth, y[PLANT_Y_ALPHA], tau_static[0], y + SB_Y_AZ);
     srv_axis_rest_state(&s->servo.elevation, y[PLANT_Y_EPSILON], tau_static[1], y + SB_Y_EL);
     sim_controls_initial(sim, y, y + SB_Y_C);
+    if (s->servo.start == SCENE_SERVO_START_TRIMMED) {
+        /* the servos' inputs at t = 0 (demand, disturbance estimate) from the shared controls */
+        sb_eval ev;
+        if (sb_eval_controls(e, 0.0, y, &ev, NULL) != 0)
+            return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start", "%s", sim->message);
+        for (int a = 0; a < 2; a++)
+            srv_axis_trim_state(axis_params(e, a), sim->disc.mode[a], tau_static[a], &ev.c.in[a],
+                                y + sb_base[a]);
+    }
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
     if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)

@@ -11,3 +11,6 @@ scansim_add_test(NAME sim_jacobian_agree SOURCES sim_jacobian_agree.c LIBS scans
 target_compile_definitions(sim_jacobian_agree PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A stretch of the one-hour flight: memory, speed and energy over time (bench/long_flight.c: the hour)
 scansim_add_test(NAME sim_long_flight SOURCES sim_long_flight.c LIBS scansim_capi)
+# servo.start: trimmed, an equilibrium start on both engines (issue 15)
+scansim_add_test(NAME sim_trimmed_start SOURCES sim_trimmed_start.c LIBS scansim_capi)
+target_compile_definitions(sim_trimmed_start PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
