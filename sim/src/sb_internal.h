@@ -11,8 +11,10 @@
  *   [e->y_e, e->ny)                 energy integrals (electrical input, control work, drag
  *                                   work, disturbance work, servo dissipation, work of the
  *                                   servo torques on the bodies)
- * (This order is deliberate: with the energy integrals last, maneuver-hold takes 2089 steps;
- * with them before the plan's states, 2201, the dense LU pivoting in another order.) */
+ * (With the full dense LU the order mattered: energy integrals last, 2089 steps of
+ * maneuver-hold; before the plan's states, 2201, the pivoting in another order. The block LU of
+ * sb_linsol.c splits the energy columns, exactly unit vectors, off before factorising, so their
+ * place no longer enters the pivoting; the order of the coupled states still does.) */
 #ifndef SCANSIM_SIM_SB_INTERNAL_H
 #define SCANSIM_SIM_SB_INTERNAL_H
 
