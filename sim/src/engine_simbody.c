@@ -14,7 +14,6 @@
 #include <time.h>
 
 #include <cvode/cvode.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "numerics/num_nvector.h"
@@ -140,7 +139,6 @@ static void sb_destroy(void *self)
     if (!e) return;
     if (e->cvode) CVodeFree(&e->cvode);
     if (e->LS) SUNLinSolFree(e->LS);
-    if (e->dense_LS) SUNLinSolFree(e->dense_LS);
     if (e->A) SUNMatDestroy(e->A);
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);
@@ -175,8 +173,7 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     memset(N_VGetArrayPointer(e->y), 0, e->ny * sizeof(double));
     e->cvode = CVodeCreate(CV_BDF, e->ctx);
     e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
-    e->dense_LS = e->A ? SUNLinSol_Dense(e->y, e->A, e->ctx) : NULL;
-    e->LS = e->dense_LS ? sb_timed_linsol(e->dense_LS, &e->prof.linear, e->ctx) : NULL;
+    e->LS = sb_linsol_create(e->ny, &e->prof.linear, e->ctx);
     if (!e->cvode || !e->A || !e->LS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
     int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);
@@ -202,7 +199,8 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
 }
 
 /* The scene's initial state: plant, servos at rest with their gearbox springs holding the
- * static gravity loads (docs/model.md, initial conditions), the plan's initial states. */
+ * static gravity loads, or trimmed (servo.start; docs/model.md, initial conditions), the plan's
+ * initial states. */
 static int sb_initial_state(sb_engine *e, scn_error *err)
 {
     scn_sim *sim = e->sim;
@@ -219,6 +217,15 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     srv_axis_rest_state(&s->servo.azimuth, y[PLANT_Y_ALPHA], tau_static[0], y + SB_Y_AZ);
     srv_axis_rest_state(&s->servo.elevation, y[PLANT_Y_EPSILON], tau_static[1], y + SB_Y_EL);
     sim_controls_initial(sim, y, y + SB_Y_C);
+    if (s->servo.start == SCENE_SERVO_START_TRIMMED) {
+        /* the servos' inputs at t = 0 (demand, disturbance estimate) from the shared controls */
+        sb_eval ev;
+        if (sb_eval_controls(e, 0.0, y, &ev, NULL) != 0)
+            return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start", "%s", sim->message);
+        for (int a = 0; a < 2; a++)
+            srv_axis_trim_state(axis_params(e, a), sim->disc.mode[a], tau_static[a], &ev.c.in[a],
+                                y + sb_base[a]);
+    }
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
     if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
