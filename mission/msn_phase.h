@@ -52,6 +52,7 @@ typedef struct msn_phase_event {
     int direction;    /* roots: +1 it rose through 0 (the condition begins), -1 it fell */
     double range;     /* range at the event (m), for the reason text */
     double elevation; /* line-of-sight elevation at the event (rad), for the reason text */
+    int dwell_armed;  /* 1 while a dwell timer runs (a detection already began) */
 } msn_phase_event;
 
 typedef struct msn_phase_result {

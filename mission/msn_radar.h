@@ -42,6 +42,8 @@ typedef struct msn_los {
     double elevation_rate; /* joint rate epsilon' keeping it there (rad/s) */
     double boresight[3];   /* the antenna's boresight at the measured alpha, epsilon, in S */
     double off_boresight;  /* angle between boresight and line of sight (rad), [0, pi] */
+    double beam_closing;   /* d/dt cos(off_boresight) (1/s): > 0 while the boresight closes on
+                              the line of sight; its fall through 0 is the closest approach */
 } msn_los;
 
 /* The root functions, in the order the simulation should process simultaneous crossings
@@ -54,7 +56,11 @@ typedef enum msn_root {
     MSN_ROOT_RANGE = 2,      /* > 0 within detection range: (range_max - range) / range_max */
     MSN_ROOT_BEAM = 3,       /* > 0 inside the beam: cos(off_boresight) - cos(beam_half_angle) */
     MSN_ROOT_SHOOT = 4,      /* > 0 within shooting range: (shoot_range - range) / shoot_range */
-    MSN_ROOT_COUNT = 5
+    MSN_ROOT_APPROACH = 5,   /* > 0 while the boresight closes on the line of sight
+                                (beam_closing); it falls through 0 at the closest approach, where
+                                a pass that began and ended inside one integrator step, so that
+                                MSN_ROOT_BEAM never changed sign at a step's end, is caught */
+    MSN_ROOT_COUNT = 6
 } msn_root;
 
 /* Condition bits: bit k set when root function k is > 0. */
@@ -63,7 +69,8 @@ enum {
     MSN_IN_FIELD = 1u << MSN_ROOT_FIELD,
     MSN_IN_RANGE = 1u << MSN_ROOT_RANGE,
     MSN_IN_BEAM = 1u << MSN_ROOT_BEAM,
-    MSN_IN_SHOOT = 1u << MSN_ROOT_SHOOT
+    MSN_IN_SHOOT = 1u << MSN_ROOT_SHOOT,
+    MSN_CLOSING = 1u << MSN_ROOT_APPROACH
 };
 
 /* The defaults above (docs/model.md section 6). p must not be NULL. */

@@ -118,6 +118,14 @@ static void searching(msn_phase phase, const msn_phase_event *ev, unsigned flags
             detect(o, phase, ev->range, r, pp, 1);
         return;
     }
+    if (ev->id == MSN_ROOT_APPROACH) {
+        /* the closest approach of a pass: still searching with the target detectable here
+         * means the pass began inside one integrator step (the beam root never changed sign at
+         * a step's end); a dwell already running was begun by the beam root itself */
+        if (ev->direction < 0 && msn_radar_detectable(flags) && !ev->dwell_armed)
+            detect(o, phase, ev->range, r, pp, 0);
+        return;
+    }
     const unsigned bit = 1u << ev->id, before = ev->direction > 0 ? flags & ~bit : flags | bit;
     const int now = msn_radar_detectable(flags), was = msn_radar_detectable(before);
     if (now && !was) detect(o, phase, ev->range, r, pp, 0);

@@ -76,6 +76,14 @@ void msn_los_eval(const msn_kin *k, const msn_point *tg, msn_los *o)
     double c[3];
     msn_cross(o->boresight, d, c);
     o->off_boresight = atan2(msn_norm(c), msn_dot(o->boresight, d));
+    /* cos(off) = b.d / r, all in S: b turns with the joint rates only, d' is seen from S */
+    const double b_dot[3] = {-sa * ce * k->alpha_dot - ca * se * k->epsilon_dot,
+                             ca * ce * k->alpha_dot - sa * se * k->epsilon_dot,
+                             -ce * k->epsilon_dot};
+    o->beam_closing = o->range > 0 ? (msn_dot(b_dot, d) + msn_dot(o->boresight, dd)) / o->range -
+                                         msn_dot(o->boresight, d) * o->range_rate /
+                                             (o->range * o->range)
+                                   : 0.0;
 }
 
 void msn_radar_roots(const msn_radar_params *p, const msn_los *los, double g[MSN_ROOT_COUNT])
@@ -93,6 +101,7 @@ void msn_radar_roots(const msn_radar_params *p, const msn_los *los, double g[MSN
     g[MSN_ROOT_RANGE] = (p->range_max - los->range) / p->range_max;
     g[MSN_ROOT_BEAM] = msn_dot(los->boresight, d) / r - cos(p->beam_half_angle);
     g[MSN_ROOT_SHOOT] = (p->shoot_range - los->range) / p->shoot_range;
+    g[MSN_ROOT_APPROACH] = los->beam_closing;
 }
 
 unsigned msn_radar_flags(const msn_radar_params *p, const msn_los *los)

@@ -46,7 +46,12 @@ void sim_controls_initial(const struct scn_sim *sim, const double *phys, double 
 
 void sim_controls_roots(const struct scn_sim *sim, const sim_controls *c, double *g)
 {
-    if (sim->mission) msn_radar_roots(&sim->mission->radar, &c->los, g);
+    if (!sim->mission) return;
+    msn_radar_roots(&sim->mission->radar, &c->los, g);
+    /* the closest approach only matters while searching: tracking, the boresight follows the
+     * line of sight and beam_closing hovers about 0, so the root is held off (every phase
+     * change restarts the integrator, which starts its roots afresh) */
+    if (msn_phase_is_tracking(sim->mission->phase)) g[MSN_ROOT_APPROACH] = 1.0;
 }
 
 void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, const double *xc,

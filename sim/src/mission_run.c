@@ -121,7 +121,8 @@ static int transition(scn_sim *sim, int is_timer, int id, int direction)
     sim_mission *m = sim->mission;
     sim_controls c;
     controls_now(sim, &c);
-    msn_phase_event ev = {is_timer, id, direction, c.los.range, c.los.elevation};
+    msn_phase_event ev = {is_timer, id, direction, c.los.range, c.los.elevation,
+                          m->timer_armed[MSN_TIMER_DWELL]};
     msn_phase_result res;
     if (msn_phase_transition(m->phase, &ev, msn_radar_flags(&m->radar, &c.los), &m->radar,
                              &sim->scene.mission, &res))

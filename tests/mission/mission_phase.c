@@ -127,6 +127,42 @@ static void test_pure_and_arguments(void **state)
     assert_false(a.changed);
 }
 
+/* The closest-approach root: while searching, a target detectable at the nearest point of a
+ * pass is detected there (the pass began inside one integrator step, so the beam root never
+ * fired); not when the root rises, not with a dwell already begun by the beam root, not when
+ * the target is outside the beam, and never while tracking. */
+static void test_closest_approach(void **state)
+{
+    (void)state;
+    msn_phase_params pp;
+    msn_radar_params rp;
+    msn_phase_params_default(&pp);
+    msn_radar_params_default(&rp);
+    msn_phase_result o;
+    msn_phase_event ev = {0, MSN_ROOT_APPROACH, -1, 9000, 0, 0};
+    assert_int_equal(msn_phase_transition(MSN_PHASE_SEARCH, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_int_equal(o.phase, MSN_PHASE_TRACK);
+    assert_non_null(strstr(o.reason, "detected"));
+    assert_int_equal(msn_phase_transition(MSN_PHASE_ORBIT, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_int_equal(o.phase, MSN_PHASE_TRACK);
+    assert_int_equal(msn_phase_transition(MSN_PHASE_SEARCH, &ev, SEEN & ~MSN_IN_BEAM, &rp, &pp, &o), 0);
+    assert_false(o.changed);
+    ev.direction = +1;
+    assert_int_equal(msn_phase_transition(MSN_PHASE_SEARCH, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_false(o.changed);
+    ev.direction = -1, ev.dwell_armed = 1, rp.dwell = 0.2;
+    assert_int_equal(msn_phase_transition(MSN_PHASE_SEARCH, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_false(o.changed);
+    assert_string_equal(o.reason, "");
+    ev.dwell_armed = 0; /* a pass missed inside one step starts the dwell at its nearest point */
+    assert_int_equal(msn_phase_transition(MSN_PHASE_SEARCH, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_int_equal(o.phase, MSN_PHASE_SEARCH);
+    assert_int_equal(o.timer[MSN_TIMER_DWELL], MSN_TIMER_START);
+    rp.dwell = 0;
+    assert_int_equal(msn_phase_transition(MSN_PHASE_PURSUIT, &ev, SEEN, &rp, &pp, &o), 0);
+    assert_false(o.changed);
+}
+
 static void test_names(void **state)
 {
     (void)state;
@@ -158,6 +194,7 @@ int main(void)
         cmocka_unit_test(test_table),
         cmocka_unit_test(test_pure_and_arguments),
         cmocka_unit_test(test_names),
+        cmocka_unit_test(test_closest_approach),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

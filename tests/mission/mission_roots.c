@@ -73,6 +73,52 @@ static void test_beam_and_azimuth_travel(void **state)
     assert_true(root_at(&p, crossing, MSN_ROOT_FIELD, 30) > 0); /* > 0 inside */
 }
 
+/* The closest-approach root: a scanner sweeping in azimuth at 90 deg/s past a target fixed
+ * 8 km ahead and 300 m to its right. Its value is d/dt cos(off_boresight): a central difference
+ * of cos(off) over +-1e-6 s, with a slow elevation nod so that both joint rates count, agrees
+ * to 1e-6 relative (the difference's truncation error is ~h^2 times the third derivative,
+ * ~1e-12 of the value here; a wrong sign or a missing term is off by order 1). Without the nod,
+ * the nearest point is where alpha equals the target's azimuth from the scanner origin,
+ * atan(300 / 8000) (r_S lies along the line to the target's x), and bisection of the root
+ * must land on it to 1e-9 s. */
+#define SWEEP_RATE (90.0 * 3.14159265358979323846 / 180.0)
+static double nod_rate;
+static void sweep_past(double t, msn_kin *k, msn_point *tg)
+{
+    *k = kin_level();
+    k->alpha = -0.5 + SWEEP_RATE * t;
+    k->alpha_dot = SWEEP_RATE;
+    k->epsilon = nod_rate * t, k->epsilon_dot = nod_rate;
+    memset(tg, 0, sizeof *tg);
+    tg->pos[0] = 5.8 + X_AHEAD, tg->pos[1] = 300.0, tg->pos[2] = 0.4;
+}
+
+static void test_closest_approach(void **state)
+{
+    (void)state;
+    msn_radar_params p;
+    msn_radar_params_default(&p);
+    nod_rate = 0.01;
+    for (double t = 0.1; t < 1.0; t += 0.15) {
+        msn_kin k;
+        msn_point tg;
+        msn_los l, lm, lp;
+        const double h = 1e-6;
+        sweep_past(t, &k, &tg), msn_los_eval(&k, &tg, &l);
+        sweep_past(t - h, &k, &tg), msn_los_eval(&k, &tg, &lm);
+        sweep_past(t + h, &k, &tg), msn_los_eval(&k, &tg, &lp);
+        const double fd = (cos(lp.off_boresight) - cos(lm.off_boresight)) / (2 * h);
+        print_message("  t %.2f: beam_closing %.9e, difference %.9e\n", t, l.beam_closing, fd);
+        assert_true(fabs(l.beam_closing - fd) <= 1e-6 * fabs(fd) + 1e-12);
+    }
+    nod_rate = 0.0;
+    const double t_c = (atan(300.0 / X_AHEAD) + 0.5) / SWEEP_RATE;
+    assert_true(root_at(&p, sweep_past, MSN_ROOT_APPROACH, 0.2) > 0); /* closing */
+    const double b = bisect(&p, sweep_past, MSN_ROOT_APPROACH, 0.2, 0.8);
+    print_message("  closest approach at %.12f s (analytic %.12f)\n", b, t_c);
+    assert_true(fabs(b - t_c) < 1e-9);
+}
+
 /* A target climbing vertically 5 km ahead of the scanner at 300 m/s from the scanner's
  * height: elevation atan(300 t / 5000) crosses the 60 deg travel at t = 5000 tan 60 / 300. */
 static void climbing(double t, msn_kin *k, msn_point *tg)
@@ -185,6 +231,7 @@ int main(void)
         cmocka_unit_test(test_beam_and_azimuth_travel), cmocka_unit_test(test_elevation_travel),
         cmocka_unit_test(test_dead_angle_below),        cmocka_unit_test(test_ranges),
         cmocka_unit_test(test_bad_parameters),
+        cmocka_unit_test(test_closest_approach),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
