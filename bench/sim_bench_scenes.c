@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "bench_clock.h"
+#include "sampled_input.h"
 
 #include "scansim/scansim.h"
 
@@ -33,27 +34,9 @@ typedef struct run_figures {
     scn_stats st; /* of the median run */
 } run_figures;
 
-/* A discrete PID on the azimuth axis at 2 kHz: examples/pid_2khz.c's law (16-bit resolver). */
-typedef struct pid {
-    double kp, ki, kd, beta, T, integral;
-} pid;
-
-static int pid_step(const scn_sensors *s, double *u, void *user)
-{
-    pid *c = user;
-    const double q = 2.0 * 3.14159265358979323846 / 65536.0;
-    double a = q * floor(s->alpha / q + 0.5);
-    double v = c->kp * (c->beta * s->alpha_d - a) + c->ki * c->integral - c->kd * s->alpha_tach;
-    if (v > 10.0) v = 10.0;
-    else if (v < -10.0) v = -10.0;
-    else c->integral += (s->alpha_d - a) * c->T;
-    *u = v;
-    return 0;
-}
-
-/* Run scene RUNS times; outputs into dir if dir is not NULL; the PID on azimuth if pid_on.
+/* Run scene RUNS times; outputs into dir if dir is not NULL.
  * Returns 0 or 1 (message printed). */
-static int measure(const scn_scene *scene, const char *dir, int pid_on, run_figures *out)
+static int measure(const scn_scene *scene, const char *dir, run_figures *out)
 {
     double wall[RUNS];
     scn_stats st[RUNS];
@@ -68,8 +51,6 @@ static int measure(const scn_scene *scene, const char *dir, int pid_on, run_figu
             scn_sim_destroy(sim);
             return 1;
         }
-        pid c = {.kp = 80.0, .ki = 400.0, .kd = 5.0, .beta = 0.5, .T = 1.0 / 2000.0};
-        if (pid_on) scn_sim_set_controller(sim, SCN_AXIS_AZIMUTH, pid_step, 2000.0, &c);
         scn_sim_set_results(sim, res);
         int rc = scn_sim_run_until(sim, scn_scene_until(scene), &err);
         if (res && scn_results_close(res, sim, rc, rc ? err.message : NULL, bench_now() - t0, &err))
@@ -189,7 +170,7 @@ int main(int argc, char **argv)
         const char *jac_text[2] = {"structured", "difference"};
         for (int j = 0; j < 2 && !bad; j++) {
             scn_scene_set_text(scene, "solver.jacobian", jac_text[1 - j], &err);
-            bad = measure(scene, NULL, 0, j ? &plain : &dq);
+            bad = measure(scene, NULL, j ? &plain : &dq);
         }
         if (bad) break;
         print_row(scn_scene_name(scene), "difference", T, &dq);
@@ -202,11 +183,11 @@ int main(int argc, char **argv)
         for (int k = 0; k < 4 && !bad; k++) {
             run_figures one;
             for (int o = 0; o < 4; o++) scn_scene_set(scene, kinds[o], o == k, &err);
-            bad = measure(scene, dir, 0, &one);
+            bad = measure(scene, dir, &one);
             alone[k] = one.wall - plain.wall;
         }
         for (int o = 0; o < 4; o++) scn_scene_set(scene, kinds[o], 1, &err);
-        if (!bad) bad = measure(scene, dir, 0, &outs);
+        if (!bad) bad = measure(scene, dir, &outs);
         if (!bad)
             printf("%-14s outputs over the run alone (+ms): timeseries.csv %.1f, events.csv %.1f, "
                    "summary.json %.1f, plots %.1f; all (the defaults) %.4f s (%.0fx real time, "
@@ -214,15 +195,8 @@ int main(int argc, char **argv)
                    scn_scene_name(scene), 1e3 * alone[0], 1e3 * alone[1], 1e3 * alone[2],
                    1e3 * alone[3], outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall));
         if (!bad) bad = measure_cli(scn_scene_name(scene), path, dir, T);
-        if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step")) {
-            run_figures pidf;
-            bad = measure(scene, NULL, 1, &pidf);
-            if (!bad)
-                printf("%-14s 2 kHz PID on azimuth (examples/pid_2khz.c): %.4f s, %ld steps, %ld rhs, "
-                       "%ld Jacobians: %.2f x the built-in control\n",
-                       scn_scene_name(scene), pidf.wall, pidf.st.steps, pidf.st.rhs_evals,
-                       pidf.st.jac_evals, pidf.wall / plain.wall);
-        }
+        if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step"))
+            bad = bench_sampled_compare(scene, plain.wall, RUNS);
         scn_scene_free(scene);
     }
     char cmd[128];

@@ -140,6 +140,7 @@ static void sb_destroy(void *self)
     if (e->cvode) CVodeFree(&e->cvode);
     if (e->LS) SUNLinSolFree(e->LS);
     if (e->A) SUNMatDestroy(e->A);
+    if (e->kept.J) SUNMatDestroy(e->kept.J);
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);
     if (e->scratch) N_VDestroy(e->scratch);
@@ -174,7 +175,8 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     e->cvode = CVodeCreate(CV_BDF, e->ctx);
     e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
     e->LS = sb_linsol_create(e->ny, &e->prof.linear, e->ctx);
-    if (!e->cvode || !e->A || !e->LS)
+    e->kept.J = SUNDenseMatrix(e->ny, e->ny, e->ctx);
+    if (!e->cvode || !e->A || !e->LS || !e->kept.J)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
     int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);
     rc |= CVodeSetUserData(e->cvode, e);
@@ -228,6 +230,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     }
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
+    e->kept.valid = 0;
     if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
     return SCN_OK;
@@ -270,6 +273,7 @@ static void sb_harvest(void *self, scn_stats *acc)
     }
     const sb_profile *p = &e->prof, *seen = &e->prof_seen;
     acc->plant_evals += p->plant_evals - seen->plant_evals;
+    acc->jac_evals -= p->jac_reused - seen->jac_reused; /* formed, not kept */
     acc->time_plant += p->plant - seen->plant;
     acc->time_controls += p->controls - seen->controls;
     acc->time_linear += p->linear - seen->linear;
@@ -284,6 +288,7 @@ static int sb_restart(void *self, double t)
     sb_engine *e = self;
     sb_harvest(e, &e->sim->stats);
     memset(e->cv_seen, 0, sizeof e->cv_seen);
+    e->kept.after_restart = 1;
     if (CVodeReInit(e->cvode, t, e->y) != CV_SUCCESS) {
         snprintf(e->sim->message, sizeof e->sim->message, "CVodeReInit failed at t = %.9g s", t);
         return SCN_ERR_SOLVER;
@@ -449,13 +454,16 @@ static int sb_switch_mode(void *self, int a, srv_mode want)
     double *y = N_VGetArrayPointer(e->y);
     sb_eval ev;
     sb_eval_model(e, e->sim->t, y, &ev, NULL);
-    return srv_axis_switch(axis_params(e, a), &e->sim->disc.mode[a], want, y + sb_base[a], &ev.c.in[a]);
+    int switched = srv_axis_switch(axis_params(e, a), &e->sim->disc.mode[a], want, y + sb_base[a], &ev.c.in[a]);
+    if (switched) e->kept.valid = 0; /* the equations and the bumpless state change */
+    return switched;
 }
 
 static void sb_set_external(void *self, int a, int on)
 {
     sb_engine *e = self;
     double *x = N_VGetArrayPointer(e->y) + sb_base[a];
+    e->kept.valid = 0;
     if (on) x[SRV_U_I] = x[SRV_X_B] = 0.0; /* the amplifier sees exactly the user's command */
 }
 
@@ -476,6 +484,7 @@ static int sb_set_state(void *self, const double *y)
         return SCN_ERR_PLANT;
     }
     memcpy(N_VGetArrayPointer(e->y), y, e->ny * sizeof *y);
+    e->kept.valid = 0;
     return SCN_OK;
 }
 

@@ -41,7 +41,19 @@ typedef struct sb_profile {
     double controls;    /* in the shared controls and both servo axes (sb_eval_controls) */
     double linear;      /* in the linear solver's factorisations and solves */
     double jacobian;    /* in the Jacobian function, without its plant and controls parts */
+    long jac_reused;    /* Jacobian calls answered with the kept matrix (sb_kept_jacobian) */
 } sb_profile;
+
+/* The last structured Jacobian, kept across a restart at a user controller's sample: the
+ * held command is an input, not a state, so df/dy does not jump with it (only the clamps
+ * depend on it, and a stale matrix only slows Newton: CVODE then asks again). */
+typedef struct sb_kept_jacobian {
+    SUNMatrix J;              /* NULL if not allocated */
+    int valid;                /* J holds a Jacobian that may be reused */
+    int after_restart;        /* the next Jacobian call is the first since a restart */
+    long step;                /* the total step count when it was formed */
+    sim_discrete disc;        /* the discrete state then, u_ext zeroed */
+} sb_kept_jacobian;
 
 typedef struct sb_engine {
     scn_sim *sim;
@@ -59,6 +71,7 @@ typedef struct sb_engine {
     long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
     double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
     sb_profile prof, prof_seen;
+    sb_kept_jacobian kept;    /* the last structured Jacobian, for the restarts at samples */
 } sb_engine;
 
 /* Everything one model evaluation computes. */

@@ -22,7 +22,9 @@
  *     matrix is an approximation anyway), at no cost in accuracy: the error test judges the
  *     solution, not the Jacobian. tests/sim/sim_jacobian_agree.c compares the results and
  *     the step counts with the difference-quotient Jacobian.
- * The energy columns are zero (nothing depends on the energy integrals). */
+ * The energy columns are zero (nothing depends on the energy integrals).
+ * After a restart at a user controller's sample the last matrix is reused (sb_kept_jacobian):
+ * at 2 kHz that saves two Jacobians in three (docs/solver-speed.md, "User controllers"). */
 #include <math.h>
 #include <string.h>
 
@@ -67,6 +69,48 @@ static void loads_vector(const plant_inputs *in, double v[PLANT_NLOAD])
     }
 }
 
+/* The steps taken since the simulation started (the harvested ones and CVODE's since its
+ * last ReInit). */
+static long total_steps(const sb_engine *e)
+{
+    long nst = 0;
+    CVodeGetNumSteps(e->cvode, &nst);
+    return e->sim->stats.steps + nst - e->cv_seen[0];
+}
+
+/* The discrete state with the user controllers' held commands zeroed into *out. */
+static void discrete_but_inputs(const scn_sim *sim, sim_discrete *out)
+{
+    memcpy(out, &sim->disc, sizeof *out);
+    out->u_ext[0] = out->u_ext[1] = 0.0;
+}
+
+/* The first Jacobian call after a restart may take the kept matrix if nothing but a held
+ * command changed and it is younger than CVODE's own limit between two Jacobians (51 steps,
+ * CVLS_MSBJ): the matrix a run without restarts would still be using. */
+static int reuse_kept(sb_engine *e, SUNMatrix J)
+{
+    sb_kept_jacobian *k = &e->kept;
+    const int first = k->after_restart;
+    k->after_restart = 0;
+    if (!first || !k->valid || !k->J || e->sim->mission || total_steps(e) - k->step >= 51) return 0;
+    sim_discrete now;
+    discrete_but_inputs(e->sim, &now);
+    if (memcmp(&now, &k->disc, sizeof now) != 0) return 0;
+    if (SUNMatCopy(k->J, J) != 0) return 0;
+    e->prof.jac_reused++;
+    return 1;
+}
+
+/* Keep J (just formed) for the restarts to come. */
+static void keep(sb_engine *e, SUNMatrix J)
+{
+    sb_kept_jacobian *k = &e->kept;
+    k->valid = k->J && SUNMatCopy(J, k->J) == 0;
+    k->step = total_steps(e);
+    discrete_but_inputs(e->sim, &k->disc);
+}
+
 int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user_data,
                 N_Vector tmp1, N_Vector tmp2, N_Vector tmp3)
 {
@@ -78,6 +122,10 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
     double *yp = N_VGetArrayPointer(tmp1), *c0 = N_VGetArrayPointer(tmp2);
     double *ewt = N_VGetArrayPointer(tmp3);
     const int fixed = e->sim->scene.aircraft.fixed;
+    if (reuse_kept(e, J)) {
+        e->prof.jacobian += sb_now() - t_start;
+        return 0;
+    }
     SUNMatZero(J);
 
     /* the cheap part and the torques at y; the weights set the increments as CVODE's own
@@ -133,6 +181,7 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
         for (int k = 0; k < 3; k++) SM_ELEMENT_D(J, PLANT_Y_X + k, PLANT_Y_VX + k) = 1.0;
         cardan_rows(y, J);
     }
+    keep(e, J);
     e->prof.jacobian += sb_now() - t_start - (e->prof.plant + e->prof.controls - inner0);
     return 0;
 }
