@@ -44,37 +44,67 @@ static int record(const scn_sensors *s, void *user)
     return 0;
 }
 
+/* The PID, recording its commands into u; or, if replay, the recorded commands played back
+ * (the same input for another integrator: its difference from the reference is then the
+ * integration error alone, not a resolver step taken one sample earlier or later). */
+typedef struct commands {
+    bench_pid pid;
+    double *u;
+    int n, cap, replay;
+} commands;
+
+static int command(const scn_sensors *s, double *u, void *user)
+{
+    commands *c = user;
+    if (c->replay) {
+        *u = c->n < c->cap ? c->u[c->n] : c->u[c->cap - 1];
+        c->n++;
+        return 0;
+    }
+    bench_pid_step(s, u, &c->pid);
+    if (c->n < c->cap) c->u[c->n++] = *u;
+    return 0;
+}
+
 typedef struct pid_run {
     double wall;  /* median (s) */
     scn_stats st; /* of the median run */
 } pid_run;
 
-/* runs runs of scene with the PID; the trace of the first into tr. Returns 0 or 1. */
-static int run_pid(const scn_scene *scene, int runs, trace *tr, pid_run *out)
+/* One run of scene with the commands of c (NULL: the built-in control); the outputs into tr
+ * if not NULL. Returns 0 or 1. */
+static int run_once(const scn_scene *scene, commands *c, trace *tr, double *wall, scn_stats *st)
+{
+    scn_error err;
+    char msg[1024];
+    double t0 = bench_now();
+    scn_sim *sim = scn_sim_create(scene, &err);
+    int rc = sim ? 0 : 1;
+    if (sim && c) {
+        c->n = 0;
+        c->pid = bench_pid_default();
+        rc = scn_sim_set_controller(sim, SCN_AXIS_AZIMUTH, command, 2000.0, c);
+    }
+    if (!rc && tr) {
+        tr->n = 0;
+        rc = scn_sim_set_observer(sim, record, tr);
+    }
+    if (!rc) rc = scn_sim_run_until(sim, scn_scene_until(scene), &err);
+    *wall = bench_now() - t0;
+    if (sim) scn_sim_stats(sim, st);
+    scn_sim_destroy(sim);
+    if (rc) fprintf(stderr, "PID run: %s\n", scn_error_format(&err, msg, sizeof msg));
+    return rc != 0;
+}
+
+/* runs runs of scene with the PID (median wall time). Returns 0 or 1. */
+static int run_pid(const scn_scene *scene, int runs, commands *c, pid_run *out)
 {
     double wall[64];
     scn_stats st[64];
     if (runs > 64) runs = 64;
-    for (int r = 0; r < runs; r++) {
-        scn_error err;
-        char msg[1024];
-        double t0 = bench_now();
-        scn_sim *sim = scn_sim_create(scene, &err);
-        bench_pid c = bench_pid_default();
-        int rc = sim ? scn_sim_set_controller(sim, SCN_AXIS_AZIMUTH, bench_pid_step, 2000.0, &c) : 1;
-        if (!rc && r == 0) {
-            tr->n = 0;
-            rc = scn_sim_set_observer(sim, record, tr);
-        }
-        if (!rc) rc = scn_sim_run_until(sim, scn_scene_until(scene), &err);
-        wall[r] = bench_now() - t0;
-        if (sim) scn_sim_stats(sim, &st[r]);
-        scn_sim_destroy(sim);
-        if (rc) {
-            fprintf(stderr, "PID run: %s\n", scn_error_format(&err, msg, sizeof msg));
-            return 1;
-        }
-    }
+    for (int r = 0; r < runs; r++)
+        if (run_once(scene, c, NULL, &wall[r], &st[r])) return 1;
     double sorted[64];
     memcpy(sorted, wall, (size_t)runs * sizeof *wall);
     out->wall = bench_median(sorted, (size_t)runs);
@@ -113,32 +143,65 @@ int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs)
     scn_scene_get(scene, "solver.atol", &atol, &err);
     scn_scene_get(scene, "output.rate", &rate, &err);
     const int cap = (int)(scn_scene_until(scene) * rate) + 2;
+    const int ncmd = (int)(scn_scene_until(scene) * 2000.0) + 2;
     trace ref, tr;
-    int bad = trace_alloc(&ref, cap) | trace_alloc(&tr, cap);
+    commands rec = {.cap = ncmd}, live = {.cap = 0};
+    rec.u = calloc((size_t)ncmd, sizeof *rec.u);
+    int bad = trace_alloc(&ref, cap) | trace_alloc(&tr, cap) | !rec.u;
     pid_run f = {0};
-    /* the reference: BDF at the tolerances / 1000 */
+    /* the reference: BDF at the tolerances / 1000, its commands recorded */
     scn_scene_set(scene, "solver.rtol", rtol / 1000, &err);
     scn_scene_set(scene, "solver.atol", atol / 1000, &err);
-    if (!bad) bad = run_pid(scene, 1, &ref, &f);
+    if (!bad) bad = run_once(scene, &rec, &ref, &f.wall, &f.st);
     scn_scene_set(scene, "solver.rtol", rtol, &err);
     scn_scene_set(scene, "solver.atol", atol, &err);
     if (!bad)
         printf("2 kHz PID on azimuth (examples/pid_2khz.c), rtol %g; reference (tolerances / 1000): "
-               "%ld steps, %.3f s; times in ms as above\n%-10s %7s %6s %6s %5s %5s %5s %6s %8s %10s %10s | %6s %6s %6s %6s %6s\n",
-               rtol, f.st.steps, f.wall, "method", "wall_s", "steps", "rhs", "jac", "etf", "ncf", "plant",
-               "x_builtin", "dalpha_rad", "di_az_A", "plant", "ctrl", "linalg", "jac", "rest");
-    for (int k = 0; !bad && k < 1; k++) {
-        bad = run_pid(scene, runs, &tr, &f);
+               "%ld steps, %.3f s; dalpha, di_az: largest differences from it at the output "
+               "samples with its command sequence replayed; times in ms (plant, ctrl, linalg, jac, rest as in the scene table)\n"
+               "%-10s %7s %6s %6s %5s %5s %5s %6s %8s %10s %10s | %6s %6s %6s %6s %6s\n",
+               rtol, f.st.steps, f.wall, "method", "wall_s", "steps", "rhs", "jac", "etf", "ncf",
+               "plant", "x_builtin", "dalpha_rad", "di_az_A", "plant", "ctrl", "linalg", "jac", "rest");
+    rec.replay = 1;
+    const char *methods[] = {"bdf", "esdirk"};
+    for (int k = 0; !bad && k < 2; k++) {
+        scn_scene_set_text(scene, "solver.method", methods[k], &err);
+        double w;
+        scn_stats st;
+        bad = run_pid(scene, runs, &live, &f) || run_once(scene, &rec, &tr, &w, &st);
         if (bad) break;
         const scn_stats *s = &f.st;
         printf("%-10s %7.4f %6ld %6ld %5ld %5ld %5ld %6ld %8.2f %10.3g %10.3g | %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-               "bdf", f.wall, s->steps, s->rhs_evals, s->jac_evals, s->err_test_fails,
-               s->nonlin_conv_fails, s->plant_evals, f.wall / builtin_wall, max_diff(tr.alpha, ref.alpha, ref.n),
-               max_diff(tr.i_az, ref.i_az, ref.n), 1e3 * s->time_plant, 1e3 * s->time_controls,
-               1e3 * s->time_linear, 1e3 * s->time_jacobian,
+               methods[k], f.wall, s->steps, s->rhs_evals, s->jac_evals, s->err_test_fails,
+               s->nonlin_conv_fails, s->plant_evals, f.wall / builtin_wall,
+               max_diff(tr.alpha, ref.alpha, ref.n), max_diff(tr.i_az, ref.i_az, ref.n),
+               1e3 * s->time_plant, 1e3 * s->time_controls, 1e3 * s->time_linear,
+               1e3 * s->time_jacobian,
                1e3 * (f.wall - s->time_plant - s->time_controls - s->time_linear - s->time_jacobian));
     }
+    scn_scene_set_text(scene, "solver.method", "bdf", &err);
+    free(rec.u);
     trace_free(&ref);
     trace_free(&tr);
+    return bad;
+}
+
+int bench_sampled_main(const char *scene_path, int runs)
+{
+    scn_error err;
+    char msg[1024];
+    scn_scene *scene = scn_scene_load(scene_path, &err);
+    if (!scene) {
+        fprintf(stderr, "%s\n", scn_error_format(&err, msg, sizeof msg));
+        return 1;
+    }
+    pid_run builtin;
+    int bad = run_pid(scene, runs, NULL, &builtin);
+    if (!bad)
+        printf("%s, built-in control (bdf): %.4f s, %ld steps, %ld rhs, %ld Jacobians\n",
+               scn_scene_name(scene), builtin.wall, builtin.st.steps, builtin.st.rhs_evals,
+               builtin.st.jac_evals);
+    if (!bad) bad = bench_sampled_compare(scene, builtin.wall, runs);
+    scn_scene_free(scene);
     return bad;
 }

@@ -24,4 +24,8 @@ int bench_pid_step(const scn_sensors *s, double *u, void *user);
  * scene's solver keys are restored. Returns 0, or 1 with a message on stderr. */
 int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs);
 
+/* The built-in control's run of the scene at scene_path (servo-step), then
+ * bench_sampled_compare (sim_bench_scenes --sampled). Returns 0 or 1. */
+int bench_sampled_main(const char *scene_path, int runs);
+
 #endif

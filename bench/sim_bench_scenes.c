@@ -9,7 +9,8 @@
  * exit) with the default outputs and with none, and `scansim --help` (start-up and exit
  * alone), as wall and CPU time medians; and the 2 kHz PID controller of examples/pid_2khz.c
  * against the built-in control on the servo-step scene.
- * Usage: sim_bench_scenes [SCENE.yaml ...] (default: the shipped servo-step and maneuver-hold). */
+ * Usage: sim_bench_scenes [SCENE.yaml ...] (default: the shipped servo-step and maneuver-hold);
+ * sim_bench_scenes --sampled: only the PID comparison (bench/sampled_input.c). */
 #define _DEFAULT_SOURCE /* wait4 */
 #include <math.h>
 #include <stdio.h>
@@ -141,6 +142,8 @@ int main(int argc, char **argv)
 {
     const char *defaults[] = {SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml",
                               SCANSIM_SOURCE_DIR "/scenes/maneuver-hold.yaml"};
+    if (argc > 1 && strcmp(argv[1], "--sampled") == 0)
+        return bench_sampled_main(SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml", RUNS);
     int n = argc > 1 ? argc - 1 : 2;
     char dir[] = "/tmp/scansim_bench_XXXXXX";
     if (!mkdtemp(dir)) {

@@ -107,6 +107,7 @@ function(scansim_prelink_sundials)
     COMMAND ${CMAKE_LINKER} -r -o ${out}.tmp $<TARGET_OBJECTS:${P_OBJECTS}>
       --start-group
       $<TARGET_FILE:SUNDIALS::cvode_static> $<TARGET_FILE:SUNDIALS::ida_static>
+      $<TARGET_FILE:SUNDIALS::arkode_static>
       $<TARGET_FILE:SUNDIALS::sunlinsoldense_static> $<TARGET_FILE:SUNDIALS::sunmatrixdense_static>
       $<TARGET_FILE:SUNDIALS::sunlinsolband_static> $<TARGET_FILE:SUNDIALS::sunmatrixband_static>
       $<TARGET_FILE:SUNDIALS::sunnonlinsolnewton_static>

@@ -97,7 +97,11 @@ typedef struct scene_environment {
 /* solver.jacobian: the Newton Jacobian of the Simbody engine (sim/src/sb_jacobian.c). */
 typedef enum scene_jacobian { SCENE_JACOBIAN_STRUCTURED = 0, SCENE_JACOBIAN_DIFFERENCE = 1 } scene_jacobian;
 
+/* solver.method: the Simbody engine's integrator (docs/solver-speed.md, "User controllers"). */
+typedef enum scene_method { SCENE_METHOD_BDF = 0, SCENE_METHOD_ESDIRK = 1 } scene_method;
+
 typedef struct scene_solver {
+    int method;               /* scene_method */
     int linear_solver;        /* 0 dense (the only one: docs/scene-format.md) */
     int jacobian;             /* scene_jacobian */
     double rtol, atol;

@@ -155,7 +155,11 @@ static const scene_key environment_keys[] = {
 
 static const char *const linear_solvers[] = {"dense", NULL};
 static const char *const jacobians[] = {"structured", "difference", NULL};
+static const char *const methods[] = {"bdf", "esdirk", NULL};
 static const scene_key solver_keys[] = {
+    ENUM(scene_solver, method, methods,
+         "Simbody engine's integrator: bdf (CVODE) or esdirk (ARKODE's ESDIRK547L2SA, a "
+         "one-step method; docs/solver-speed.md)"),
     ENUM(scene_solver, linear_solver, linear_solvers, "CVODE's linear solver"),
     ENUM(scene_solver, jacobian, jacobians,
          "Newton Jacobian: structured (servo, coupling and kinematics; slow plant terms left "

@@ -61,6 +61,8 @@ typedef struct sim_engine_ops {
 
 /* The engines this build has. */
 extern const sim_engine_ops sim_engine_simbody;
+/* The Simbody engine's integrator with solver.method: esdirk (its .integrator is CVODE's). */
+#define SIM_SIMBODY_ESDIRK_NAME "ARKODE ESDIRK547L2SA, dense"
 extern const sim_engine_ops sim_engine_bondgraph; /* engine_bondgraph.c */
 
 #endif

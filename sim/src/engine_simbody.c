@@ -13,7 +13,6 @@
 #include <string.h>
 #include <time.h>
 
-#include <cvode/cvode.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "numerics/num_nvector.h"
@@ -137,7 +136,7 @@ static void sb_destroy(void *self)
 {
     sb_engine *e = self;
     if (!e) return;
-    if (e->cvode) CVodeFree(&e->cvode);
+    sbi_free(e);
     if (e->LS) SUNLinSolFree(e->LS);
     if (e->A) SUNMatDestroy(e->A);
     if (e->kept.J) SUNMatDestroy(e->kept.J);
@@ -172,31 +171,16 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     /* the servo states in physical units, referred to the load (srv_axis_tolerances) */
     for (int ax = 0; ax < 2; ax++) srv_axis_tolerances(axis_params(e, ax), so->atol, a + sb_base[ax]);
     memset(N_VGetArrayPointer(e->y), 0, e->ny * sizeof(double));
-    e->cvode = CVodeCreate(CV_BDF, e->ctx);
     e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
     e->LS = sb_linsol_create(e->ny, &e->prof.linear, e->ctx);
     e->kept.J = SUNDenseMatrix(e->ny, e->ny, e->ctx);
-    if (!e->cvode || !e->A || !e->LS || !e->kept.J)
-        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create CVODE or its dense solver");
-    int rc = CVodeInit(e->cvode, sb_rhs, 0.0, e->y);
-    rc |= CVodeSetUserData(e->cvode, e);
-    rc |= CVodeSetErrHandlerFn(e->cvode, sb_error_handler, e->sim);
-    rc |= CVodeSVtolerances(e->cvode, so->rtol, e->atol);
-    rc |= CVodeSetLinearSolver(e->cvode, e->LS, e->A);
-    if (so->jacobian == SCENE_JACOBIAN_STRUCTURED) rc |= CVodeSetJacFn(e->cvode, sb_jacobian);
-    rc |= CVodeRootInit(e->cvode, e->nroots, sb_roots);
-    rc |= CVodeSetMaxNumSteps(e->cvode, 100000);
-    /* BDF of order 3 to 5 is not stable near the imaginary axis, and the gearbox modes are
-     * lightly damped (k_s with J_m at 340 to 370 rad/s, zeta ~ 0.003 from c_s alone): once the
-     * servo states' tolerances are in physical units, it is stability and not accuracy that
-     * limits the step there (maneuver-hold took 3219 steps, limited by the motor rate and the
-     * twist at a constant h and order 4). CVODE's stability limit detection lowers the order
-     * instead (1698 steps), docs/solver-speed.md. */
-    rc |= CVodeSetStabLimDet(e->cvode, SUNTRUE);
-    if (so->max_step > 0) rc |= CVodeSetMaxStep(e->cvode, so->max_step);
-    /* a zero of a switch function at the start of an interval is not a new root */
-    rc |= CVodeSetNoInactiveRootWarn(e->cvode);
-    if (rc != CV_SUCCESS) return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE set-up failed");
+    if (!e->A || !e->LS || !e->kept.J)
+        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create the dense solver");
+    e->rhs = sb_rhs;
+    int rc = sbi_create(e, so->method == SCENE_METHOD_ESDIRK, sb_rhs, sb_roots, sb_error_handler,
+                        e->sim, so->rtol, 100000, so->max_step);
+    if (!rc && so->jacobian == SCENE_JACOBIAN_STRUCTURED) rc = sbi_set_jacobian(e, sb_jacobian);
+    if (rc) return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "integrator set-up failed");
     return SCN_OK;
 }
 
@@ -231,7 +215,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
     e->kept.valid = 0;
-    if (CVodeReInit(e->cvode, 0.0, e->y) != CV_SUCCESS)
+    if (sbi_reinit(e, 0.0))
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
     return SCN_OK;
 }
@@ -257,17 +241,11 @@ static int sb_create(scn_sim *sim, void **self, scn_error *err)
 static void sb_harvest(void *self, scn_stats *acc)
 {
     sb_engine *e = self;
-    long v[7] = {0};
-    CVodeGetNumSteps(e->cvode, &v[0]);
-    CVodeGetNumRhsEvals(e->cvode, &v[1]);
-    CVodeGetNumJacEvals(e->cvode, &v[2]);
-    CVodeGetNumLinSolvSetups(e->cvode, &v[3]);
-    CVodeGetNumErrTestFails(e->cvode, &v[4]);
-    CVodeGetNumNonlinSolvConvFails(e->cvode, &v[5]);
-    CVodeGetNumLinRhsEvals(e->cvode, &v[6]);
-    long *dst[7] = {&acc->steps, &acc->rhs_evals, &acc->jac_evals, &acc->lin_setups,
+    long v[SB_NCOUNTERS];
+    sbi_counters(e, v);
+    long *dst[SB_NCOUNTERS] = {&acc->steps, &acc->rhs_evals, &acc->jac_evals, &acc->lin_setups,
                     &acc->err_test_fails, &acc->nonlin_conv_fails, &acc->rhs_evals};
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < SB_NCOUNTERS; i++) {
         *dst[i] += v[i] - e->cv_seen[i];
         e->cv_seen[i] = v[i];
     }
@@ -279,8 +257,8 @@ static void sb_harvest(void *self, scn_stats *acc)
     acc->time_linear += p->linear - seen->linear;
     acc->time_jacobian += p->jacobian - seen->jacobian;
     e->prof_seen = e->prof;
-    sunrealtype h = 0;
-    if (CVodeGetLastStep(e->cvode, &h) == CV_SUCCESS && h > 0) acc->last_step = h;
+    double h = sbi_last_step(e);
+    if (h > 0) acc->last_step = h;
 }
 
 static int sb_restart(void *self, double t)
@@ -289,8 +267,8 @@ static int sb_restart(void *self, double t)
     sb_harvest(e, &e->sim->stats);
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->kept.after_restart = 1;
-    if (CVodeReInit(e->cvode, t, e->y) != CV_SUCCESS) {
-        snprintf(e->sim->message, sizeof e->sim->message, "CVodeReInit failed at t = %.9g s", t);
+    if (sbi_reinit(e, t)) {
+        snprintf(e->sim->message, sizeof e->sim->message, "the integrator's restart failed at t = %.9g s", t);
         return SCN_ERR_SOLVER;
     }
     return SCN_OK;
@@ -301,9 +279,7 @@ static int sb_restart(void *self, double t)
 static const char *sb_worst_state(sb_engine *e, char *buf, size_t len)
 {
     buf[0] = '\0';
-    if (CVodeGetEstLocalErrors(e->cvode, e->scratch) != CV_SUCCESS ||
-        CVodeGetErrWeights(e->cvode, e->ewt) != CV_SUCCESS)
-        return buf;
+    if (sbi_local_errors(e, e->scratch) || sbi_err_weights(e, e->ewt)) return buf;
     const double *ele = N_VGetArrayPointer(e->scratch), *w = N_VGetArrayPointer(e->ewt);
     int worst = -1;
     double big = 0.0;
@@ -321,25 +297,22 @@ static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_M
 {
     sb_engine *e = self;
     scn_sim *sim = e->sim;
-    CVodeSetStopTime(e->cvode, t_stop);
-    sunrealtype tret = sim->t;
-    int flag = CVode(e->cvode, t_stop, e->y, &tret, CV_ONE_STEP);
+    double tret = sim->t;
+    int flag = sbi_step(e, t_stop, &tret);
     if (flag < 0) {
-        int rc = (flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR ||
-                  flag == CV_UNREC_RHSFUNC_ERR) && sim->message[0] ? SCN_ERR_PLANT : SCN_ERR_SOLVER;
+        int rc = sbi_rhs_failed(e, flag) && sim->message[0] ? SCN_ERR_PLANT : SCN_ERR_SOLVER;
         char why[400];
         snprintf(why, sizeof why, "%.399s", sim->message);
-        char *name = CVodeGetReturnFlagName(flag); /* allocated by SUNDIALS */
+        char *name = sbi_flag_name(e, flag); /* allocated by SUNDIALS */
         char worst[160];
-        snprintf(sim->message, sizeof sim->message, "CVODE %s at t = %.9g s%s%s%s",
-                 name ? name : "failure", sim->t, sb_worst_state(e, worst, sizeof worst),
+        snprintf(sim->message, sizeof sim->message, "%s %s at t = %.9g s%s%s%s",
+                 e->arkode ? "ARKODE" : "CVODE", name ? name : "failure", sim->t, sb_worst_state(e, worst, sizeof worst),
                  why[0] ? ": " : "", why);
         free(name);
         return rc;
     }
     sim->message[0] = '\0'; /* a recoverable failure CVODE got past is no news */
-    double h = 0.0;
-    CVodeGetLastStep(e->cvode, &h);
+    double h = sbi_last_step(e);
     e->tiny_steps = h < SB_MIN_STEP ? e->tiny_steps + 1 : 0;
     if (e->tiny_steps > SB_MAX_TINY_STEPS) {
         char worst[160];
@@ -351,8 +324,8 @@ static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_M
         return SCN_ERR_SOLVER;
     }
     *t_reached = tret;
-    if (flag != CV_ROOT_RETURN) return SIM_STEP_OK;
-    CVodeGetRootInfo(e->cvode, roots);
+    if (flag != SB_STEP_ROOT) return SIM_STEP_OK;
+    sbi_root_info(e, roots);
     return SIM_STEP_ROOT;
 }
 
@@ -390,11 +363,9 @@ static const double *sb_state_at(sb_engine *e, double t)
 {
     const double slack = 1e-12 * fmax(1.0, fabs(t));
     if (fabs(t - e->sim->t) <= slack) return N_VGetArrayPointer(e->y);
-    sunrealtype tcur = 0;
-    CVodeGetCurrentTime(e->cvode, &tcur);
-    if (fabs(t - tcur) <= slack) return N_VGetArrayPointer(e->y);
-    if (CVodeGetDky(e->cvode, t, 0, e->scratch) != CV_SUCCESS) {
-        snprintf(e->sim->message, sizeof e->sim->message, "CVodeGetDky failed at t = %.9g s", t);
+    if (fabs(t - sbi_current_time(e)) <= slack) return N_VGetArrayPointer(e->y);
+    if (sbi_dky(e, t, e->scratch)) {
+        snprintf(e->sim->message, sizeof e->sim->message, "the dense output failed at t = %.9g s", t);
         return NULL;
     }
     return N_VGetArrayPointer(e->scratch);

@@ -399,11 +399,15 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
     json_string(f, message ? message : "");
     fprintf(f, ",\n  \"simulated_time_s\": %.9g,\n  \"wall_time_s\": %.6g,\n", t, wall);
     fprintf(f, "  \"real_time_factor\": %.6g,\n  \"output_rows\": %ld,\n", wall > 0 ? t / wall : 0.0, r->rows);
-    fprintf(f, "  \"solver\": {\"integrator\": \"CVODE BDF, dense\", \"steps\": %ld, \"rhs_evals\": %ld, "
+    /* the engine's integrator; the Simbody engine's as solver.method chose it */
+    const char *integrator = sim->ops->integrator;
+    if (sim->ops == &sim_engine_simbody && sim->scene.solver.method == SCENE_METHOD_ESDIRK)
+        integrator = SIM_SIMBODY_ESDIRK_NAME;
+    fprintf(f, "  \"solver\": {\"integrator\": \"%s\", \"steps\": %ld, \"rhs_evals\": %ld, "
                "\"jacobian_evals\": %ld, \"linear_setups\": %ld, \"error_test_failures\": %ld, "
                "\"nonlinear_failures\": %ld, \"mode_switches\": %ld, \"time_events\": %ld, "
                "\"last_step_s\": %.6g}",
-            st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.err_test_fails,
+            integrator, st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.err_test_fails,
             st.nonlin_conv_fails, st.root_events, st.time_events, st.last_step);
     if (have_e) {
         double in = e.electrical_in + e.control_work + e.drag_work + e.disturbance_work;

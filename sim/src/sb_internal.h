@@ -44,6 +44,17 @@ typedef struct sb_profile {
     long jac_reused;    /* Jacobian calls answered with the kept matrix (sb_kept_jacobian) */
 } sb_profile;
 
+/* The integrator's callbacks (CVODE's and ARKODE's have the same signatures). */
+typedef int (*sb_rhs_fn)(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data);
+typedef int (*sb_root_fn)(sunrealtype t, N_Vector y, sunrealtype *gout, void *user_data);
+typedef void (*sb_err_fn)(int code, const char *module, const char *function, char *msg, void *data);
+typedef int (*sb_jac_fn)(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user_data,
+                         N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
+
+/* sbi_step's results besides the integrator's negative failure flags; SB_NCOUNTERS counters
+ * (sbi_counters). */
+enum { SB_STEP_DONE = 0, SB_STEP_ROOT = 1, SB_NCOUNTERS = 7 };
+
 /* The last structured Jacobian, kept across a restart at a user controller's sample: the
  * held command is an input, not a state, so df/dy does not jump with it (only the clamps
  * depend on it, and a stale matrix only slows Newton: CVODE then asks again). */
@@ -59,7 +70,9 @@ typedef struct sb_engine {
     scn_sim *sim;
     plant *pl;
     SUNContext ctx;
-    void *cvode;
+    void *cvode;              /* CVODE's memory (solver.method: bdf), or NULL */
+    void *arkode;             /* ARKStep's memory (solver.method: esdirk), or NULL */
+    sb_rhs_fn rhs;            /* the right-hand side (ARKStepReInit asks for it again) */
     SUNMatrix A;
     SUNLinearSolver LS;     /* the block LU of sb_linsol.c */
     N_Vector y, atol, scratch;
@@ -68,7 +81,7 @@ typedef struct sb_engine {
     int y_e;                  /* SB_Y_C + the controls' states: where the energy integrals start */
     int ny;                   /* y_e + SB_NE */
     int nroots;               /* SIM_NROOTS + the controls' root functions */
-    long cv_seen[7];          /* CVODE counters already harvested (since the last ReInit) */
+    long cv_seen[SB_NCOUNTERS]; /* the integrator's counters already harvested (since the last ReInit) */
     double work[SRV_NSTATE];  /* derivative scratch when only outputs are wanted */
     sb_profile prof, prof_seen;
     sb_kept_jacobian kept;    /* the last structured Jacobian, for the restarts at samples */
@@ -99,5 +112,32 @@ int sb_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user_
  * block (the columns that are not exactly unit vectors, sb_linsol.c), timing its setups and
  * solves into *linear_s (s). Returns NULL if out of memory; SUNLinSolFree frees it. */
 SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx);
+
+/* The integrator (sb_integrator.c): CVODE BDF, or ARKStep's ESDIRK if esdirk, on e->y,
+ * e->atol, e->LS and e->A (created before), with e as the callbacks' user data. Each returns
+ * 0 or -1 unless it says otherwise. */
+int sbi_create(sb_engine *e, int esdirk, sb_rhs_fn rhs, sb_root_fn roots, sb_err_fn on_error,
+               void *err_data, double rtol, int max_steps, double max_step);
+int sbi_set_jacobian(sb_engine *e, sb_jac_fn jac);
+void sbi_free(sb_engine *e); /* safe on an engine without one */
+/* Restart from e->y at t (the counters start again from 0). */
+int sbi_reinit(sb_engine *e, double t);
+/* One step towards t_stop (a stop time) into e->y; *t_reached in: the present time, out: where
+ * it ended. Returns SB_STEP_DONE, SB_STEP_ROOT, or the integrator's negative flag. */
+int sbi_step(sb_engine *e, double t_stop, double *t_reached);
+/* 1 if flag (< 0) is a failure of the right-hand side. */
+int sbi_rhs_failed(const sb_engine *e, int flag);
+/* The flag's name, allocated (free it); may be NULL. */
+char *sbi_flag_name(const sb_engine *e, int flag);
+int sbi_root_info(sb_engine *e, int *roots);
+/* The interpolated state at t inside the last step into out. */
+int sbi_dky(sb_engine *e, double t, N_Vector out);
+int sbi_err_weights(sb_engine *e, N_Vector out);
+int sbi_local_errors(sb_engine *e, N_Vector out);
+double sbi_last_step(sb_engine *e);    /* s; 0 before the first step */
+double sbi_current_time(sb_engine *e); /* s */
+/* steps, rhs, Jacobians, linear solver set-ups, error-test failures, convergence failures,
+ * the linear solver's rhs calls (difference quotients), since the last reinit. */
+void sbi_counters(sb_engine *e, long v[SB_NCOUNTERS]);
 
 #endif

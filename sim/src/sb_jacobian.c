@@ -28,7 +28,6 @@
 #include <math.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "sb_internal.h"
@@ -69,13 +68,13 @@ static void loads_vector(const plant_inputs *in, double v[PLANT_NLOAD])
     }
 }
 
-/* The steps taken since the simulation started (the harvested ones and CVODE's since its
+/* The steps taken since the simulation started (the harvested ones and the integrator's since its
  * last ReInit). */
-static long total_steps(const sb_engine *e)
+static long total_steps(sb_engine *e)
 {
-    long nst = 0;
-    CVodeGetNumSteps(e->cvode, &nst);
-    return e->sim->stats.steps + nst - e->cv_seen[0];
+    long v[SB_NCOUNTERS];
+    sbi_counters(e, v);
+    return e->sim->stats.steps + v[0] - e->cv_seen[0];
 }
 
 /* The discrete state with the user controllers' held commands zeroed into *out. */
@@ -132,7 +131,7 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
      * difference quotients do (srur max(|y_j|, 1/ewt_j)) */
     sb_eval ev;
     if (sb_eval_controls(e, t, y, &ev, c0) != 0) return 1;
-    if (CVodeGetErrWeights(e->cvode, tmp3) != CV_SUCCESS) return -1;
+    if (sbi_err_weights(e, tmp3)) return -1;
     double load0[PLANT_NLOAD];
     loads_vector(&ev.loads, load0);
     const double srur = sqrt(SUN_UNIT_ROUNDOFF);
