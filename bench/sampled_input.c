@@ -159,8 +159,8 @@ int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs)
         printf("2 kHz PID on azimuth (examples/pid_2khz.c), rtol %g; reference (tolerances / 1000): "
                "%ld steps, %.3f s; dalpha, di_az: largest differences from it at the output "
                "samples with its command sequence replayed; times in ms (plant, ctrl, linalg, jac, rest as in the scene table)\n"
-               "%-10s %7s %6s %6s %5s %5s %5s %6s %8s %10s %10s | %6s %6s %6s %6s %6s\n",
-               rtol, f.st.steps, f.wall, "method", "wall_s", "steps", "rhs", "jac", "etf", "ncf",
+               "%-10s %7s %6s %6s %5s %5s %5s %5s %6s %8s %10s %10s | %6s %6s %6s %6s %6s\n",
+               rtol, f.st.steps, f.wall, "method", "wall_s", "steps", "rhs", "jac", "lu", "etf", "ncf",
                "plant", "x_builtin", "dalpha_rad", "di_az_A", "plant", "ctrl", "linalg", "jac", "rest");
     rec.replay = 1;
     const char *methods[] = {"bdf", "esdirk"};
@@ -171,8 +171,8 @@ int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs)
         bad = run_pid(scene, runs, &live, &f) || run_once(scene, &rec, &tr, &w, &st);
         if (bad) break;
         const scn_stats *s = &f.st;
-        printf("%-10s %7.4f %6ld %6ld %5ld %5ld %5ld %6ld %8.2f %10.3g %10.3g | %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-               methods[k], f.wall, s->steps, s->rhs_evals, s->jac_evals, s->err_test_fails,
+        printf("%-10s %7.4f %6ld %6ld %5ld %5ld %5ld %5ld %6ld %8.2f %10.3g %10.3g | %6.1f %6.1f %6.1f %6.1f %6.1f\n",
+               methods[k], f.wall, s->steps, s->rhs_evals, s->jac_evals, s->lin_setups, s->err_test_fails,
                s->nonlin_conv_fails, s->plant_evals, f.wall / builtin_wall,
                max_diff(tr.alpha, ref.alpha, ref.n), max_diff(tr.i_az, ref.i_az, ref.n),
                1e3 * s->time_plant, 1e3 * s->time_controls, 1e3 * s->time_linear,
