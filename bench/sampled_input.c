@@ -168,7 +168,9 @@ int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs)
         scn_scene_set_text(scene, "solver.method", methods[k], &err);
         double w;
         scn_stats st;
-        bad = run_pid(scene, runs, &live, &f) || run_once(scene, &rec, &tr, &w, &st);
+        /* esdirk takes ~4x as long: the median of 3 is enough to tell */
+        bad = run_pid(scene, k ? (runs < 3 ? runs : 3) : runs, &live, &f) ||
+              run_once(scene, &rec, &tr, &w, &st);
         if (bad) break;
         const scn_stats *s = &f.st;
         printf("%-10s %7.4f %6ld %6ld %5ld %5ld %5ld %5ld %6ld %8.2f %10.3g %10.3g | %6.1f %6.1f %6.1f %6.1f %6.1f\n",

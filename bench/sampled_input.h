@@ -18,10 +18,11 @@ bench_pid bench_pid_default(void);
 int bench_pid_step(const scn_sensors *s, double *u, void *user);
 
 /* Run scene (servo-step) with the PID on azimuth with each solver.method, and once with the
- * tolerances / 1000 as the reference; print per method steps, rhs, Jacobians, wall time
- * (median of runs runs), the ratio to builtin_wall (the built-in control's wall time, s) and
- * the largest differences from the reference in alpha and i_az at the output samples. The
- * scene's solver keys are restored. Returns 0, or 1 with a message on stderr. */
+ * tolerances / 1000 as the reference; print per method steps, rhs, Jacobians, LU set-ups,
+ * wall time (median of runs runs, of at most 3 for esdirk), the ratio to builtin_wall (the
+ * built-in control's wall time, s) and the largest differences from the reference in alpha
+ * and i_az at the output samples, the reference's commands played back. The scene's solver
+ * keys are restored. Returns 0, or 1 with a message on stderr. */
 int bench_sampled_compare(scn_scene *scene, double builtin_wall, int runs);
 
 /* The built-in control's run of the scene at scene_path (servo-step), then

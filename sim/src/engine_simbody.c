@@ -1,10 +1,11 @@
 /* The Simbody engine: the plant (plant_simbody/) and both servo axes (servo/) coupled through
  * their power ports as joint torques, with the flight plan and the energy bookkeeping, on
- * CVODE BDF with a dense direct solver (the coupled Jacobian is full). The Newton Jacobian is
- * the structured one of sb_jacobian.c (the scene's solver.jacobian: structured) or CVODE's
- * difference quotients of the whole model (solver.jacobian: difference). Mode switches are
- * found by root finding; outputs come from CVODE's dense output (CVodeGetDky), never by
- * shortening steps. The state layout is in sb_internal.h. */
+ * CVODE BDF (or ARKODE's ESDIRK, solver.method; both behind sb_integrator.c) with a dense
+ * direct solver (the coupled Jacobian is full). The Newton Jacobian is the structured one of
+ * sb_jacobian.c (the scene's solver.jacobian: structured) or the integrator's difference
+ * quotients of the whole model (solver.jacobian: difference). Mode switches are found by root
+ * finding; outputs come from the integrator's dense output, never by shortening steps. The
+ * state layout is in sb_internal.h. */
 #define _POSIX_C_SOURCE 200809L
 #include "scansim/units.h"
 #include <math.h>
