@@ -177,7 +177,6 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     e->kept.J = SUNDenseMatrix(e->ny, e->ny, e->ctx);
     if (!e->A || !e->LS || !e->kept.J)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create the dense solver");
-    e->rhs = sb_rhs;
     int rc = sbi_create(e, so->method == SCENE_METHOD_ESDIRK, sb_rhs, sb_roots, sb_error_handler,
                         e->sim, so->rtol, 100000, so->max_step);
     if (!rc && so->jacobian == SCENE_JACOBIAN_STRUCTURED) rc = sbi_set_jacobian(e, sb_jacobian);
@@ -217,7 +216,7 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */
     e->kept.valid = 0;
     if (sbi_reinit(e, 0.0))
-        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "CVODE initialisation failed");
+        return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "integrator initialisation failed");
     return SCN_OK;
 }
 
@@ -307,8 +306,8 @@ static int sb_step(void *self, double t_stop, double *t_reached, int roots[SIM_M
         char *name = sbi_flag_name(e, flag); /* allocated by SUNDIALS */
         char worst[160];
         snprintf(sim->message, sizeof sim->message, "%s %s at t = %.9g s%s%s%s",
-                 e->arkode ? "ARKODE" : "CVODE", name ? name : "failure", sim->t, sb_worst_state(e, worst, sizeof worst),
-                 why[0] ? ": " : "", why);
+                 e->arkode ? "ARKODE" : "CVODE", name ? name : "failure", sim->t,
+                 sb_worst_state(e, worst, sizeof worst), why[0] ? ": " : "", why);
         free(name);
         return rc;
     }
@@ -426,7 +425,8 @@ static int sb_switch_mode(void *self, int a, srv_mode want)
     double *y = N_VGetArrayPointer(e->y);
     sb_eval ev;
     sb_eval_model(e, e->sim->t, y, &ev, NULL);
-    int switched = srv_axis_switch(axis_params(e, a), &e->sim->disc.mode[a], want, y + sb_base[a], &ev.c.in[a]);
+    int switched = srv_axis_switch(axis_params(e, a), &e->sim->disc.mode[a], want, y + sb_base[a],
+                                   &ev.c.in[a]);
     if (switched) e->kept.valid = 0; /* the equations and the bumpless state change */
     return switched;
 }

@@ -17,6 +17,7 @@ int sbi_create(sb_engine *e, int esdirk, sb_rhs_fn rhs, sb_root_fn roots, sb_err
                void *err_data, double rtol, int max_steps, double max_step)
 {
     int rc;
+    e->rhs = rhs;
     if (esdirk) {
         e->arkode = ARKStepCreate(NULL, rhs, 0.0, e->y, e->ctx);
         if (!e->arkode) return -1;
