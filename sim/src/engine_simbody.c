@@ -140,6 +140,7 @@ static void sb_destroy(void *self)
     sbi_free(e);
     if (e->LS) SUNLinSolFree(e->LS);
     if (e->A) SUNMatDestroy(e->A);
+    if (e->J) SUNMatDestroy(e->J);
     if (e->kept.J) SUNMatDestroy(e->kept.J);
     if (e->y) N_VDestroy(e->y);
     if (e->atol) N_VDestroy(e->atol);

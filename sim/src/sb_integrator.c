@@ -6,6 +6,7 @@
  * controllers", has the comparison on a sampled input. */
 #include <cvode/cvode.h>
 #include <arkode/arkode_arkstep.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include "sb_internal.h"
 
@@ -65,9 +66,36 @@ int sbi_create(sb_engine *e, int esdirk, sb_rhs_fn rhs, sb_root_fn roots, sb_err
     return rc ? -1 : 0;
 }
 
+/* CVODE's linear-system function: A = I - gamma J from the kept J, and J anew only when CVODE
+ * says it is stale (!jok). CVODE's own path does the same with SUNMatCopy and SUNMatScaleAddI,
+ * which Debian's unoptimised SUNDIALS runs at ~5 % of maneuver-hold's instructions; here it is
+ * one compiled loop over the matrix. */
+static int linear_system(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                         sunbooleantype *jcur, sunrealtype gamma, void *user_data, N_Vector tmp1,
+                         N_Vector tmp2, N_Vector tmp3)
+{
+    sb_engine *e = user_data;
+    if (!jok) {
+        int rc = e->jac(t, y, fy, e->J, user_data, tmp1, tmp2, tmp3);
+        if (rc) return rc;
+        e->jac_evals++;
+    }
+    *jcur = !jok;
+    const sunindextype n = SUNDenseMatrix_Rows(A);
+    const double *j = SUNDenseMatrix_Data(e->J);
+    double *a = SUNDenseMatrix_Data(A);
+    for (sunindextype k = 0; k < n * n; k++) a[k] = -gamma * j[k];
+    for (sunindextype i = 0; i < n; i++) a[i * n + i] += 1.0;
+    return 0;
+}
+
 int sbi_set_jacobian(sb_engine *e, sb_jac_fn jac)
 {
-    return e->arkode ? ARKStepSetJacFn(e->arkode, jac) : CVodeSetJacFn(e->cvode, jac);
+    if (e->arkode) return ARKStepSetJacFn(e->arkode, jac);
+    if (!e->J) e->J = SUNDenseMatrix(e->ny, e->ny, e->ctx);
+    if (!e->J) return -1;
+    e->jac = jac;
+    return CVodeSetLinSysFn(e->cvode, linear_system);
 }
 
 void sbi_free(sb_engine *e)
@@ -79,6 +107,7 @@ void sbi_free(sb_engine *e)
 int sbi_reinit(sb_engine *e, double t)
 {
     if (e->arkode) return ARKStepReInit(e->arkode, NULL, e->rhs, t, e->y) == ARK_SUCCESS ? 0 : -1;
+    e->jac_evals = 0;
     return CVodeReInit(e->cvode, t, e->y) == CV_SUCCESS ? 0 : -1;
 }
 
@@ -169,6 +198,7 @@ void sbi_counters(sb_engine *e, long v[SB_NCOUNTERS])
     CVodeGetNumSteps(e->cvode, &v[0]);
     CVodeGetNumRhsEvals(e->cvode, &v[1]);
     CVodeGetNumJacEvals(e->cvode, &v[2]);
+    if (e->J) v[2] = e->jac_evals; /* CVODE counts no Jacobians of a linear-system function */
     CVodeGetNumLinSolvSetups(e->cvode, &v[3]);
     CVodeGetNumErrTestFails(e->cvode, &v[4]);
     CVodeGetNumNonlinSolvConvFails(e->cvode, &v[5]);

@@ -74,6 +74,10 @@ typedef struct sb_engine {
     void *arkode;             /* ARKStep's memory (solver.method: esdirk), or NULL */
     sb_rhs_fn rhs;            /* the right-hand side (ARKStepReInit asks for it again) */
     SUNMatrix A;
+    SUNMatrix J;              /* CVODE with a Jacobian function: the last Jacobian, from which
+                                 sbi's linear-system function forms A (NULL otherwise) */
+    sb_jac_fn jac;            /* that Jacobian function */
+    long jac_evals;           /* its calls since the last restart (CVODE counts none then) */
     SUNLinearSolver LS;     /* the block LU of sb_linsol.c */
     N_Vector y, atol, scratch;
     N_Vector ewt;             /* error weights, for naming the state at fault on a failure */
