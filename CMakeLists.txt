@@ -57,6 +57,7 @@ add_subdirectory(numerics)  # sources the SUNDIALS users compile in (before serv
 add_subdirectory(servo)
 add_subdirectory(mission)
 add_subdirectory(plant_simbody)
+add_subdirectory(yaml)      # the YAML reader of bondgraph/, scene/ and study/ (internal)
 add_subdirectory(bondgraph)
 add_subdirectory(render)
 add_subdirectory(scene)

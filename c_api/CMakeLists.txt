@@ -30,7 +30,7 @@ target_include_directories(scansim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(scansim PRIVATE scansim_servo scansim_plant scansim_mission scansim_render scansim_bg
-  PkgConfig::YAML ${MATH_LIBRARY})
+  scansim_yaml PkgConfig::YAML ${MATH_LIBRARY})
 set_target_properties(scansim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   LINKER_LANGUAGE CXX)
 add_dependencies(scansim scansim_sim)

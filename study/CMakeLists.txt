@@ -17,12 +17,13 @@ endif()
 
 scansim_module(scansim_study SOURCES
   src/units.c # the units sidecars of results.csv and journal.csv
-  src/ydoc.c src/parse_common.c src/sweep_load.c src/design.c src/summary.c src/evaluate.c
+  src/study_file.c src/parse_common.c src/sweep_load.c src/design.c src/summary.c src/evaluate.c
   src/journal.c src/runner.c ${STD_MPI_SOURCE} src/plots.c
   src/tune_load.c src/tune_judges.c src/tune_threads.c src/tune.c src/tune_plots.c
   DOOR study HEADERS std_sweep.h std_run.h std_plots.h std_tune.h)
 target_link_libraries(scansim_study PUBLIC scansim_capi scansim_servo_rig scansim_render
   PkgConfig::GSL PkgConfig::NLOPT PkgConfig::YAML PkgConfig::PLPLOT Threads::Threads ${MATH_LIBRARY})
+target_link_libraries(scansim_study PRIVATE scansim_yaml)
 if(MPI_C_FOUND)
   target_link_libraries(scansim_study PUBLIC MPI::MPI_C)
 endif()

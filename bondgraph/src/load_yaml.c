@@ -5,11 +5,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <yaml.h>
+
+#include "yaml/ydoc.h"
 
 typedef struct loader {
     bg_model *m;
-    yaml_document_t *doc;
+    ydoc *doc;
     char *err;
     size_t errlen;
     const char *const *names; /* parameter overrides (may be NULL) */
@@ -27,24 +28,21 @@ typedef struct loader {
                 * and outputs (0: a whole file) */
 } loader;
 
-static int line_of(const yaml_node_t *n)
-{
-    return n ? (int)n->start_mark.line + 1 : 0;
-}
-
-static const char *scalar(const yaml_node_t *n)
-{
-    return (n && n->type == YAML_SCALAR_NODE) ? (const char *)n->data.scalar.value : NULL;
-}
-
-static yaml_node_t *node(loader *L, yaml_node_item_t i)
-{
-    return yaml_document_get_node(L->doc, i);
-}
-
 static int fail(loader *L, const yaml_node_t *n, const char *who, const char *fmt, const char *a)
 {
-    return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(n), who, fmt, a ? a : "");
+    return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, ydoc_line(n), who, fmt, a ? a : "");
+}
+
+/* The YAML reader's sink (ctx: the loader): its errors in loading a file go to the loader's
+ * message buffer as bg_fail writes them, naming the model's current file (the include's while
+ * an include is read). */
+static int to_bg_error(void *ctx, const ydoc_error *e)
+{
+    static const int code[] = {[YDOC_ERR_INPUT] = BG_ERR_INPUT, [YDOC_ERR_RANGE] = BG_ERR_PARAMETER,
+                               [YDOC_ERR_PARSE] = BG_ERR_PARSE, [YDOC_ERR_IO] = BG_ERR_IO,
+                               [YDOC_ERR_NOMEM] = BG_ERR_NOMEM};
+    const loader *L = ctx;
+    return bg_fail(L->err, L->errlen, code[e->kind], L->m, e->line, e->key, "%s", e->message);
 }
 
 static const struct {
@@ -66,19 +64,19 @@ static int load_parameters(loader *L, yaml_node_t *n)
     if (n->type != YAML_MAPPING_NODE)
         return fail(L, n, "parameters", "must be a mapping {name: value}%s", NULL);
     for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
-        yaml_node_t *k = node(L, p->key), *v = node(L, p->value);
-        const char *name = scalar(k), *text = scalar(v);
+        yaml_node_t *k = ydoc_node(L->doc, p->key), *v = ydoc_node(L->doc, p->value);
+        const char *name = ydoc_text(k), *text = ydoc_text(v);
         if (!name || !text)
             return fail(L, k, "parameters", "each parameter is name: number%s", NULL);
         if (!strcmp(name, "t") || !strcmp(name, "pi"))
-            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(k), "parameters",
+            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, ydoc_line(k), "parameters",
                            "'%s' is reserved (%s) and cannot name a parameter; rename it", name,
                            name[0] == 't' ? "the time t, s" : "the constant pi");
         char msg[200];
         bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg);
         if (!x || !bg_expr_is_const(x)) {
             int rc =
-                bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(v), "parameters",
+                bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, ydoc_line(v), "parameters",
                         "%s: \"%s\" is not a number or an expression of earlier parameters%s%s",
                         name, text, x ? "" : ": ", x ? "" : msg);
             bg_expr_free(x);
@@ -111,20 +109,20 @@ static int load_discrete(loader *L, yaml_node_t *n)
     if (n->type != YAML_MAPPING_NODE)
         return fail(L, n, "discrete", "must be a mapping {name: initial value}%s", NULL);
     for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
-        yaml_node_t *k = node(L, p->key), *v = node(L, p->value);
-        const char *name = scalar(k), *text = scalar(v);
+        yaml_node_t *k = ydoc_node(L->doc, p->key), *v = ydoc_node(L->doc, p->value);
+        const char *name = ydoc_text(k), *text = ydoc_text(v);
         if (!name || !text) return fail(L, k, "discrete", "each entry is name: number%s", NULL);
         char msg[200];
         bg_expr *x = bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg);
         if (!x || !bg_expr_is_const(x)) {
             bg_expr_free(x);
-            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, line_of(v), "discrete",
+            return bg_fail(L->err, L->errlen, BG_ERR_INPUT, L->m, ydoc_line(v), "discrete",
                            "%s: \"%s\" is not a number or an expression of parameters", name,
                            text);
         }
         double val = bg_expr_const_value(x);
         bg_expr_free(x);
-        L->m->cur_line = line_of(k);
+        L->m->cur_line = ydoc_line(k);
         char buf[2 * BG_NAME];
         if (bg_scope_replaced(L->m, name)) continue; /* the including file's stands in */
         const char *full = bg_scoped_name(L->m, name, buf, sizeof buf);
@@ -141,27 +139,27 @@ static int sugar(loader *L, yaml_node_t *map, const char *name, const char *kind
     yaml_node_t *u = NULL, *k = NULL, *signs = NULL;
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
          p++) {
-        const char *key = scalar(node(L, p->key));
+        const char *key = ydoc_text(ydoc_node(L->doc, p->key));
         if (!key) continue;
-        if (!strcmp(key, "u")) u = node(L, p->value);
-        if (!strcmp(key, "k")) k = node(L, p->value);
-        if (!strcmp(key, "signs")) signs = node(L, p->value);
+        if (!strcmp(key, "u")) u = ydoc_node(L->doc, p->value);
+        if (!strcmp(key, "k")) k = ydoc_node(L->doc, p->value);
+        if (!strcmp(key, "signs")) signs = ydoc_node(L->doc, p->value);
     }
     if (!u) return fail(L, map, name, "a %s block needs u", kind);
     if (!strcmp(kind, "gain")) {
-        if (!k || !scalar(k) || !scalar(u))
+        if (!k || !ydoc_text(k) || !ydoc_text(u))
             return fail(L, map, name, "a gain needs k and u (scalars)%s", NULL);
-        snprintf(out, n, "(%s)*(%s)", scalar(k), scalar(u));
+        snprintf(out, n, "(%s)*(%s)", ydoc_text(k), ydoc_text(u));
         return 0;
     }
     if (u->type != YAML_SEQUENCE_NODE) return fail(L, u, name, "u of a %s is a list", kind);
-    const char *sg = signs ? scalar(signs) : NULL;
+    const char *sg = signs ? ydoc_text(signs) : NULL;
     size_t len = 0;
     int i = 0;
     out[0] = 0;
     for (yaml_node_item_t *it = u->data.sequence.items.start; it < u->data.sequence.items.top;
          it++, i++) {
-        const char *term = scalar(node(L, *it));
+        const char *term = ydoc_text(ydoc_node(L->doc, *it));
         if (!term) return fail(L, u, name, "u entries are expressions%s", NULL);
         char op = !strcmp(kind, "product") ? '*' : (sg && (int)strlen(sg) > i ? sg[i] : '+');
         if (op != '+' && op != '-' && op != '*')
@@ -178,20 +176,20 @@ static int sugar(loader *L, yaml_node_t *map, const char *name, const char *kind
 
 static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
 {
-    const char *name = scalar(k);
+    const char *name = ydoc_text(k);
     if (!name) return fail(L, k, NULL, "an element name must be a scalar%s", NULL);
     char buf[2 * BG_NAME];
     if (bg_scope_replaced(L->m, name)) return 0; /* left out, or the including file's stands in */
     name = bg_scoped_name(L->m, name, buf, sizeof buf);
-    L->m->cur_line = line_of(k);
+    L->m->cur_line = ydoc_line(k);
     if (v->type != YAML_MAPPING_NODE)
         return fail(L, v, name, "an element is a mapping {type: ..., ...}%s", NULL);
     const char *type = NULL;
     for (yaml_node_pair_t *p = v->data.mapping.pairs.start; p < v->data.mapping.pairs.top; p++) {
-        const char *key = scalar(node(L, p->key));
+        const char *key = ydoc_text(ydoc_node(L->doc, p->key));
         if (!key || strcmp(key, "type")) continue;
-        yaml_node_t *tn = node(L, p->value);
-        type = scalar(tn);
+        yaml_node_t *tn = ydoc_node(L->doc, p->value);
+        type = ydoc_text(tn);
         /* YAML 1.1 reads an unquoted 0 or 1 as a number; libyaml hands us the text, but the
          * same file read by any other YAML tool would say "type: 0 (int)": refuse it */
         if (type && tn->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
@@ -219,13 +217,13 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
         if ((rc = bg_model_set_field(L->m, name, "y", text, L->err, L->errlen))) return rc;
     }
     for (yaml_node_pair_t *p = v->data.mapping.pairs.start; p < v->data.mapping.pairs.top; p++) {
-        yaml_node_t *kn = node(L, p->key), *vn = node(L, p->value);
-        const char *key = scalar(kn);
+        yaml_node_t *kn = ydoc_node(L->doc, p->key), *vn = ydoc_node(L->doc, p->value);
+        const char *key = ydoc_text(kn);
         if (!key) return fail(L, kn, name, "keys are scalars%s", NULL);
         if (!strcmp(key, "type")) continue;
         if (is_sugar && (!strcmp(key, "u") || !strcmp(key, "k") || !strcmp(key, "signs"))) continue;
-        L->m->cur_line = line_of(vn);
-        const char *text = scalar(vn);
+        L->m->cur_line = ydoc_line(vn);
+        const char *text = ydoc_text(vn);
         if (!strcmp(key, "causality")) {
             static const char *const cn[] = {"free", "integral", "derivative", "resistance",
                                              "conductance"};
@@ -250,13 +248,13 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
             int rows = 0, cols = -1, nt = 0;
             for (yaml_node_item_t *it = vn->data.sequence.items.start;
                  it < vn->data.sequence.items.top; it++, rows++) {
-                yaml_node_t *row = node(L, *it);
+                yaml_node_t *row = ydoc_node(L->doc, *it);
                 if (rows >= BG_MAXDIM) return fail(L, vn, name, "%s: too many rows", key);
                 if (row->type == YAML_SEQUENCE_NODE) {
                     int c = 0;
                     for (yaml_node_item_t *jt = row->data.sequence.items.start;
                          jt < row->data.sequence.items.top; jt++, c++) {
-                        const char *x = scalar(node(L, *jt));
+                        const char *x = ydoc_text(ydoc_node(L->doc, *jt));
                         if (!x || c >= BG_MAXDIM)
                             return fail(L, row, name,
                                         "%s: matrix entries are numbers or expressions", key);
@@ -267,7 +265,7 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
                     if (cols == 0 || c == 0) return fail(L, row, name, "%s: empty row", key);
                     cols = c;
                 } else {
-                    const char *x = scalar(row);
+                    const char *x = ydoc_text(row);
                     if (!x || cols > 1)
                         return fail(L, row, name, "%s: a list of numbers or of rows", key);
                     texts[nt++] = x;
@@ -288,17 +286,17 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
 static int load_bond(loader *L, yaml_node_t *b)
 {
     const char *from = NULL, *to = NULL, *name = NULL, *dim = NULL;
-    L->m->cur_line = line_of(b);
+    L->m->cur_line = ydoc_line(b);
     if (b->type == YAML_SEQUENCE_NODE) {
         yaml_node_item_t *it = b->data.sequence.items.start;
         if (b->data.sequence.items.top - it != 2)
             return fail(L, b, "bonds", "a bond is [from, to] or {from: , to: , name: }%s", NULL);
-        from = scalar(node(L, it[0]));
-        to = scalar(node(L, it[1]));
+        from = ydoc_text(ydoc_node(L->doc, it[0]));
+        to = ydoc_text(ydoc_node(L->doc, it[1]));
     } else if (b->type == YAML_MAPPING_NODE) {
         for (yaml_node_pair_t *p = b->data.mapping.pairs.start; p < b->data.mapping.pairs.top;
              p++) {
-            const char *key = scalar(node(L, p->key)), *val = scalar(node(L, p->value));
+            const char *key = ydoc_text(ydoc_node(L->doc, p->key)), *val = ydoc_text(ydoc_node(L->doc, p->value));
             if (!key || !val) return fail(L, b, "bonds", "bond fields are scalars%s", NULL);
             if (!strcmp(key, "from"))
                 from = val;
@@ -346,8 +344,8 @@ static int load_events(loader *L, yaml_node_t *n)
     if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "events", "events is a list%s", NULL);
     for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
          it++) {
-        yaml_node_t *e = node(L, *it);
-        L->m->cur_line = line_of(e);
+        yaml_node_t *e = ydoc_node(L->doc, *it);
+        L->m->cur_line = ydoc_line(e);
         if (e->type != YAML_MAPPING_NODE)
             return fail(L, e, "events", "an event is {when: , direction: , set: , reset: }%s",
                         NULL);
@@ -356,9 +354,9 @@ static int load_events(loader *L, yaml_node_t *n)
         yaml_node_t *acts[2] = {NULL, NULL}; /* set, reset */
         for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top;
              p++) {
-            const char *key = scalar(node(L, p->key));
-            yaml_node_t *v = node(L, p->value);
-            const char *val = scalar(v);
+            const char *key = ydoc_text(ydoc_node(L->doc, p->key));
+            yaml_node_t *v = ydoc_node(L->doc, p->value);
+            const char *val = ydoc_text(v);
             if (!key) return fail(L, e, "events", "keys are scalars%s", NULL);
             if (!strcmp(key, "when")) {
                 when = val;
@@ -388,7 +386,7 @@ static int load_events(loader *L, yaml_node_t *n)
         for (int r = 0; r < 2; r++)
             for (yaml_node_pair_t *p = acts[r] ? acts[r]->data.mapping.pairs.start : NULL;
                  acts[r] && p < acts[r]->data.mapping.pairs.top; p++) {
-                const char *target = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                const char *target = ydoc_text(ydoc_node(L->doc, p->key)), *text = ydoc_text(ydoc_node(L->doc, p->value));
                 if (!target || !text)
                     return fail(L, acts[r], "events", "name: expression%s", NULL);
                 char name[BG_NAME];
@@ -397,7 +395,7 @@ static int load_events(loader *L, yaml_node_t *n)
                 snprintf(name, sizeof name, "%.*s", br ? (int)(br - target) : (int)strlen(target),
                          target);
                 if (br) comp = atoi(br + 1) - 1;
-                L->m->cur_line = line_of(node(L, p->key));
+                L->m->cur_line = ydoc_line(ydoc_node(L->doc, p->key));
                 int rc = bg_model_event_action(L->m, k, name, comp, text, L->err, L->errlen);
                 if (rc) return rc;
             }
@@ -408,7 +406,7 @@ static int load_events(loader *L, yaml_node_t *n)
 /* Null in YAML: ~, null or nothing. */
 static int is_null(const yaml_node_t *n)
 {
-    const char *s = scalar(n);
+    const char *s = ydoc_text(n);
     return s && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
            (!s[0] || !strcmp(s, "~") || !strcmp(s, "null"));
 }
@@ -429,19 +427,19 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
     yaml_node_t *pars = NULL, *repl = NULL;
     int outputs = 0;
     for (yaml_node_pair_t *p = e->data.mapping.pairs.start; p < e->data.mapping.pairs.top; p++) {
-        const char *key = scalar(node(L, p->key));
-        yaml_node_t *v = node(L, p->value);
+        const char *key = ydoc_text(ydoc_node(L->doc, p->key));
+        yaml_node_t *v = ydoc_node(L->doc, p->value);
         if (!key) return fail(L, e, "include", "keys are scalars%s", NULL);
         if (!strcmp(key, "file"))
-            file = scalar(v);
+            file = ydoc_text(v);
         else if (!strcmp(key, "prefix"))
-            prefix = scalar(v) ? scalar(v) : "";
+            prefix = ydoc_text(v) ? ydoc_text(v) : "";
         else if (!strcmp(key, "parameters"))
             pars = v;
         else if (!strcmp(key, "replace"))
             repl = v;
         else if (!strcmp(key, "outputs"))
-            outputs = scalar(v) && !strcmp(scalar(v), "true");
+            outputs = ydoc_text(v) && !strcmp(ydoc_text(v), "true");
         else
             return fail(L, v, "include",
                         "unknown field '%s' (file, prefix, parameters, replace, outputs)", key);
@@ -455,8 +453,8 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
     if (pars && pars->type == YAML_MAPPING_NODE)
         for (yaml_node_pair_t *p = pars->data.mapping.pairs.start;
              p < pars->data.mapping.pairs.top && ni < MAXINC; p++) {
-            yaml_node_t *v = node(L, p->value);
-            const char *name = scalar(node(L, p->key)), *text = scalar(v);
+            yaml_node_t *v = ydoc_node(L->doc, p->value);
+            const char *name = ydoc_text(ydoc_node(L->doc, p->key)), *text = ydoc_text(v);
             char msg[200];
             bg_expr *x = text ? bg_expr_parse(text, bg_param_lookup_model, L->m, msg, sizeof msg)
                               : NULL;
@@ -474,9 +472,9 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
     if (repl && repl->type == YAML_MAPPING_NODE)
         for (yaml_node_pair_t *p = repl->data.mapping.pairs.start;
              p < repl->data.mapping.pairs.top && nr < MAXINC; p++) {
-            yaml_node_t *v = node(L, p->value);
-            from[nr] = scalar(node(L, p->key));
-            to[nr] = is_null(v) ? NULL : scalar(v);
+            yaml_node_t *v = ydoc_node(L->doc, p->value);
+            from[nr] = ydoc_text(ydoc_node(L->doc, p->key));
+            to[nr] = is_null(v) ? NULL : ydoc_text(v);
             if (!from[nr] || (!to[nr] && !is_null(v)))
                 return fail(L, v, "include", "replace: name: name (or ~ to leave it out)%s", NULL);
             nr++;
@@ -494,23 +492,15 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
         return fail(L, e, "include", "the path of %s is too long", file);
     FILE *f = fopen(path, "rb");
     if (!f) return fail(L, e, "include", "cannot open %s", path);
-    yaml_parser_t parser;
-    yaml_document_t doc;
-    if (!yaml_parser_initialize(&parser)) {
-        fclose(f);
-        return BG_ERR_NOMEM;
-    }
-    yaml_parser_set_input_file(&parser, f);
     char outer_file[sizeof L->m->file];
     memcpy(outer_file, L->m->file, sizeof outer_file);
-    int rc;
-    if (!yaml_parser_load(&parser, &doc)) {
-        memcpy(L->m->file, path, sizeof path);
-        rc = bg_fail(L->err, L->errlen, BG_ERR_PARSE, L->m, (int)parser.problem_mark.line + 1,
-                     NULL, "YAML syntax: %s", parser.problem ? parser.problem : "error");
+    memcpy(L->m->file, path, sizeof path); /* its errors, of syntax too, name its own file */
+    ydoc doc;
+    int rc = ydoc_load_stream(&doc, path, f, (ydoc_sink){to_bg_error, L});
+    fclose(f);
+    if (rc) {
         memcpy(L->m->file, outer_file, sizeof outer_file);
-        yaml_parser_delete(&parser);
-        fclose(f);
+        ydoc_free(&doc);
         return rc;
     }
     loader I = *L;
@@ -533,13 +523,10 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
     sc->n = nr;
     sc->depth = outer.depth + 1;
     sc->parent = outer.active ? &outer : NULL;
-    memcpy(L->m->file, path, sizeof path); /* its errors name its own file */
-    rc = load_doc(&I, yaml_document_get_root_node(&doc));
+    rc = load_doc(&I, ydoc_root(&doc));
     *sc = outer;
     memcpy(L->m->file, outer_file, sizeof outer_file);
-    yaml_document_delete(&doc);
-    yaml_parser_delete(&parser);
-    fclose(f);
+    ydoc_free(&doc);
     for (int o = 0; o < ni && !rc && phase == 1; o++)
         if (!iused[o])
             rc = fail(L, pars, "include", "parameters: %s is not a parameter of the included file",
@@ -552,7 +539,7 @@ static int load_includes(loader *L, yaml_node_t *n, int phase)
     if (n->type != YAML_SEQUENCE_NODE) return fail(L, n, "include", "include is a list%s", NULL);
     for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
          it++) {
-        int rc = load_include(L, node(L, *it), phase);
+        int rc = load_include(L, ydoc_node(L->doc, *it), phase);
         if (rc) return rc;
     }
     return 0;
@@ -568,8 +555,8 @@ static int load_doc(loader *L, yaml_node_t *root)
     yaml_node_t *sect[8] = {0};
     for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
          p++) {
-        yaml_node_t *k = node(L, p->key);
-        const char *key = scalar(k);
+        yaml_node_t *k = ydoc_node(L->doc, p->key);
+        const char *key = ydoc_text(k);
         int found = -1;
         for (int i = 0; i < 8 && key; i++)
             if (!strcmp(key, order[i])) found = i;
@@ -581,11 +568,11 @@ static int load_doc(loader *L, yaml_node_t *root)
         if (found == 6 && L->m->scope.depth >= 4)
             return fail(L, k, NULL, "includes nested more than 4 deep (a file including "
                                     "itself?)%s", NULL);
-        sect[found] = node(L, p->value);
+        sect[found] = ydoc_node(L->doc, p->value);
     }
     int rc;
-    if (sect[0] && scalar(sect[0]) && !L->is_include)
-        snprintf(L->m->name, sizeof L->m->name, "%s", scalar(sect[0]));
+    if (sect[0] && ydoc_text(sect[0]) && !L->is_include)
+        snprintf(L->m->name, sizeof L->m->name, "%s", ydoc_text(sect[0]));
     if (L->phase != 2) {
         if (sect[1] && (rc = load_parameters(L, sect[1]))) return rc;
         if (sect[5] && (rc = load_discrete(L, sect[5]))) return rc;
@@ -594,7 +581,7 @@ static int load_doc(loader *L, yaml_node_t *root)
                         NULL);
         for (yaml_node_pair_t *p = sect[2]->data.mapping.pairs.start;
              p < sect[2]->data.mapping.pairs.top; p++)
-            if ((rc = load_element(L, node(L, p->key), node(L, p->value)))) return rc;
+            if ((rc = load_element(L, ydoc_node(L->doc, p->key), ydoc_node(L->doc, p->value)))) return rc;
         /* the included elements exist before any bond is read, their bonds come after this
          * file's (so that its unnamed bonds keep their numbers b1, b2, ...) */
         if (sect[6] && (rc = load_includes(L, sect[6], 1))) return rc;
@@ -604,7 +591,7 @@ static int load_doc(loader *L, yaml_node_t *root)
         return fail(L, sect[3] ? sect[3] : root, "bonds", "bonds must be a list%s", NULL);
     for (yaml_node_item_t *it = sect[3]->data.sequence.items.start;
          it < sect[3]->data.sequence.items.top; it++)
-        if ((rc = load_bond(L, node(L, *it)))) return rc;
+        if ((rc = load_bond(L, ydoc_node(L->doc, *it)))) return rc;
     if (sect[6] && (rc = load_includes(L, sect[6], 2))) return rc;
     if (sect[7] && (rc = load_events(L, sect[7]))) return rc;
     if (sect[4] && (!L->is_include || L->include_outputs)) {
@@ -612,12 +599,12 @@ static int load_doc(loader *L, yaml_node_t *root)
             return fail(L, sect[4], "outputs", "outputs must be a list%s", NULL);
         for (yaml_node_item_t *it = sect[4]->data.sequence.items.start;
              it < sect[4]->data.sequence.items.top; it++) {
-            yaml_node_t *o = node(L, *it);
-            L->m->cur_line = line_of(o);
+            yaml_node_t *o = ydoc_node(L->doc, *it);
+            L->m->cur_line = ydoc_line(o);
             if (o->type == YAML_MAPPING_NODE) { /* {column: expression, ...} */
                 for (yaml_node_pair_t *p = o->data.mapping.pairs.start;
                      p < o->data.mapping.pairs.top; p++) {
-                    const char *name = scalar(node(L, p->key)), *text = scalar(node(L, p->value));
+                    const char *name = ydoc_text(ydoc_node(L->doc, p->key)), *text = ydoc_text(ydoc_node(L->doc, p->value));
                     if (!name || !text)
                         return fail(L, o, "outputs", "a named output is column: expression%s",
                                     NULL);
@@ -626,8 +613,8 @@ static int load_doc(loader *L, yaml_node_t *root)
                 }
                 continue;
             }
-            if (!scalar(o)) return fail(L, o, "outputs", "an output is an expression%s", NULL);
-            if ((rc = bg_model_add_output(L->m, scalar(o), L->err, L->errlen)) < 0) return rc;
+            if (!ydoc_text(o)) return fail(L, o, "outputs", "an output is an expression%s", NULL);
+            if ((rc = bg_model_add_output(L->m, ydoc_text(o), L->err, L->errlen)) < 0) return rc;
         }
     }
     return 0;
@@ -653,36 +640,23 @@ bg_model *bg_model_load_with(const char *path, const char *const *names, const d
         return NULL;
     }
     snprintf(m->file, sizeof m->file, "%s", path);
-    yaml_parser_t parser;
-    yaml_document_t doc;
-    int rc = 0;
-    if (!yaml_parser_initialize(&parser)) {
-        fclose(f);
-        bg_model_destroy(m);
-        return NULL;
-    }
-    yaml_parser_set_input_file(&parser, f);
-    if (!yaml_parser_load(&parser, &doc)) {
-        bg_fail(err, errlen, BG_ERR_PARSE, m, (int)parser.problem_mark.line + 1, NULL,
-                "YAML syntax: %s", parser.problem ? parser.problem : "error");
-        yaml_parser_delete(&parser);
-        fclose(f);
-        bg_model_destroy(m);
-        return NULL;
-    }
-    int *used = calloc((size_t)n + 1, sizeof(int)); /* which overrides the file has */
-    loader L = {m, &doc, err, errlen, names, values, n, used, NULL, NULL, 0, NULL, 0, 0, 0, 0};
-    rc = used ? load_doc(&L, yaml_document_get_root_node(&doc))
-              : bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
-    for (int o = 0; o < n && !rc; o++)
-        if (!used[o])
-            rc = bg_fail(err, errlen, BG_ERR_INPUT, m, 0, "parameters",
-                         "no parameter '%s' in the file to override", names[o]);
-    free(used);
-    m->cur_line = 0;
-    yaml_document_delete(&doc);
-    yaml_parser_delete(&parser);
+    ydoc doc;
+    loader L = {m, &doc, err, errlen, names, values, n, NULL, NULL, NULL, 0, NULL, 0, 0, 0, 0};
+    int rc = ydoc_load_stream(&doc, m->file, f, (ydoc_sink){to_bg_error, &L});
     fclose(f);
+    if (!rc) {
+        int *used = calloc((size_t)n + 1, sizeof(int)); /* which overrides the file has */
+        L.used = used;
+        rc = used ? load_doc(&L, ydoc_root(&doc))
+                  : bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "out of memory");
+        for (int o = 0; o < n && !rc; o++)
+            if (!used[o])
+                rc = bg_fail(err, errlen, BG_ERR_INPUT, m, 0, "parameters",
+                             "no parameter '%s' in the file to override", names[o]);
+        free(used);
+    }
+    m->cur_line = 0;
+    ydoc_free(&doc);
     if (rc) {
         bg_model_destroy(m);
         return NULL;

@@ -12,8 +12,7 @@
 #include "scene/scene.h"
 #include "scene_io.h"
 #include "schema.h"
-#include "yaml_doc.h"
-
+#include "yaml/ydoc.h"
 
 typedef struct loader {
     ydoc d;
@@ -25,9 +24,29 @@ typedef struct loader {
 static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const scene_key *table,
                           char *base);
 
+/* The reader's sink: its errors into the scn_error (ctx, may be NULL) with file, line and key. */
+static int to_scn_error(void *ctx, const ydoc_error *e)
+{
+    static const int status[] = {
+        [YDOC_ERR_INPUT] = SCN_ERR_INPUT, [YDOC_ERR_RANGE] = SCN_ERR_PARAMETER,
+        [YDOC_ERR_PARSE] = SCN_ERR_PARSE, [YDOC_ERR_IO] = SCN_ERR_IO,
+        [YDOC_ERR_NOMEM] = SCN_ERR_NOMEM};
+    return scn_error_set(ctx, status[e->kind], e->file, e->line, e->key, "%s", e->message);
+}
+
+/* Parse a file (text NULL) or len bytes of text named name into d; a document must be there. */
+static int open_doc(ydoc *d, const char *name, const char *text, size_t len, scn_error *err)
+{
+    ydoc_sink sink = {to_scn_error, err};
+    int rc = text ? ydoc_load_buffer(d, name, text, len, sink) : ydoc_load_file(d, name, sink);
+    if (rc == 0 && !ydoc_root(d))
+        rc = ydoc_fail_line(d, 0, YDOC_ERR_PARSE, NULL, "the file holds no YAML document");
+    return rc;
+}
+
 static const char *key_of(ydoc *d, yaml_node_pair_t *p, yaml_node_t **kn)
 {
-    *kn = yaml_document_get_node(&d->doc, p->key);
+    *kn = ydoc_node(d, p->key);
     return (*kn)->type == YAML_SCALAR_NODE ? (const char *)(*kn)->data.scalar.value : "?";
 }
 
@@ -50,9 +69,9 @@ static const scene_key *find_key(const scene_key *table, const char *key, int *i
 static int check_range(ydoc *d, yaml_node_t *n, const char *path, const scene_key *k, double v)
 {
     if ((k->flags & SCENE_F_POS) && !(v > 0))
-        return ydoc_fail(d, n, SCN_ERR_PARAMETER, path, "must be > 0 (%s)", k->unit);
+        return ydoc_fail(d, n, YDOC_ERR_RANGE, path, "must be > 0 (%s)", k->unit);
     if ((k->flags & SCENE_F_NONNEG) && !(v >= 0))
-        return ydoc_fail(d, n, SCN_ERR_PARAMETER, path, "must be >= 0 (%s)", k->unit);
+        return ydoc_fail(d, n, YDOC_ERR_RANGE, path, "must be >= 0 (%s)", k->unit);
     return SCN_OK;
 }
 
@@ -60,9 +79,9 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
                       char *base)
 {
     int n = ydoc_seq_len(seq);
-    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list of {t, angle_deg}");
+    if (n < 0) return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "expected a list of {t, angle_deg}");
     if ((size_t)n > k->size)
-        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu steps", k->size);
+        return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "at most %zu steps", k->size);
     static const scene_key step_keys[] = {
         {.name = "t", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, t), .flags = SCENE_F_NONNEG, .unit = "s"},
         {.name = "angle", .kind = SCENE_K_NUMBER, .offset = offsetof(msn_step, angle), .flags = SCENE_F_ANGLE, .unit = "rad"},
@@ -76,9 +95,9 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
         int rc = scene_load_map(L, item, ipath, step_keys, (char *)&st);
         if (rc) return rc;
         if (isnan(st.t) || isnan(st.angle))
-            return ydoc_fail(&L->d, item, SCN_ERR_INPUT, ipath, "a step needs t and angle_deg (or angle)");
+            return ydoc_fail(&L->d, item, YDOC_ERR_INPUT, ipath, "a step needs t and angle_deg (or angle)");
         if (i > 0 && !(st.t > steps[i - 1].t))
-            return ydoc_fail(&L->d, item, SCN_ERR_INPUT, ipath, "step times must increase");
+            return ydoc_fail(&L->d, item, YDOC_ERR_INPUT, ipath, "step times must increase");
         steps[i] = st;
     }
     *(int *)(base + k->offset) = n;
@@ -89,12 +108,12 @@ static int load_steps(loader *L, yaml_node_t *seq, const char *path, const scene
 static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
 {
     int n = ydoc_seq_len(seq);
-    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list");
+    if (n < 0) return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "expected a list");
     if ((size_t)n > k->size)
-        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu entries", k->size);
+        return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "at most %zu entries", k->size);
     /* the defaults sit at the same place in a default scene */
     scn_scene *def = malloc(sizeof *def);
-    if (!def) return ydoc_fail(&L->d, seq, SCN_ERR_NOMEM, path, "out of memory");
+    if (!def) return ydoc_fail(&L->d, seq, YDOC_ERR_NOMEM, path, "out of memory");
     scene_defaults(def);
     size_t at = (size_t)(base - (char *)L->s);
     memcpy(base + k->aux, (char *)def + at + k->aux, k->size * k->elem);
@@ -115,9 +134,9 @@ static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_
 static int load_points(loader *L, yaml_node_t *seq, const char *path, const scene_key *k, char *base)
 {
     int n = ydoc_seq_len(seq);
-    if (n < 0) return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "expected a list of [x, y, z]");
+    if (n < 0) return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "expected a list of [x, y, z]");
     if ((size_t)n > k->size)
-        return ydoc_fail(&L->d, seq, SCN_ERR_INPUT, path, "at most %zu points", k->size);
+        return ydoc_fail(&L->d, seq, YDOC_ERR_INPUT, path, "at most %zu points", k->size);
     double (*pts)[3] = (double (*)[3])(base + k->aux);
     for (int i = 0; i < n; i++) {
         char ipath[200];
@@ -153,12 +172,12 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         const char *v = ydoc_string(d, vn, path);
         if (!v) return SCN_ERR_INPUT;
         if (vn->data.scalar.style == YAML_PLAIN_SCALAR_STYLE && strspn(v, "0123456789") == strlen(v))
-            return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "expected a name, got the number '%s'", v);
+            return ydoc_fail(d, vn, YDOC_ERR_INPUT, path, "expected a name, got the number '%s'", v);
         int idx = scene_enum_index(k, v);
         if (idx < 0) {
             char list[256];
             scene_enum_list(k, list, sizeof list);
-            return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "unknown value '%s' (expected one of: %s)", v, list);
+            return ydoc_fail(d, vn, YDOC_ERR_INPUT, path, "unknown value '%s' (expected one of: %s)", v, list);
         }
         *(int *)dst = idx;
         break;
@@ -167,7 +186,7 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
         const char *v = ydoc_string(d, vn, path);
         if (!v) return SCN_ERR_INPUT;
         if (strlen(v) >= k->size)
-            return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "longer than %zu characters", k->size - 1);
+            return ydoc_fail(d, vn, YDOC_ERR_INPUT, path, "longer than %zu characters", k->size - 1);
         snprintf(dst, k->size, "%s", v);
         break;
     }
@@ -176,7 +195,7 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
     case SCENE_K_POINTS: rc = load_points(L, vn, path, k, base); break;
     case SCENE_K_DERIVED: {
         int n = ydoc_seq_len(vn);
-        if (n < 0) return ydoc_fail(d, vn, SCN_ERR_INPUT, path, "expected a list of keys");
+        if (n < 0) return ydoc_fail(d, vn, YDOC_ERR_INPUT, path, "expected a list of keys");
         for (int i = 0; i < n; i++) {
             char ipath[200];
             snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
@@ -184,7 +203,7 @@ static int load_value(loader *L, yaml_node_t *vn, const char *path, const scene_
             const char *key = ydoc_string(d, item, ipath);
             if (!key) return SCN_ERR_INPUT;
             int bit = scene_derived_bit(key);
-            if (bit < 0) return ydoc_fail(d, item, SCN_ERR_INPUT, ipath, "'%s' is not a derived value", key);
+            if (bit < 0) return ydoc_fail(d, item, YDOC_ERR_INPUT, ipath, "'%s' is not a derived value", key);
             L->derived |= 1u << bit;
         }
         break;
@@ -203,18 +222,18 @@ static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const s
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
         yaml_node_t *kn;
         const char *key = key_of(d, p, &kn);
-        yaml_node_t *vn = yaml_document_get_node(&d->doc, p->value);
+        yaml_node_t *vn = ydoc_node(d, p->value);
         char full[180];
         snprintf(full, sizeof full, "%s%s%s", path, path[0] ? "." : "", key);
         int in_deg = 0;
         const scene_key *k = find_key(table, key, &in_deg);
-        if (!k) return ydoc_fail(d, kn, SCN_ERR_INPUT, full, "unknown key");
+        if (!k) return ydoc_fail(d, kn, YDOC_ERR_INPUT, full, "unknown key");
         if (k->flags & SCENE_F_ANGLE) {
             /* an angle given twice, once in radians and once in degrees: which one was meant? */
             char other[80];
             snprintf(other, sizeof other, in_deg ? "%s" : "%s_deg", k->name);
             if (ydoc_get(d, map, other))
-                return ydoc_fail(d, kn, SCN_ERR_INPUT, full,
+                return ydoc_fail(d, kn, YDOC_ERR_INPUT, full,
                                  "given both as %s (rad) and %s_deg (deg): keep one", k->name, k->name);
         }
         if ((rc = load_value(L, vn, full, k, in_deg, base))) return rc;
@@ -232,7 +251,7 @@ int scene_overlay_text(scn_scene *s, const char *name, const char *yaml, scn_err
     loader *L = calloc(1, sizeof *L);
     if (!L) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
     L->s = s;
-    int rc = ydoc_load_buffer(&L->d, name, yaml, strlen(yaml), err);
+    int rc = open_doc(&L->d, name, yaml, strlen(yaml), err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     s->derived_explicit &= ~L->derived;
     ydoc_free(&L->d);
@@ -260,7 +279,7 @@ static scn_scene *load(const char *path, const char *text, size_t len, scn_error
     scene_defaults(s);
     snprintf(s->file, sizeof s->file, "%s", path);
     L->s = s;
-    int rc = text ? ydoc_load_buffer(&L->d, path, text, len, err) : ydoc_load(&L->d, path, err);
+    int rc = open_doc(&L->d, path, text, len, err);
     if (rc == 0) rc = scene_load_map(L, ydoc_root(&L->d), "", scene_schema, (char *)s);
     if (rc == 0) {
         s->derived_explicit &= ~L->derived; /* listed values follow their base again */

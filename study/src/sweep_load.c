@@ -18,34 +18,34 @@ void std_sweep_free(std_sweep *sw)
 }
 
 /* The distribution of one parameter entry (everything but its key). */
-static int parse_dist(std_ydoc *d, yaml_node_t *n, const char *path, std_param *p)
+static int parse_dist(ydoc *d, yaml_node_t *n, const char *path, std_param *p)
 {
     static const char *const dists[] = {"values", "uniform", "normal", "tolerance"};
     yaml_node_t *v = NULL;
     int which = -1;
     char k[200];
     for (int i = 0; i < 4; i++) {
-        yaml_node_t *x = std_yget(d, n, dists[i]);
+        yaml_node_t *x = ydoc_get(d, n, dists[i]);
         if (!x) continue;
         if (which >= 0)
-            return std_yerr(d, std_yline(x), path, "give one of values, uniform, normal, tolerance (found %s and %s)",
+            return ydoc_fail(d, x, YDOC_ERR_INPUT, path, "give one of values, uniform, normal, tolerance (found %s and %s)",
                             dists[which], dists[i]);
         which = i;
         v = x;
     }
-    if (which < 0) return std_yerr(d, p->line, path, "missing its variation: values, uniform, normal or tolerance");
+    if (which < 0) return ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, path, "missing its variation: values, uniform, normal or tolerance");
     snprintf(k, sizeof k, "%s.%s", path, dists[which]);
     p->dist = (std_dist)which;
     if (which == STD_DIST_TOLERANCE) {
-        const char *t = std_ytext(v);
+        const char *t = ydoc_text(v);
         char *end;
         double tol = t ? strtod(t, &end) : NAN;
         if (t && end != t && *end == '%' && end[1] == '\0') tol /= 100.0;
         else if (std_ynum(d, v, k, &tol)) return -1;
         if (!(tol > 0 && tol < 1))
-            return std_yerr(d, std_yline(v), k, "a relative tolerance in (0, 1), e.g. 0.1 or \"10%%\"; got %s", t);
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "a relative tolerance in (0, 1), e.g. 0.1 or \"10%%\"; got %s", t);
         if (p->base == 0)
-            return std_yerr(d, std_yline(v), k, "'%s' is 0 in the base scene: a relative tolerance would not vary it "
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is 0 in the base scene: a relative tolerance would not vary it "
                             "(use uniform: [lo, hi])", p->key);
         p->tol = tol;
         p->lo = p->base * (1 - tol);
@@ -57,27 +57,27 @@ static int parse_dist(std_ydoc *d, yaml_node_t *n, const char *path, std_param *
         }
         return 0;
     }
-    int len = std_ylen(v);
+    int len = ydoc_seq_len(v);
     if (which == STD_DIST_VALUES) {
-        if (len < 1) return std_yerr(d, std_yline(v), k, "must be a non-empty list of numbers");
-        if (!(p->values = calloc((size_t)len, sizeof *p->values))) return std_yerr(d, 0, k, "out of memory");
+        if (len < 1) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be a non-empty list of numbers");
+        if (!(p->values = calloc((size_t)len, sizeof *p->values))) return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, k, "out of memory");
         p->nvalues = len;
         for (int i = 0; i < len; i++) {
             char ki[220];
             snprintf(ki, sizeof ki, "%s[%d]", k, i);
-            if (std_ynum(d, std_yitem(d, v, i), ki, &p->values[i])) return -1;
+            if (std_ynum(d, ydoc_seq_item(d, v, i), ki, &p->values[i])) return -1;
         }
         return 0;
     }
     double a, b;
-    if (len != 2) return std_yerr(d, std_yline(v), k, which == STD_DIST_UNIFORM ? "must be [lo, hi]" : "must be [mean, sd]");
-    if (std_ynum(d, std_yitem(d, v, 0), k, &a) || std_ynum(d, std_yitem(d, v, 1), k, &b)) return -1;
+    if (len != 2) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, which == STD_DIST_UNIFORM ? "must be [lo, hi]" : "must be [mean, sd]");
+    if (std_ynum(d, ydoc_seq_item(d, v, 0), k, &a) || std_ynum(d, ydoc_seq_item(d, v, 1), k, &b)) return -1;
     if (which == STD_DIST_UNIFORM) {
-        if (!(b > a)) return std_yerr(d, std_yline(v), k, "hi (%g) must be above lo (%g)", b, a);
+        if (!(b > a)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "hi (%g) must be above lo (%g)", b, a);
         p->lo = a;
         p->hi = b;
     } else {
-        if (!(b > 0)) return std_yerr(d, std_yline(v), k, "sd must be > 0, got %g", b);
+        if (!(b > 0)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "sd must be > 0, got %g", b);
         p->mean = a;
         p->sd = b;
     }
@@ -85,114 +85,114 @@ static int parse_dist(std_ydoc *d, yaml_node_t *n, const char *path, std_param *
 }
 
 /* One entry of `parameters:`; `key:` may be a list, which adds one parameter per key. */
-static int parse_param(std_ydoc *d, yaml_node_t *n, int idx, std_sweep *sw)
+static int parse_param(ydoc *d, yaml_node_t *n, int idx, std_sweep *sw)
 {
     static const char *const keys[] = {"key", "name", "values", "uniform", "normal", "tolerance",
                                        "levels", NULL};
     char path[64];
     snprintf(path, sizeof path, "parameters[%d]", idx);
-    if (std_ycheck_keys(d, n, path, keys)) return -1;
-    yaml_node_t *kn = std_yget(d, n, "key");
-    if (!kn) return std_yerr(d, std_yline(n), path, "missing key: (a dotted scene key)");
-    int nkeys = kn->type == YAML_SEQUENCE_NODE ? std_ylen(kn) : 1;
-    if (nkeys < 1) return std_yerr(d, std_yline(kn), path, "key: is an empty list");
-    if (nkeys > 1 && std_yget(d, n, "name"))
-        return std_yerr(d, std_yline(n), path, "name: is only for a single key (a list of keys uses the keys as names)");
+    if (ydoc_check_keys(d, n, path, keys)) return -1;
+    yaml_node_t *kn = ydoc_get(d, n, "key");
+    if (!kn) return ydoc_fail(d, n, YDOC_ERR_INPUT, path, "missing key: (a dotted scene key)");
+    int nkeys = kn->type == YAML_SEQUENCE_NODE ? ydoc_seq_len(kn) : 1;
+    if (nkeys < 1) return ydoc_fail(d, kn, YDOC_ERR_INPUT, path, "key: is an empty list");
+    if (nkeys > 1 && ydoc_get(d, n, "name"))
+        return ydoc_fail(d, n, YDOC_ERR_INPUT, path, "name: is only for a single key (a list of keys uses the keys as names)");
     std_param *grown = realloc(sw->params, (size_t)(sw->nparams + nkeys) * sizeof *grown);
-    if (!grown) return std_yerr(d, 0, path, "out of memory");
+    if (!grown) return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, path, "out of memory");
     sw->params = grown;
     for (int j = 0; j < nkeys; j++) {
         std_param *p = &sw->params[sw->nparams];
         memset(p, 0, sizeof *p);
-        yaml_node_t *kj = kn->type == YAML_SEQUENCE_NODE ? std_yitem(d, kn, j) : kn;
+        yaml_node_t *kj = kn->type == YAML_SEQUENCE_NODE ? ydoc_seq_item(d, kn, j) : kn;
         char kpath[96];
         snprintf(kpath, sizeof kpath, "%s.key", path);
         if (std_ystr(d, kj, kpath, p->key, sizeof p->key)) return -1;
-        p->line = std_yline(kj);
+        p->line = ydoc_line(kj);
         if (std_scene_key_value(d, sw->base, p->key, p->line, kpath, &p->base)) return -1;
         snprintf(p->name, sizeof p->name, "%s", p->key);
         yaml_node_t *v;
-        if ((v = std_yget(d, n, "name")) && std_ystr(d, v, "name", p->name, sizeof p->name)) return -1;
+        if ((v = ydoc_get(d, n, "name")) && std_ystr(d, v, "name", p->name, sizeof p->name)) return -1;
         p->levels = 0;
-        if ((v = std_yget(d, n, "levels"))) {
+        if ((v = ydoc_get(d, n, "levels"))) {
             double lv;
             char lk[96];
             snprintf(lk, sizeof lk, "%s.levels", path);
             if (std_ynum(d, v, lk, &lv)) return -1;
-            if (!(lv >= 2 && lv <= 1e6 && lv == floor(lv))) return std_yerr(d, std_yline(v), lk, "must be an integer >= 2");
+            if (!(lv >= 2 && lv <= 1e6 && lv == floor(lv))) return ydoc_fail(d, v, YDOC_ERR_INPUT, lk, "must be an integer >= 2");
             p->levels = (int)lv;
         }
         sw->nparams++; /* counted before parse_dist so std_sweep_free releases its values */
         if (parse_dist(d, n, path, p)) return -1;
         for (int i = 0; i < sw->nparams - 1; i++)
             if (!strcmp(sw->params[i].name, p->name))
-                return std_yerr(d, p->line, path, "parameter '%s' is given twice", p->name);
+                return ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, path, "parameter '%s' is given twice", p->name);
         if (sw->design == STD_DESIGN_GRID) {
             if (p->dist == STD_DIST_NORMAL)
-                return std_yerr(d, p->line, path, "a grid needs values, uniform or tolerance, not normal");
+                return ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, path, "a grid needs values, uniform or tolerance, not normal");
             if (p->dist != STD_DIST_VALUES && p->levels == 0)
-                return std_yerr(d, p->line, path, "a range on a grid needs levels: (how many values)");
+                return ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, path, "a range on a grid needs levels: (how many values)");
         }
     }
     return 0;
 }
 
-static int parse_design(std_ydoc *d, yaml_node_t *root, std_sweep *sw)
+static int parse_design(ydoc *d, yaml_node_t *root, std_sweep *sw)
 {
     static const char *const keys[] = {"type", "samples", "seed", NULL};
-    yaml_node_t *n = std_yget(d, root, "design");
-    if (!n) return std_yerr(d, 1, "design", "missing (type: grid, lhs or monte_carlo)");
-    if (std_ycheck_keys(d, n, "design", keys)) return -1;
-    yaml_node_t *t = std_yget(d, n, "type");
-    const char *ty = std_ytext(t);
-    if (!ty) return std_yerr(d, std_yline(n), "design.type", "missing (grid, lhs or monte_carlo)");
+    yaml_node_t *n = ydoc_get(d, root, "design");
+    if (!n) return ydoc_fail_line(d, 1, YDOC_ERR_INPUT, "design", "missing (type: grid, lhs or monte_carlo)");
+    if (ydoc_check_keys(d, n, "design", keys)) return -1;
+    yaml_node_t *t = ydoc_get(d, n, "type");
+    const char *ty = ydoc_text(t);
+    if (!ty) return ydoc_fail(d, n, YDOC_ERR_INPUT, "design.type", "missing (grid, lhs or monte_carlo)");
     if (!strcmp(ty, "grid")) sw->design = STD_DESIGN_GRID;
     else if (!strcmp(ty, "lhs")) sw->design = STD_DESIGN_LHS;
     else if (!strcmp(ty, "monte_carlo")) sw->design = STD_DESIGN_MONTE_CARLO;
-    else return std_yerr(d, std_yline(t), "design.type", "'%s' is not grid, lhs or monte_carlo", ty);
+    else return ydoc_fail(d, t, YDOC_ERR_INPUT, "design.type", "'%s' is not grid, lhs or monte_carlo", ty);
     yaml_node_t *v;
     double x;
-    if ((v = std_yget(d, n, "samples"))) {
-        if (sw->design == STD_DESIGN_GRID) return std_yerr(d, std_yline(v), "design.samples", "a grid's rows are its levels: no samples");
+    if ((v = ydoc_get(d, n, "samples"))) {
+        if (sw->design == STD_DESIGN_GRID) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.samples", "a grid's rows are its levels: no samples");
         if (std_ynum(d, v, "design.samples", &x)) return -1;
-        if (!(x >= 1 && x <= 1e8 && x == floor(x))) return std_yerr(d, std_yline(v), "design.samples", "must be an integer >= 1");
+        if (!(x >= 1 && x <= 1e8 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.samples", "must be an integer >= 1");
         sw->samples = (long)x;
     } else if (sw->design != STD_DESIGN_GRID)
-        return std_yerr(d, std_yline(n), "design.samples", "missing (number of runs)");
+        return ydoc_fail(d, n, YDOC_ERR_INPUT, "design.samples", "missing (number of runs)");
     sw->seed = 1;
-    if ((v = std_yget(d, n, "seed"))) {
+    if ((v = ydoc_get(d, n, "seed"))) {
         if (std_ynum(d, v, "design.seed", &x)) return -1;
-        if (!(x >= 0 && x <= 4294967295.0 && x == floor(x))) return std_yerr(d, std_yline(v), "design.seed", "must be an integer in [0, 2^32)");
+        if (!(x >= 0 && x <= 4294967295.0 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.seed", "must be an integer in [0, 2^32)");
         sw->seed = (unsigned long)x;
     }
     return 0;
 }
 
-static int parse_plots(std_ydoc *d, yaml_node_t *root, std_sweep *sw)
+static int parse_plots(ydoc *d, yaml_node_t *root, std_sweep *sw)
 {
     static const char *const keys[] = {"histogram", "scatter", "heatmap", NULL};
-    yaml_node_t *n = std_yget(d, root, "plots"), *v;
+    yaml_node_t *n = ydoc_get(d, root, "plots"), *v;
     if (!n) return 0;
-    if (std_ycheck_keys(d, n, "plots", keys)) return -1;
-    if ((v = std_yget(d, n, "histogram"))) {
+    if (ydoc_check_keys(d, n, "plots", keys)) return -1;
+    if ((v = ydoc_get(d, n, "histogram"))) {
         if (std_ystr(d, v, "plots.histogram", sw->hist, sizeof sw->hist)) return -1;
         if (std_sweep_figure_index(sw, sw->hist) < 0)
-            return std_yerr(d, std_yline(v), "plots.histogram", "'%s' is not one of the figures", sw->hist);
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, "plots.histogram", "'%s' is not one of the figures", sw->hist);
     }
     const char *names[2] = {"scatter", "heatmap"};
     for (int w = 0; w < 2; w++) {
-        if (!(v = std_yget(d, n, names[w]))) continue;
+        if (!(v = ydoc_get(d, n, names[w]))) continue;
         int want = w == 0 ? 2 : 3;
         char k[32];
         snprintf(k, sizeof k, "plots.%s", names[w]);
-        if (std_ylen(v) != want)
-            return std_yerr(d, std_yline(v), k, w == 0 ? "must be [parameter, figure]" : "must be [parameter, parameter, figure]");
+        if (ydoc_seq_len(v) != want)
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, k, w == 0 ? "must be [parameter, figure]" : "must be [parameter, parameter, figure]");
         for (int i = 0; i < want; i++) {
             char *dst = w == 0 ? sw->scatter[i] : sw->heatmap[i];
-            yaml_node_t *it = std_yitem(d, v, i);
+            yaml_node_t *it = ydoc_seq_item(d, v, i);
             if (std_ystr(d, it, k, dst, 64)) return -1;
             int ok = i == want - 1 ? std_sweep_figure_index(sw, dst) >= 0 : std_sweep_param_index(sw, dst) >= 0;
-            if (!ok) return std_yerr(d, std_yline(it), k, "'%s' is not one of the %s", dst, i == want - 1 ? "figures" : "parameters");
+            if (!ok) return ydoc_fail(d, it, YDOC_ERR_INPUT, k, "'%s' is not one of the %s", dst, i == want - 1 ? "figures" : "parameters");
         }
     }
     return 0;
@@ -202,54 +202,55 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
 {
     static const char *const keys[] = {"sweep", "description", "scene", "until", "set", "design",
                                        "parameters", "figures", "plots", "keep_runs", NULL};
-    std_ydoc d;
+    std_file f;
+    ydoc *d = &f.d;
     if (err && errlen) err[0] = '\0';
-    if (std_ydoc_load(&d, path, err, errlen)) return NULL;
+    if (std_file_load(&f, path, err, errlen)) return NULL;
     std_sweep *sw = calloc(1, sizeof *sw);
-    yaml_node_t *root = std_yroot(&d), *v;
-    if (!sw || !root || std_ycheck_keys(&d, root, "", keys)) goto fail;
+    yaml_node_t *root = std_yroot(d), *v;
+    if (!sw || !root || ydoc_check_keys(d, root, "", keys)) goto fail;
     snprintf(sw->file, sizeof sw->file, "%s", path);
-    if (std_parse_head(&d, root, "sweep", "the sweep's name", sw->name, sizeof sw->name, &sw->base, sw->scene_file,
+    if (std_parse_head(d, root, "sweep", "the sweep's name", sw->name, sizeof sw->name, &sw->base, sw->scene_file,
                        sizeof sw->scene_file))
         goto fail;
     sw->until = scn_scene_until(sw->base);
-    if ((v = std_yget(&d, root, "until"))) {
-        if (std_ynum(&d, v, "until", &sw->until)) goto fail;
+    if ((v = ydoc_get(d, root, "until"))) {
+        if (std_ynum(d, v, "until", &sw->until)) goto fail;
         if (!(sw->until > 0)) {
-            std_yerr(&d, std_yline(v), "until", "must be > 0 s");
+            ydoc_fail(d, v, YDOC_ERR_INPUT, "until", "must be > 0 s");
             goto fail;
         }
     }
-    if ((v = std_yget(&d, root, "keep_runs")) && std_ybool(&d, v, "keep_runs", &sw->keep_runs)) goto fail;
-    if (parse_design(&d, root, sw)) goto fail;
-    yaml_node_t *ps = std_yget(&d, root, "parameters");
-    if (std_ylen(ps) < 1) {
-        std_yerr(&d, ps ? std_yline(ps) : 1, "parameters", "missing or empty (a list of {key, values|uniform|normal|tolerance})");
+    if ((v = ydoc_get(d, root, "keep_runs")) && std_ybool(d, v, "keep_runs", &sw->keep_runs)) goto fail;
+    if (parse_design(d, root, sw)) goto fail;
+    yaml_node_t *ps = ydoc_get(d, root, "parameters");
+    if (ydoc_seq_len(ps) < 1) {
+        ydoc_fail_line(d, ps ? ydoc_line(ps) : 1, YDOC_ERR_INPUT, "parameters", "missing or empty (a list of {key, values|uniform|normal|tolerance})");
         goto fail;
     }
-    for (int i = 0; i < std_ylen(ps); i++)
-        if (parse_param(&d, std_yitem(&d, ps, i), i, sw)) goto fail;
-    yaml_node_t *fs = std_yget(&d, root, "figures");
+    for (int i = 0; i < ydoc_seq_len(ps); i++)
+        if (parse_param(d, ydoc_seq_item(d, ps, i), i, sw)) goto fail;
+    yaml_node_t *fs = ydoc_get(d, root, "figures");
     if (!fs) {
-        std_yerr(&d, 1, "figures", "missing (what to record per run)");
+        ydoc_fail_line(d, 1, YDOC_ERR_INPUT, "figures", "missing (what to record per run)");
         goto fail;
     }
-    if (std_parse_figures(&d, fs, "figures", &sw->figures, &sw->nfigures)) goto fail;
+    if (std_parse_figures(d, fs, "figures", &sw->figures, &sw->nfigures)) goto fail;
     if (sw->nfigures > STD_FIGURES_MAX) {
-        std_yerr(&d, std_yline(fs), "figures", "at most %d figures", STD_FIGURES_MAX);
+        ydoc_fail(d, fs, YDOC_ERR_INPUT, "figures", "at most %d figures", STD_FIGURES_MAX);
         goto fail;
     }
-    if (parse_plots(&d, root, sw)) goto fail;
+    if (parse_plots(d, root, sw)) goto fail;
     if (std_sweep_rows(sw) > 100000000L) {
-        std_yerr(&d, 1, "parameters", "the grid has more than 1e8 rows");
+        ydoc_fail_line(d, 1, YDOC_ERR_INPUT, "parameters", "the grid has more than 1e8 rows");
         goto fail;
     }
-    sw->hash = std_hash_file(d.hash, sw->scene_file);
-    std_ydoc_free(&d);
+    sw->hash = std_hash_file(f.hash, sw->scene_file);
+    ydoc_free(d);
     return sw;
 fail:
     if (err && errlen && !err[0]) snprintf(err, errlen, "%s: out of memory", path);
-    std_ydoc_free(&d);
+    ydoc_free(d);
     std_sweep_free(sw);
     return NULL;
 }

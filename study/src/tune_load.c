@@ -53,92 +53,92 @@ void std_tune_free(std_tune *t)
     free(t);
 }
 
-static int parse_param(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
+static int parse_param(ydoc *d, yaml_node_t *n, int i, std_tune *t)
 {
     static const char *const keys[] = {"key", "name", "min", "max", "start", NULL};
     char path[64], k[96];
     snprintf(path, sizeof path, "parameters[%d]", i);
-    if (std_ycheck_keys(d, n, path, keys)) return -1;
+    if (ydoc_check_keys(d, n, path, keys)) return -1;
     std_param *p = &t->params[i];
     memset(p, 0, sizeof *p);
     p->dist = STD_DIST_UNIFORM;
-    p->line = std_yline(n);
+    p->line = ydoc_line(n);
     yaml_node_t *v;
     snprintf(k, sizeof k, "%s.key", path);
-    if (!(v = std_yget(d, n, "key"))) return std_yerr(d, p->line, k, "missing (a dotted scene key)");
+    if (!(v = ydoc_get(d, n, "key"))) return ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, k, "missing (a dotted scene key)");
     if (std_ystr(d, v, k, p->key, sizeof p->key)) return -1;
-    if (std_scene_key_value(d, t->base, p->key, std_yline(v), k, &p->base)) return -1;
+    if (std_scene_key_value(d, t->base, p->key, ydoc_line(v), k, &p->base)) return -1;
     snprintf(p->name, sizeof p->name, "%s", p->key);
-    if ((v = std_yget(d, n, "name")) && std_ystr(d, v, "name", p->name, sizeof p->name)) return -1;
+    if ((v = ydoc_get(d, n, "name")) && std_ystr(d, v, "name", p->name, sizeof p->name)) return -1;
     snprintf(k, sizeof k, "%s.min", path);
-    if (!(v = std_yget(d, n, "min")) || std_ynum(d, v, k, &p->lo))
-        return v ? -1 : std_yerr(d, p->line, k, "missing (the lower bound)");
+    if (!(v = ydoc_get(d, n, "min")) || std_ynum(d, v, k, &p->lo))
+        return v ? -1 : ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, k, "missing (the lower bound)");
     snprintf(k, sizeof k, "%s.max", path);
-    if (!(v = std_yget(d, n, "max")) || std_ynum(d, v, k, &p->hi))
-        return v ? -1 : std_yerr(d, p->line, k, "missing (the upper bound)");
-    if (!(p->hi > p->lo)) return std_yerr(d, std_yline(v), k, "must be above min (%g)", p->lo);
+    if (!(v = ydoc_get(d, n, "max")) || std_ynum(d, v, k, &p->hi))
+        return v ? -1 : ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, k, "missing (the upper bound)");
+    if (!(p->hi > p->lo)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be above min (%g)", p->lo);
     snprintf(k, sizeof k, "%s.start", path);
-    if ((v = std_yget(d, n, "start")) && std_ynum(d, v, k, &p->base)) return -1;
+    if ((v = ydoc_get(d, n, "start")) && std_ynum(d, v, k, &p->base)) return -1;
     if (p->base < p->lo || p->base > p->hi)
-        return std_yerr(d, v ? std_yline(v) : p->line, k, "the start value %g is outside [%g, %g]", p->base, p->lo, p->hi);
+        return ydoc_fail_line(d, v ? ydoc_line(v) : p->line, YDOC_ERR_INPUT, k, "the start value %g is outside [%g, %g]", p->base, p->lo, p->hi);
     return 0;
 }
 
-static int parse_follow(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
+static int parse_follow(ydoc *d, yaml_node_t *n, int i, std_tune *t)
 {
     static const char *const keys[] = {"key", "from", "factor", "offset", NULL};
     char path[64], k[96], from[160];
     snprintf(path, sizeof path, "follow[%d]", i);
-    if (std_ycheck_keys(d, n, path, keys)) return -1;
+    if (ydoc_check_keys(d, n, path, keys)) return -1;
     std_follow *f = &t->follows[i];
     f->factor = 1;
     yaml_node_t *v;
     double dummy;
     snprintf(k, sizeof k, "%s.key", path);
-    if (!(v = std_yget(d, n, "key"))) return std_yerr(d, std_yline(n), k, "missing");
-    if (std_ystr(d, v, k, f->key, sizeof f->key) || std_scene_key_value(d, t->base, f->key, std_yline(v), k, &dummy))
+    if (!(v = ydoc_get(d, n, "key"))) return ydoc_fail(d, n, YDOC_ERR_INPUT, k, "missing");
+    if (std_ystr(d, v, k, f->key, sizeof f->key) || std_scene_key_value(d, t->base, f->key, ydoc_line(v), k, &dummy))
         return -1;
     snprintf(k, sizeof k, "%s.from", path);
-    if (!(v = std_yget(d, n, "from"))) return std_yerr(d, std_yline(n), k, "missing (a tuned parameter's key or name)");
+    if (!(v = ydoc_get(d, n, "from"))) return ydoc_fail(d, n, YDOC_ERR_INPUT, k, "missing (a tuned parameter's key or name)");
     if (std_ystr(d, v, k, from, sizeof from)) return -1;
     f->from = -1;
     for (int p = 0; p < t->nparams; p++)
         if (!strcmp(t->params[p].key, from) || !strcmp(t->params[p].name, from)) f->from = p;
-    if (f->from < 0) return std_yerr(d, std_yline(v), k, "'%s' is not one of the tuned parameters", from);
+    if (f->from < 0) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is not one of the tuned parameters", from);
     snprintf(k, sizeof k, "%s.factor", path);
-    if ((v = std_yget(d, n, "factor")) && std_ynum(d, v, k, &f->factor)) return -1;
+    if ((v = ydoc_get(d, n, "factor")) && std_ynum(d, v, k, &f->factor)) return -1;
     snprintf(k, sizeof k, "%s.offset", path);
-    if ((v = std_yget(d, n, "offset")) && std_ynum(d, v, k, &f->offset)) return -1;
+    if ((v = ydoc_get(d, n, "offset")) && std_ynum(d, v, k, &f->offset)) return -1;
     return 0;
 }
 
-static int parse_judge(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
+static int parse_judge(ydoc *d, yaml_node_t *n, int i, std_tune *t)
 {
     static const char *const keys[] = {"name", "type", "axis", "deg", "hz", "until", "loop", "scene",
                                        "figures", NULL};
     char path[64], k[96];
     snprintf(path, sizeof path, "judges[%d]", i);
-    if (std_ycheck_keys(d, n, path, keys)) return -1;
+    if (ydoc_check_keys(d, n, path, keys)) return -1;
     std_judge *j = &t->judges[i];
-    j->line = std_yline(n);
+    j->line = ydoc_line(n);
     yaml_node_t *v;
     snprintf(k, sizeof k, "%s.name", path);
-    if (!(v = std_yget(d, n, "name"))) return std_yerr(d, j->line, k, "missing");
+    if (!(v = ydoc_get(d, n, "name"))) return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing");
     if (std_ystr(d, v, k, j->name, sizeof j->name)) return -1;
-    if (strchr(j->name, '.')) return std_yerr(d, std_yline(v), k, "a judge name cannot contain '.'");
+    if (strchr(j->name, '.')) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "a judge name cannot contain '.'");
     for (int q = 0; q < i; q++)
-        if (!strcmp(t->judges[q].name, j->name)) return std_yerr(d, std_yline(v), k, "'%s' is used twice", j->name);
+        if (!strcmp(t->judges[q].name, j->name)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is used twice", j->name);
     snprintf(k, sizeof k, "%s.type", path);
-    const char *ty = std_ytext(std_yget(d, n, "type"));
-    if (!ty) return std_yerr(d, j->line, k, "missing (step, scan, rate, bode or scene)");
+    const char *ty = ydoc_text(ydoc_get(d, n, "type"));
+    if (!ty) return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (step, scan, rate, bode or scene)");
     if (!strcmp(ty, "step")) j->kind = STD_JUDGE_STEP;
     else if (!strcmp(ty, "scan")) j->kind = STD_JUDGE_SCAN;
     else if (!strcmp(ty, "bode")) j->kind = STD_JUDGE_BODE;
     else if (!strcmp(ty, "scene")) j->kind = STD_JUDGE_SCENE;
     else if (!strcmp(ty, "rate")) j->kind = STD_JUDGE_RATE;
-    else return std_yerr(d, std_yline(std_yget(d, n, "type")), k, "'%s' is not step, scan, rate, bode or scene", ty);
+    else return ydoc_fail_line(d, ydoc_line(ydoc_get(d, n, "type")), YDOC_ERR_INPUT, k, "'%s' is not step, scan, rate, bode or scene", ty);
     if (j->kind == STD_JUDGE_SCENE) {
-        yaml_node_t *sc = std_yget(d, n, "scene");
+        yaml_node_t *sc = ydoc_get(d, n, "scene");
         if (sc) {
             char rel[512], full[1024];
             scn_error e;
@@ -147,63 +147,63 @@ static int parse_judge(std_ydoc *d, yaml_node_t *n, int i, std_tune *t)
             std_yresolve(d, rel, full, sizeof full);
             if (!(j->scene = scn_scene_load(full, &e))) {
                 char m[1200];
-                return std_yerr(d, std_yline(sc), k, "%s", scn_error_format(&e, m, sizeof m));
+                return ydoc_fail(d, sc, YDOC_ERR_INPUT, k, "%s", scn_error_format(&e, m, sizeof m));
             }
         } else if (!(j->scene = scn_scene_copy(t->base)))
-            return std_yerr(d, j->line, path, "out of memory");
+            return ydoc_fail_line(d, j->line, YDOC_ERR_NOMEM, path, "out of memory");
         j->until = scn_scene_until(j->scene);
         snprintf(k, sizeof k, "%s.figures", path);
-        yaml_node_t *fs = std_yget(d, n, "figures");
-        if (!fs) return std_yerr(d, j->line, k, "missing (a scene judge records figures)");
+        yaml_node_t *fs = ydoc_get(d, n, "figures");
+        if (!fs) return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (a scene judge records figures)");
         if (std_parse_figures(d, fs, k, &j->figures, &j->nfigures)) return -1;
-        if (j->nfigures > STD_JUDGE_FIGURES_MAX) return std_yerr(d, std_yline(fs), k, "at most %d figures", STD_JUDGE_FIGURES_MAX);
+        if (j->nfigures > STD_JUDGE_FIGURES_MAX) return ydoc_fail(d, fs, YDOC_ERR_INPUT, k, "at most %d figures", STD_JUDGE_FIGURES_MAX);
     } else {
         snprintf(k, sizeof k, "%s.axis", path);
-        const char *ax = std_ytext(std_yget(d, n, "axis"));
+        const char *ax = ydoc_text(ydoc_get(d, n, "axis"));
         if (ax && (!strcmp(ax, "azimuth") || !strcmp(ax, "az"))) j->axis = 0;
         else if (ax && (!strcmp(ax, "elevation") || !strcmp(ax, "el"))) j->axis = 1;
-        else return std_yerr(d, j->line, k, "missing or not azimuth/elevation");
-        if (std_yget(d, n, "scene") || std_yget(d, n, "figures"))
-            return std_yerr(d, j->line, path, "scene: and figures: belong to a scene judge");
+        else return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing or not azimuth/elevation");
+        if (ydoc_get(d, n, "scene") || ydoc_get(d, n, "figures"))
+            return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, path, "scene: and figures: belong to a scene judge");
     }
     if (j->kind == STD_JUDGE_BODE) {
         snprintf(k, sizeof k, "%s.loop", path);
-        const char *l = std_ytext(std_yget(d, n, "loop"));
+        const char *l = ydoc_text(ydoc_get(d, n, "loop"));
         if (l && !strcmp(l, "position")) j->loop = SRV_LOOP_POSITION;
         else if (l && !strcmp(l, "velocity")) j->loop = SRV_LOOP_VELOCITY;
         else if (l && !strcmp(l, "current")) j->loop = SRV_LOOP_CURRENT;
-        else return std_yerr(d, j->line, k, "missing or not position/velocity/current");
+        else return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing or not position/velocity/current");
     }
     if (j->kind == STD_JUDGE_STEP || j->kind == STD_JUDGE_SCAN || j->kind == STD_JUDGE_RATE) {
         snprintf(k, sizeof k, "%s.deg", path);
-        if (!(v = std_yget(d, n, "deg")) || std_ynum(d, v, k, &j->deg))
-            return v ? -1 : std_yerr(d, j->line, k, "missing (step size or scan amplitude, deg; aircraft rate, deg/s)");
-        if (j->deg == 0) return std_yerr(d, std_yline(v), k, "must not be 0");
+        if (!(v = ydoc_get(d, n, "deg")) || std_ynum(d, v, k, &j->deg))
+            return v ? -1 : ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (step size or scan amplitude, deg; aircraft rate, deg/s)");
+        if (j->deg == 0) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must not be 0");
         j->until = j->kind == STD_JUDGE_STEP ? 1.0 : j->kind == STD_JUDGE_RATE ? 2.0 : 8.0;
     }
     if (j->kind == STD_JUDGE_SCAN) {
         snprintf(k, sizeof k, "%s.hz", path);
-        if (!(v = std_yget(d, n, "hz")) || std_ynum(d, v, k, &j->hz))
-            return v ? -1 : std_yerr(d, j->line, k, "missing (scan frequency, Hz)");
-        if (!(j->hz > 0)) return std_yerr(d, std_yline(v), k, "must be > 0");
+        if (!(v = ydoc_get(d, n, "hz")) || std_ynum(d, v, k, &j->hz))
+            return v ? -1 : ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (scan frequency, Hz)");
+        if (!(j->hz > 0)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be > 0");
     }
     snprintf(k, sizeof k, "%s.until", path);
-    if ((v = std_yget(d, n, "until"))) {
+    if ((v = ydoc_get(d, n, "until"))) {
         if (std_ynum(d, v, k, &j->until)) return -1;
-        if (!(j->until > 0)) return std_yerr(d, std_yline(v), k, "must be > 0 s");
+        if (!(j->until > 0)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be > 0 s");
     }
     if (j->kind == STD_JUDGE_SCAN && !(j->until > 1.0 / j->hz))
-        return std_yerr(d, j->line, k, "a scan must run longer than one period (%g s)", 1.0 / j->hz);
+        return ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "a scan must run longer than one period (%g s)", 1.0 / j->hz);
     return 0;
 }
 
 /* "judge.figure" into r. */
-static int parse_ref(std_ydoc *d, yaml_node_t *v, const char *k, std_tune *t, std_figref *r)
+static int parse_ref(ydoc *d, yaml_node_t *v, const char *k, std_tune *t, std_figref *r)
 {
     if (std_ystr(d, v, k, r->text, sizeof r->text)) return -1;
-    r->line = std_yline(v);
+    r->line = ydoc_line(v);
     const char *dot = strchr(r->text, '.');
-    if (!dot) return std_yerr(d, r->line, k, "'%s' must be judge.figure", r->text);
+    if (!dot) return ydoc_fail_line(d, r->line, YDOC_ERR_INPUT, k, "'%s' must be judge.figure", r->text);
     for (int j = 0; j < t->njudges; j++) {
         if (strlen(t->judges[j].name) != (size_t)(dot - r->text) || strncmp(t->judges[j].name, r->text, (size_t)(dot - r->text)))
             continue;
@@ -218,38 +218,38 @@ static int parse_ref(std_ydoc *d, yaml_node_t *v, const char *k, std_tune *t, st
             }
             snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", f ? ", " : "", names[f]);
         }
-        return std_yerr(d, r->line, k, "judge '%s' has no figure '%s' (it has: %s)", t->judges[j].name, dot + 1, list);
+        return ydoc_fail_line(d, r->line, YDOC_ERR_INPUT, k, "judge '%s' has no figure '%s' (it has: %s)", t->judges[j].name, dot + 1, list);
     }
-    return std_yerr(d, r->line, k, "no judge is called '%.*s'", (int)(dot - r->text), r->text);
+    return ydoc_fail_line(d, r->line, YDOC_ERR_INPUT, k, "no judge is called '%.*s'", (int)(dot - r->text), r->text);
 }
 
-static int parse_refs(std_ydoc *d, yaml_node_t *root, const char *what, std_tune *t, std_figref **out, int *count)
+static int parse_refs(ydoc *d, yaml_node_t *root, const char *what, std_tune *t, std_figref **out, int *count)
 {
-    yaml_node_t *s = std_yget(d, root, what);
-    int n = s ? std_ylen(s) : 0;
-    if (s && n < 0) return std_yerr(d, std_yline(s), what, "must be a list");
-    if (!strcmp(what, "cost") && n < 1) return std_yerr(d, s ? std_yline(s) : 1, what, "missing or empty (a list of {figure, weight})");
+    yaml_node_t *s = ydoc_get(d, root, what);
+    int n = s ? ydoc_seq_len(s) : 0;
+    if (s && n < 0) return ydoc_fail(d, s, YDOC_ERR_INPUT, what, "must be a list");
+    if (!strcmp(what, "cost") && n < 1) return ydoc_fail_line(d, s ? ydoc_line(s) : 1, YDOC_ERR_INPUT, what, "missing or empty (a list of {figure, weight})");
     *out = calloc((size_t)(n > 0 ? n : 1), sizeof **out);
-    if (!*out) return std_yerr(d, 0, what, "out of memory");
+    if (!*out) return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, what, "out of memory");
     *count = n;
     for (int i = 0; i < n; i++) {
-        yaml_node_t *it = std_yitem(d, s, i), *v;
+        yaml_node_t *it = ydoc_seq_item(d, s, i), *v;
         char path[64], k[96];
         snprintf(path, sizeof path, "%s[%d]", what, i);
         std_figref *r = &(*out)[i];
         static const char *const ckeys[] = {"figure", "weight", NULL}, *const kkeys[] = {"figure", "max", "min", NULL};
-        if (std_ycheck_keys(d, it, path, !strcmp(what, "cost") ? ckeys : kkeys)) return -1;
+        if (ydoc_check_keys(d, it, path, !strcmp(what, "cost") ? ckeys : kkeys)) return -1;
         snprintf(k, sizeof k, "%s.figure", path);
-        if (!(v = std_yget(d, it, "figure"))) return std_yerr(d, std_yline(it), k, "missing (judge.figure)");
+        if (!(v = ydoc_get(d, it, "figure"))) return ydoc_fail(d, it, YDOC_ERR_INPUT, k, "missing (judge.figure)");
         if (parse_ref(d, v, k, t, r)) return -1;
         if (!strcmp(what, "cost")) {
             r->weight = 1;
             snprintf(k, sizeof k, "%s.weight", path);
-            if ((v = std_yget(d, it, "weight")) && std_ynum(d, v, k, &r->weight)) return -1;
+            if ((v = ydoc_get(d, it, "weight")) && std_ynum(d, v, k, &r->weight)) return -1;
             continue;
         }
-        yaml_node_t *mx = std_yget(d, it, "max"), *mn = std_yget(d, it, "min");
-        if (!mx == !mn) return std_yerr(d, std_yline(it), path, "give one of max: or min:");
+        yaml_node_t *mx = ydoc_get(d, it, "max"), *mn = ydoc_get(d, it, "min");
+        if (!mx == !mn) return ydoc_fail(d, it, YDOC_ERR_INPUT, path, "give one of max: or min:");
         r->upper = mx != NULL;
         snprintf(k, sizeof k, "%s.%s", path, mx ? "max" : "min");
         if (std_ynum(d, mx ? mx : mn, k, &r->bound)) return -1;
@@ -257,7 +257,7 @@ static int parse_refs(std_ydoc *d, yaml_node_t *root, const char *what, std_tune
     return 0;
 }
 
-static int parse_method(std_ydoc *d, yaml_node_t *root, std_tune *t)
+static int parse_method(ydoc *d, yaml_node_t *root, std_tune *t)
 {
     static const char *const keys[] = {"global", "local", "global_evaluations", "local_evaluations", "seed", NULL};
     snprintf(t->global, sizeof t->global, "GN_ISRES");
@@ -265,22 +265,22 @@ static int parse_method(std_ydoc *d, yaml_node_t *root, std_tune *t)
     t->global_evals = 60;
     t->local_evals = 60;
     t->seed = 1;
-    yaml_node_t *m = std_yget(d, root, "method"), *v;
+    yaml_node_t *m = ydoc_get(d, root, "method"), *v;
     if (!m) return 0;
-    if (std_ycheck_keys(d, m, "method", keys)) return -1;
+    if (ydoc_check_keys(d, m, "method", keys)) return -1;
     const char *names[2] = {"global", "local"};
     char *dst[2] = {t->global, t->local};
     for (int w = 0; w < 2; w++) {
-        if (!(v = std_yget(d, m, names[w]))) continue;
+        if (!(v = ydoc_get(d, m, names[w]))) continue;
         char k[32];
         snprintf(k, sizeof k, "method.%s", names[w]);
         if (std_ystr(d, v, k, dst[w], 32)) return -1;
         if ((int)nlopt_algorithm_from_string(dst[w]) < 0)
-            return std_yerr(d, std_yline(v), k, "'%s' is not an NLopt algorithm (e.g. GN_ISRES, LN_COBYLA)", dst[w]);
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is not an NLopt algorithm (e.g. GN_ISRES, LN_COBYLA)", dst[w]);
         int is_global = dst[w][0] == 'G', derivative_free = dst[w][1] == 'N';
-        if (w == 0 && !is_global) return std_yerr(d, std_yline(v), k, "'%s' is not a global (GN_/GD_) method", dst[w]);
+        if (w == 0 && !is_global) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is not a global (GN_/GD_) method", dst[w]);
         if (w == 1 && (dst[w][0] != 'L' || !derivative_free))
-            return std_yerr(d, std_yline(v), k, "'%s' is not a local derivative-free (LN_) method", dst[w]);
+            return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is not a local derivative-free (LN_) method", dst[w]);
     }
     const char *counts[2] = {"global_evaluations", "local_evaluations"};
     int *cdst[2] = {&t->global_evals, &t->local_evals};
@@ -288,15 +288,15 @@ static int parse_method(std_ydoc *d, yaml_node_t *root, std_tune *t)
         double x;
         char k[48];
         snprintf(k, sizeof k, "method.%s", counts[w]);
-        if (!(v = std_yget(d, m, counts[w]))) continue;
+        if (!(v = ydoc_get(d, m, counts[w]))) continue;
         if (std_ynum(d, v, k, &x)) return -1;
-        if (!(x >= 0 && x <= 1e6 && x == floor(x))) return std_yerr(d, std_yline(v), k, "must be an integer >= 0");
+        if (!(x >= 0 && x <= 1e6 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be an integer >= 0");
         *cdst[w] = (int)x;
     }
-    if ((v = std_yget(d, m, "seed"))) {
+    if ((v = ydoc_get(d, m, "seed"))) {
         double x;
         if (std_ynum(d, v, "method.seed", &x)) return -1;
-        if (!(x >= 0 && x == floor(x))) return std_yerr(d, std_yline(v), "method.seed", "must be an integer >= 0");
+        if (!(x >= 0 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "method.seed", "must be an integer >= 0");
         t->seed = (unsigned long)x;
     }
     return 0;
@@ -306,53 +306,54 @@ std_tune *std_tune_load(const char *path, char *err, size_t errlen)
 {
     static const char *const keys[] = {"tune", "description", "scene", "set", "parameters", "follow", "judges",
                                        "cost", "constraints", "method", NULL};
-    std_ydoc d;
+    std_file f;
+    ydoc *d = &f.d;
     if (err && errlen) err[0] = '\0';
-    if (std_ydoc_load(&d, path, err, errlen)) return NULL;
+    if (std_file_load(&f, path, err, errlen)) return NULL;
     std_tune *t = calloc(1, sizeof *t);
-    yaml_node_t *root = std_yroot(&d);
-    if (!t || !root || std_ycheck_keys(&d, root, "", keys)) goto fail;
+    yaml_node_t *root = std_yroot(d);
+    if (!t || !root || ydoc_check_keys(d, root, "", keys)) goto fail;
     snprintf(t->file, sizeof t->file, "%s", path);
-    if (std_parse_head(&d, root, "tune", "the tuning's name", t->name, sizeof t->name, &t->base, t->scene_file,
+    if (std_parse_head(d, root, "tune", "the tuning's name", t->name, sizeof t->name, &t->base, t->scene_file,
                        sizeof t->scene_file))
         goto fail;
-    yaml_node_t *ps = std_yget(&d, root, "parameters");
-    t->nparams = std_ylen(ps);
+    yaml_node_t *ps = ydoc_get(d, root, "parameters");
+    t->nparams = ydoc_seq_len(ps);
     if (t->nparams < 1) {
-        std_yerr(&d, ps ? std_yline(ps) : 1, "parameters", "missing or empty (a list of {key, min, max})");
+        ydoc_fail_line(d, ps ? ydoc_line(ps) : 1, YDOC_ERR_INPUT, "parameters", "missing or empty (a list of {key, min, max})");
         goto fail;
     }
     if (!(t->params = calloc((size_t)t->nparams, sizeof *t->params))) goto fail;
     for (int i = 0; i < t->nparams; i++)
-        if (parse_param(&d, std_yitem(&d, ps, i), i, t)) goto fail;
-    yaml_node_t *fs = std_yget(&d, root, "follow");
-    int nf = fs ? std_ylen(fs) : 0;
+        if (parse_param(d, ydoc_seq_item(d, ps, i), i, t)) goto fail;
+    yaml_node_t *fs = ydoc_get(d, root, "follow");
+    int nf = fs ? ydoc_seq_len(fs) : 0;
     if (fs && nf < 0) {
-        std_yerr(&d, std_yline(fs), "follow", "must be a list of {key, from, factor, offset}");
+        ydoc_fail(d, fs, YDOC_ERR_INPUT, "follow", "must be a list of {key, from, factor, offset}");
         goto fail;
     }
     t->follows = calloc((size_t)(nf > 0 ? nf : 1), sizeof *t->follows);
     t->nfollows = nf;
     for (int i = 0; t->follows && i < nf; i++)
-        if (parse_follow(&d, std_yitem(&d, fs, i), i, t)) goto fail;
-    yaml_node_t *js = std_yget(&d, root, "judges");
-    int nj = std_ylen(js);
+        if (parse_follow(d, ydoc_seq_item(d, fs, i), i, t)) goto fail;
+    yaml_node_t *js = ydoc_get(d, root, "judges");
+    int nj = ydoc_seq_len(js);
     if (nj < 1) {
-        std_yerr(&d, js ? std_yline(js) : 1, "judges", "missing or empty (step, scan, bode or scene judges)");
+        ydoc_fail_line(d, js ? ydoc_line(js) : 1, YDOC_ERR_INPUT, "judges", "missing or empty (step, scan, bode or scene judges)");
         goto fail;
     }
     if (!(t->judges = calloc((size_t)nj, sizeof *t->judges))) goto fail;
     t->njudges = nj;
     for (int i = 0; i < nj; i++)
-        if (parse_judge(&d, std_yitem(&d, js, i), i, t)) goto fail;
-    if (parse_refs(&d, root, "cost", t, &t->cost, &t->ncost)) goto fail;
-    if (parse_refs(&d, root, "constraints", t, &t->constraints, &t->nconstraints)) goto fail;
-    if (parse_method(&d, root, t)) goto fail;
-    std_ydoc_free(&d);
+        if (parse_judge(d, ydoc_seq_item(d, js, i), i, t)) goto fail;
+    if (parse_refs(d, root, "cost", t, &t->cost, &t->ncost)) goto fail;
+    if (parse_refs(d, root, "constraints", t, &t->constraints, &t->nconstraints)) goto fail;
+    if (parse_method(d, root, t)) goto fail;
+    ydoc_free(d);
     return t;
 fail:
     if (err && errlen && !err[0]) snprintf(err, errlen, "%s: out of memory", path);
-    std_ydoc_free(&d);
+    ydoc_free(d);
     std_tune_free(t);
     return NULL;
 }

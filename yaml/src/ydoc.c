@@ -1,0 +1,213 @@
+/* libyaml document reader with errors handed to the caller's sink (yaml/ydoc.h). */
+#define _POSIX_C_SOURCE 200809L /* fileno, fstat, strcasecmp */
+#include "yaml/ydoc.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+/* Longer than any caller's record holds: each sink truncates to its own size, as before. */
+enum { MESSAGE_MAX = 4096 };
+
+static int report(ydoc *d, int line, ydoc_kind kind, const char *key, const char *fmt, va_list ap)
+{
+    if (!d->sink.report) return -1;
+    char msg[MESSAGE_MAX];
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    ydoc_error e = {kind, d->file ? d->file : "", line, key, msg};
+    return d->sink.report(d->sink.ctx, &e);
+}
+
+int ydoc_fail_line(ydoc *d, int line, ydoc_kind kind, const char *key, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int rc = report(d, line, kind, key, fmt, ap);
+    va_end(ap);
+    return rc;
+}
+
+int ydoc_fail(ydoc *d, const yaml_node_t *node, ydoc_kind kind, const char *key, const char *fmt,
+              ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int rc = report(d, ydoc_line(node), kind, key, fmt, ap);
+    va_end(ap);
+    return rc;
+}
+
+static void start(ydoc *d, const char *name, ydoc_sink sink)
+{
+    memset(d, 0, sizeof *d);
+    d->file = name;
+    d->sink = sink;
+}
+
+/* Parse from an open file (f) or from memory (text, len) into d, set up by start(). */
+static int parse(ydoc *d, FILE *f, const char *text, size_t len)
+{
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser))
+        return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "cannot initialise the YAML parser");
+    if (f) yaml_parser_set_input_file(&parser, f);
+    else yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    int rc = 0;
+    if (yaml_parser_load(&parser, &d->doc)) d->loaded = 1;
+    else
+        rc = ydoc_fail_line(d, (int)parser.problem_mark.line + 1, YDOC_ERR_PARSE, NULL,
+                            "YAML syntax: %s%s%s", parser.problem ? parser.problem : "error",
+                            parser.context ? " " : "", parser.context ? parser.context : "");
+    yaml_parser_delete(&parser);
+    return rc;
+}
+
+int ydoc_load_file(ydoc *d, const char *path, ydoc_sink sink)
+{
+    start(d, path, sink);
+    FILE *f = fopen(path, "rb");
+    if (!f) return ydoc_fail_line(d, 0, YDOC_ERR_IO, NULL, "cannot open: %s", strerror(errno));
+    struct stat st; /* a directory opens, but reading it fails: say so, not "YAML syntax" */
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        return ydoc_fail_line(d, 0, YDOC_ERR_IO, NULL, "cannot read: is a directory");
+    }
+    int rc = parse(d, f, NULL, 0);
+    fclose(f);
+    return rc;
+}
+
+int ydoc_load_stream(ydoc *d, const char *name, FILE *f, ydoc_sink sink)
+{
+    start(d, name, sink);
+    return parse(d, f, NULL, 0);
+}
+
+int ydoc_load_buffer(ydoc *d, const char *name, const char *text, size_t len, ydoc_sink sink)
+{
+    start(d, name, sink);
+    return parse(d, NULL, text, len);
+}
+
+void ydoc_free(ydoc *d)
+{
+    if (d && d->loaded) yaml_document_delete(&d->doc);
+    if (d) d->loaded = 0;
+}
+
+yaml_node_t *ydoc_root(ydoc *d) { return d->loaded ? yaml_document_get_root_node(&d->doc) : NULL; }
+
+int ydoc_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
+
+const char *ydoc_text(const yaml_node_t *n)
+{
+    return n && n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value : NULL;
+}
+
+yaml_node_t *ydoc_node(ydoc *d, yaml_node_item_t item)
+{
+    return yaml_document_get_node(&d->doc, item);
+}
+
+yaml_node_t *ydoc_get(ydoc *d, const yaml_node_t *map, const char *key)
+{
+    if (!map || map->type != YAML_MAPPING_NODE) return NULL;
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const char *k = ydoc_text(ydoc_node(d, p->key));
+        if (k && !strcmp(k, key)) return ydoc_node(d, p->value);
+    }
+    return NULL;
+}
+
+int ydoc_seq_len(const yaml_node_t *seq)
+{
+    if (!seq || seq->type != YAML_SEQUENCE_NODE) return -1;
+    return (int)(seq->data.sequence.items.top - seq->data.sequence.items.start);
+}
+
+yaml_node_t *ydoc_seq_item(ydoc *d, const yaml_node_t *seq, int i)
+{
+    if (i < 0 || i >= ydoc_seq_len(seq)) return NULL;
+    return ydoc_node(d, seq->data.sequence.items.start[i]);
+}
+
+int ydoc_parse_number(const char *text, double *out)
+{
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(text, &end);
+    while (*end == ' ') end++;
+    if (end == text || *end || errno == ERANGE || !isfinite(v)) return -1;
+    *out = v;
+    return 0;
+}
+
+int ydoc_expect_map(ydoc *d, const yaml_node_t *node, const char *path)
+{
+    if (node && node->type == YAML_MAPPING_NODE) return 0;
+    return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a mapping of keys");
+}
+
+int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const char *const *allowed)
+{
+    if (!map || map->type != YAML_MAPPING_NODE)
+        return ydoc_fail(d, map, YDOC_ERR_INPUT, path, "must be a mapping of keys");
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        yaml_node_t *kn = ydoc_node(d, p->key);
+        const char *k = ydoc_text(kn);
+        int found = 0;
+        for (int i = 0; k && allowed[i]; i++) found |= !strcmp(k, allowed[i]);
+        if (found) continue;
+        char full[256];
+        snprintf(full, sizeof full, "%s%s%s", path, *path ? "." : "", k ? k : "?");
+        char list[512] = "";
+        for (int i = 0; allowed[i]; i++)
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", allowed[i]);
+        return ydoc_fail(d, kn, YDOC_ERR_INPUT, full, "unknown key (expected one of: %s)", list);
+    }
+    return 0;
+}
+
+int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out)
+{
+    const char *s = ydoc_text(node);
+    if (!s || node->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
+        node->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE)
+        return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a number");
+    if (ydoc_parse_number(s, out))
+        return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a finite number, got '%s'", s);
+    return 0;
+}
+
+int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out)
+{
+    const char *s = ydoc_text(node);
+    if (s && (!strcasecmp(s, "true") || !strcasecmp(s, "yes") || !strcasecmp(s, "on"))) *out = 1;
+    else if (s && (!strcasecmp(s, "false") || !strcasecmp(s, "no") || !strcasecmp(s, "off"))) *out = 0;
+    else return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected true or false");
+    return 0;
+}
+
+const char *ydoc_string(ydoc *d, const yaml_node_t *node, const char *path)
+{
+    const char *s = ydoc_text(node);
+    if (!s) ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a string");
+    return s;
+}
+
+int ydoc_vector(ydoc *d, const yaml_node_t *node, const char *path, double *out, int n)
+{
+    if (ydoc_seq_len(node) != n)
+        return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a list of %d numbers", n);
+    for (int i = 0; i < n; i++) {
+        char p[160];
+        snprintf(p, sizeof p, "%s[%d]", path, i);
+        int rc = ydoc_number(d, ydoc_seq_item(d, node, i), p, &out[i]);
+        if (rc) return rc;
+    }
+    return 0;
+}
