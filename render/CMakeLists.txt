@@ -17,6 +17,7 @@ scansim_module(scansim_render SOURCES
 target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO
   PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY} ${CMAKE_DL_LIBS}
   PRIVATE double-conversion::double-conversion)
+target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
 
 # The OpenGL drawer (OSMesa, and through it LLVM) as a module the frame writer loads when it
 # opens (render_internal.h, gl_module.c): linked into every program it cost each scansim

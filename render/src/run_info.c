@@ -1,23 +1,42 @@
-/* The few keys a replay needs from a run's scene.resolved.yaml, read with libyaml's document
- * API: the scene name, scanner.r_S and radar.beam_half_angle. */
+/* The few keys a replay needs from a run's scene.resolved.yaml, read with the shared YAML reader
+ * (yaml/ydoc.h): the scene name, scanner.r_S and radar.beam_half_angle. */
 #include "scansim/units.h"
 #include "render/replay.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <yaml.h>
 
-static yaml_node_t *map_get(yaml_document_t *doc, yaml_node_t *map, const char *key)
+#include "yaml/ydoc.h"
+
+/* The caller's message buffer (err, errlen; err may be NULL). */
+typedef struct err_buffer {
+    char *err;
+    size_t errlen;
+} err_buffer;
+
+/* The YAML reader's sink: "file:line: key: message" into the buffer; always -1. */
+static int to_buffer(void *ctx, const ydoc_error *e)
 {
-    if (!map || map->type != YAML_MAPPING_NODE) return NULL;
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
-         p++) {
-        yaml_node_t *k = yaml_document_get_node(doc, p->key);
-        if (k && k->type == YAML_SCALAR_NODE && !strcmp((const char *)k->data.scalar.value, key))
-            return yaml_document_get_node(doc, p->value);
-    }
-    return NULL;
+    const err_buffer *b = ctx;
+    if (!b->err || !b->errlen) return -1;
+    char where[64] = "";
+    if (e->line > 0) snprintf(where, sizeof where, ":%d", e->line);
+    snprintf(b->err, b->errlen, "%s%s: %s%s%s", e->file, where, e->key ? e->key : "",
+             e->key ? ": " : "", e->message);
+    return -1;
+}
+
+/* 0 with *out when n is a scalar that strtod reads whole (as replays always have: an inf
+ * passes, a trailing space does not). */
+static int number_of(const yaml_node_t *n, double *out)
+{
+    const char *t = ydoc_text(n);
+    char *end = NULL;
+    double v = t ? strtod(t, &end) : 0;
+    if (!t || end == t || *end) return -1;
+    *out = v;
+    return 0;
 }
 
 static const char *base_name(const char *path)
@@ -45,62 +64,32 @@ int rnd_run_info_read(const char *run_dir, rnd_run_info *info, char *err, size_t
     snprintf(path, sizeof path, "%s/scene.resolved.yaml", run_dir);
     FILE *f = fopen(path, "rb");
     if (!f) return 0; /* a run without it: the defaults */
-    yaml_parser_t parser;
-    yaml_document_t doc;
-    yaml_parser_initialize(&parser);
-    yaml_parser_set_input_file(&parser, f);
-    int rc = 0;
-    if (!yaml_parser_load(&parser, &doc)) {
-        if (err)
-            snprintf(err, errlen, "%s:%zu: %s", path, parser.problem_mark.line + 1,
-                     parser.problem ? parser.problem : "not valid YAML");
-        yaml_parser_delete(&parser);
-        fclose(f);
-        return -1;
-    }
-    yaml_node_t *root = yaml_document_get_root_node(&doc);
-    yaml_node_t *scene = map_get(&doc, root, "scene");
-    if (scene && scene->type == YAML_SCALAR_NODE && scene->data.scalar.length)
-        snprintf(info->scene, sizeof info->scene, "%s", (const char *)scene->data.scalar.value);
-    yaml_node_t *rs = map_get(&doc, map_get(&doc, root, "scanner"), "r_S");
+    err_buffer eb = {err, errlen};
+    ydoc doc;
+    int rc = ydoc_load_stream(&doc, path, f, (ydoc_sink){to_buffer, &eb});
+    fclose(f);
+    yaml_node_t *root = ydoc_root(&doc);
+    const char *scene = ydoc_text(ydoc_get(&doc, root, "scene"));
+    if (scene && scene[0]) snprintf(info->scene, sizeof info->scene, "%s", scene);
+    yaml_node_t *rs = ydoc_get(&doc, ydoc_get(&doc, root, "scanner"), "r_S");
     if (rs) {
-        int n = rs->type == YAML_SEQUENCE_NODE
-                    ? (int)(rs->data.sequence.items.top - rs->data.sequence.items.start)
-                    : -1;
-        for (int i = 0; i < n && i < 3 && rc == 0; i++) {
-            yaml_node_t *it = yaml_document_get_node(&doc, rs->data.sequence.items.start[i]);
-            char *end = NULL;
-            double v = it && it->type == YAML_SCALAR_NODE
-                           ? strtod((const char *)it->data.scalar.value, &end)
-                           : 0;
-            if (!end || end == (char *)it->data.scalar.value || *end)
-                rc = -1;
-            else
-                info->r_S[i] = v;
-        }
-        if (n != 3) rc = -1;
-        if (rc && err)
-            snprintf(err, errlen, "%s:%zu: scanner.r_S: expected three numbers [x, y, z] in m",
-                     path, rs->start_mark.line + 1);
+        int n = ydoc_seq_len(rs);
+        for (int i = 0; i < n && i < 3 && rc == 0; i++)
+            if (number_of(ydoc_seq_item(&doc, rs, i), &info->r_S[i])) rc = -1;
+        if (n != 3 || rc)
+            rc = ydoc_fail(&doc, rs, YDOC_ERR_INPUT, "scanner.r_S",
+                           "expected three numbers [x, y, z] in m");
         info->r_S_from_file = rc == 0;
     }
-    yaml_node_t *bh = map_get(&doc, map_get(&doc, root, "radar"), "beam_half_angle");
+    yaml_node_t *bh = ydoc_get(&doc, ydoc_get(&doc, root, "radar"), "beam_half_angle");
+    double v;
     if (bh && rc == 0) {
-        char *end = NULL;
-        const char *txt = bh->type == YAML_SCALAR_NODE ? (const char *)bh->data.scalar.value : "";
-        double v = strtod(txt, &end);
-        if (end == txt || *end || !(v > 0.0 && v < 1.5707963267948966)) {
-            if (err)
-                snprintf(err, errlen,
-                         "%s:%zu: radar.beam_half_angle: expected an angle in rad in (0, pi/2)",
-                         path, bh->start_mark.line + 1);
-            rc = -1;
-        } else {
+        if (number_of(bh, &v) || !(v > 0.0 && v < 1.5707963267948966))
+            rc = ydoc_fail(&doc, bh, YDOC_ERR_INPUT, "radar.beam_half_angle",
+                           "expected an angle in rad in (0, pi/2)");
+        else
             info->beam_half_angle = v;
-        }
     }
-    yaml_document_delete(&doc);
-    yaml_parser_delete(&parser);
-    fclose(f);
+    ydoc_free(&doc);
     return rc;
 }
