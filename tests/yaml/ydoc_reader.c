@@ -1,0 +1,221 @@
+/* The shared YAML reader (yaml/ydoc.h): every error reaches the caller's sink with its kind,
+ * file, line and key, the call returns the sink's status, and the typed reads follow the rules
+ * the header states. The expected lines are counted by hand in the texts below. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "yaml/ydoc.h"
+
+/* A sink that keeps the last error and returns a status no code of the reader uses. */
+enum { SINK_STATUS = -42 };
+typedef struct last_error {
+    int calls;
+    ydoc_kind kind;
+    char file[256], key[256], message[512];
+    int line, key_null;
+} last_error;
+
+static int keep(void *ctx, const ydoc_error *e)
+{
+    last_error *l = ctx;
+    l->calls++;
+    l->kind = e->kind;
+    l->line = e->line;
+    l->key_null = e->key == NULL;
+    snprintf(l->file, sizeof l->file, "%s", e->file);
+    snprintf(l->key, sizeof l->key, "%s", e->key ? e->key : "");
+    snprintf(l->message, sizeof l->message, "%s", e->message);
+    return SINK_STATUS;
+}
+
+static int load(ydoc *d, const char *text, last_error *l)
+{
+    memset(l, 0, sizeof *l);
+    return ydoc_load_buffer(d, "t.yaml", text, strlen(text), (ydoc_sink){keep, l});
+}
+
+static void syntax_error_reaches_the_sink_with_its_line(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    /* line 2 holds a second ':' in a plain scalar's place */
+    assert_int_equal(load(&d, "a: 1\nb: c: d\n", &l), SINK_STATUS);
+    assert_int_equal(l.calls, 1);
+    assert_int_equal(l.kind, YDOC_ERR_PARSE);
+    assert_string_equal(l.file, "t.yaml");
+    assert_int_equal(l.line, 2);
+    assert_true(l.key_null);
+    assert_string_equal(l.message, "YAML syntax: mapping values are not allowed in this context");
+    assert_null(ydoc_root(&d));
+    ydoc_free(&d);
+    ydoc_free(&d); /* twice, and on NULL: both safe */
+    ydoc_free(NULL);
+}
+
+static void files_that_cannot_be_read(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l = {0};
+    assert_int_equal(ydoc_load_file(&d, "no/such/file.yaml", (ydoc_sink){keep, &l}), SINK_STATUS);
+    assert_int_equal(l.kind, YDOC_ERR_IO);
+    assert_int_equal(l.line, 0);
+    assert_string_equal(l.message, "cannot open: No such file or directory");
+    ydoc_free(&d);
+    memset(&l, 0, sizeof l);
+    assert_int_equal(ydoc_load_file(&d, ".", (ydoc_sink){keep, &l}), SINK_STATUS);
+    assert_int_equal(l.kind, YDOC_ERR_IO);
+    assert_string_equal(l.message, "cannot read: is a directory");
+    ydoc_free(&d);
+    /* without a sink the error is dropped and the call still fails */
+    assert_int_equal(ydoc_load_file(&d, "no/such/file.yaml", (ydoc_sink){NULL, NULL}), -1);
+    ydoc_free(&d);
+}
+
+static void an_empty_document_loads_without_a_root(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, "", &l), 0);
+    assert_int_equal(l.calls, 0);
+    assert_null(ydoc_root(&d));
+    ydoc_free(&d);
+}
+
+static const char *const text = "x: 1.5\n"          /* line 1 */
+                                "y: '2'\n"          /* line 2 */
+                                "z: [1, 2, 3]\n"    /* line 3 */
+                                "flag: On\n"        /* line 4 */
+                                "name: abc\n"       /* line 5 */
+                                "w: [1, two]\n"     /* line 6 */
+                                "x: 7\n"            /* line 7: x again */
+                                "big: 1e999\n";     /* line 8 */
+
+static void nodes_and_their_lines(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, text, &l), 0);
+    yaml_node_t *root = ydoc_root(&d);
+    assert_non_null(root);
+    assert_int_equal(ydoc_line(root), 1);
+    assert_int_equal(ydoc_line(ydoc_get(&d, root, "flag")), 4);
+    assert_string_equal(ydoc_text(ydoc_get(&d, root, "x")), "1.5"); /* the first x */
+    assert_null(ydoc_get(&d, root, "missing"));
+    assert_null(ydoc_get(&d, ydoc_get(&d, root, "x"), "x")); /* a scalar has no keys */
+    yaml_node_t *z = ydoc_get(&d, root, "z");
+    assert_int_equal(ydoc_seq_len(z), 3);
+    assert_string_equal(ydoc_text(ydoc_seq_item(&d, z, 2)), "3");
+    assert_null(ydoc_seq_item(&d, z, 3));
+    assert_null(ydoc_seq_item(&d, z, -1));
+    assert_int_equal(ydoc_seq_len(root), -1);
+    assert_null(ydoc_text(z));
+    assert_int_equal(ydoc_line(NULL), 0);
+    ydoc_free(&d);
+}
+
+static void typed_reads_and_their_errors(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, text, &l), 0);
+    yaml_node_t *root = ydoc_root(&d);
+    double v = 0, vec[3] = {0};
+    int b = -1;
+    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "x"), "x", &v), 0);
+    assert_true(v == 1.5);
+    /* a quoted scalar is a string in YAML */
+    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "y"), "y", &v), SINK_STATUS);
+    assert_int_equal(l.kind, YDOC_ERR_INPUT);
+    assert_int_equal(l.line, 2);
+    assert_string_equal(l.key, "y");
+    assert_string_equal(l.message, "expected a number");
+    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "big"), "big", &v), SINK_STATUS);
+    assert_int_equal(l.line, 8);
+    assert_string_equal(l.message, "expected a finite number, got '1e999'");
+    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "z"), "z", vec, 3), 0);
+    assert_true(vec[0] == 1 && vec[1] == 2 && vec[2] == 3);
+    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "z"), "z", vec, 2), SINK_STATUS);
+    assert_string_equal(l.message, "expected a list of 2 numbers");
+    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "w"), "w", vec, 2), SINK_STATUS);
+    assert_string_equal(l.key, "w[1]");
+    assert_int_equal(l.line, 6);
+    assert_int_equal(ydoc_bool(&d, ydoc_get(&d, root, "flag"), "flag", &b), 0);
+    assert_int_equal(b, 1);
+    assert_int_equal(ydoc_bool(&d, ydoc_get(&d, root, "name"), "name", &b), SINK_STATUS);
+    assert_string_equal(l.message, "expected true or false");
+    assert_string_equal(ydoc_string(&d, ydoc_get(&d, root, "name"), "name"), "abc");
+    assert_null(ydoc_string(&d, ydoc_get(&d, root, "z"), "z"));
+    assert_string_equal(l.message, "expected a string");
+    assert_int_equal(l.line, 3);
+    ydoc_free(&d);
+}
+
+static void plain_number_text(void **st)
+{
+    (void)st;
+    double v = -1;
+    assert_int_equal(ydoc_parse_number("2.5  ", &v), 0); /* trailing spaces */
+    assert_true(v == 2.5);
+    v = -1;
+    assert_int_equal(ydoc_parse_number("2.5x", &v), -1);
+    assert_int_equal(ydoc_parse_number("", &v), -1);
+    assert_int_equal(ydoc_parse_number("inf", &v), -1);
+    assert_int_equal(ydoc_parse_number("nan", &v), -1);
+    assert_true(v == -1); /* unchanged by a failure */
+}
+
+static void keys_outside_the_list_are_named(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, "top:\n  a: 1\n  c: 2\n", &l), 0);
+    yaml_node_t *top = ydoc_get(&d, ydoc_root(&d), "top");
+    static const char *const ab[] = {"a", "b", NULL}, *const ac[] = {"a", "c", NULL};
+    assert_int_equal(ydoc_check_keys(&d, top, "top", ac), 0);
+    assert_int_equal(ydoc_check_keys(&d, top, "top", ab), SINK_STATUS);
+    assert_int_equal(l.line, 3);
+    assert_string_equal(l.key, "top.c");
+    assert_string_equal(l.message, "unknown key (expected one of: a, b)");
+    assert_int_equal(ydoc_check_keys(&d, ydoc_root(&d), "", ab), SINK_STATUS);
+    assert_string_equal(l.key, "top"); /* no leading '.' at the top level */
+    assert_int_equal(ydoc_check_keys(&d, ydoc_get(&d, top, "a"), "top.a", ab), SINK_STATUS);
+    assert_string_equal(l.message, "must be a mapping of keys");
+    assert_int_equal(ydoc_expect_map(&d, top, "top"), 0);
+    assert_int_equal(ydoc_expect_map(&d, ydoc_get(&d, top, "a"), "top.a"), SINK_STATUS);
+    assert_string_equal(l.message, "expected a mapping of keys");
+    assert_int_equal(l.line, 2);
+    /* a caller's own error, at a node or at a line, with the kind it chooses */
+    assert_int_equal(ydoc_fail(&d, top, YDOC_ERR_RANGE, "top", "must be > %d", 0), SINK_STATUS);
+    assert_int_equal(l.kind, YDOC_ERR_RANGE);
+    assert_int_equal(l.line, 2); /* a block mapping starts at its first key */
+    assert_string_equal(l.message, "must be > 0");
+    assert_int_equal(ydoc_fail_line(&d, 0, YDOC_ERR_NOMEM, NULL, "out of memory"), SINK_STATUS);
+    assert_int_equal(l.line, 0);
+    assert_true(l.key_null);
+    ydoc_free(&d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(syntax_error_reaches_the_sink_with_its_line),
+        cmocka_unit_test(files_that_cannot_be_read),
+        cmocka_unit_test(an_empty_document_loads_without_a_root),
+        cmocka_unit_test(nodes_and_their_lines),
+        cmocka_unit_test(typed_reads_and_their_errors),
+        cmocka_unit_test(plain_number_text),
+        cmocka_unit_test(keys_outside_the_list_are_named),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
