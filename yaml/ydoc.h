@@ -106,8 +106,7 @@ int ydoc_expect_map(ydoc *d, const yaml_node_t *node, const char *path);
 /* 0 when every key of mapping map is in allowed (NULL-terminated); else YDOC_ERR_INPUT
  * "unknown key (expected one of: a, b, ...)" at the first other key, named path.key, or
  * "must be a mapping of keys" naming path when map is not a mapping. */
-int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path,
-                    const char *const *allowed);
+int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const char *const *allowed);
 
 /* A number written as a plain scalar (a quoted one is a string in YAML): 0 with *out, or
  * YDOC_ERR_INPUT naming path ("expected a number", "expected a finite number, got '...'"). */
@@ -116,6 +115,11 @@ int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out)
 /* true/yes/on or false/no/off, any case: 0 with *out 1 or 0, or YDOC_ERR_INPUT "expected
  * true or false" naming path. */
 int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out);
+
+/* The same with the caller's words: one of yes (*out 1) or of no (*out 0), any case; each
+ * list NULL-terminated. */
+int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char *const *yes,
+                 const char *const *no, int *out);
 
 /* The text of a scalar, or NULL after YDOC_ERR_INPUT "expected a string" naming path. */
 const char *ydoc_string(ydoc *d, const yaml_node_t *node, const char *path);

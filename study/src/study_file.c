@@ -4,7 +4,6 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <strings.h>
 
 uint64_t std_fnv1a(uint64_t h, const void *data, size_t len)
 {
@@ -22,7 +21,8 @@ uint64_t std_hash_file(uint64_t h, const char *path)
     if (!f) return h;
     char buf[8192];
     size_t n;
-    while ((n = fread(buf, 1, sizeof buf, f)) > 0) h = std_fnv1a(h, buf, n);
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+        h = std_fnv1a(h, buf, n);
     fclose(f);
     return h;
 }
@@ -36,8 +36,10 @@ static int to_buffer(void *ctx, const ydoc_error *e)
     if (!f->err || f->errlen == 0) return -1;
     if (e->line > 0 && e->key && *e->key)
         snprintf(f->err, f->errlen, "%.511s:%d: %s: %.511s", e->file, e->line, e->key, e->message);
-    else if (e->line > 0) snprintf(f->err, f->errlen, "%.511s:%d: %.511s", e->file, e->line, e->message);
-    else snprintf(f->err, f->errlen, "%.511s: %.511s", e->file, e->message);
+    else if (e->line > 0)
+        snprintf(f->err, f->errlen, "%.511s:%d: %.511s", e->file, e->line, e->message);
+    else
+        snprintf(f->err, f->errlen, "%.511s: %.511s", e->file, e->message);
     return -1;
 }
 
@@ -55,7 +57,8 @@ yaml_node_t *std_yroot(ydoc *d)
 {
     yaml_node_t *r = ydoc_root(d);
     if (!r || r->type != YAML_MAPPING_NODE) {
-        ydoc_fail_line(d, r ? ydoc_line(r) : 1, YDOC_ERR_INPUT, NULL, "the file must be a mapping of keys");
+        ydoc_fail_line(d, r ? ydoc_line(r) : 1, YDOC_ERR_INPUT, NULL,
+                       "the file must be a mapping of keys");
         return NULL;
     }
     return r;
@@ -65,7 +68,8 @@ int std_ynum(ydoc *d, const yaml_node_t *n, const char *key, double *out)
 {
     const char *t = ydoc_text(n);
     if (!t) return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "expected a number");
-    if (ydoc_parse_number(t, out)) return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "'%s' is not a finite number", t);
+    if (ydoc_parse_number(t, out))
+        return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "'%s' is not a finite number", t);
     return 0;
 }
 
@@ -73,18 +77,17 @@ int std_ystr(ydoc *d, const yaml_node_t *n, const char *key, char *out, size_t l
 {
     const char *t = ydoc_text(n);
     if (!t) return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "expected a text value");
-    if (strlen(t) >= len) return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "longer than %zu characters", len - 1);
+    if (strlen(t) >= len)
+        return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "longer than %zu characters", len - 1);
     snprintf(out, len, "%s", t);
     return 0;
 }
 
 int std_ybool(ydoc *d, const yaml_node_t *n, const char *key, int *out)
 {
-    const char *t = ydoc_text(n);
-    if (t && (!strcasecmp(t, "true") || !strcasecmp(t, "yes") || !strcmp(t, "1"))) *out = 1;
-    else if (t && (!strcasecmp(t, "false") || !strcasecmp(t, "no") || !strcmp(t, "0"))) *out = 0;
-    else return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "expected true or false");
-    return 0;
+    static const char *const yes[] = {"true", "yes", "1", NULL}, *const no[] = {"false", "no", "0",
+                                                                                NULL};
+    return ydoc_bool_in(d, n, key, yes, no, out);
 }
 
 void std_yresolve(const ydoc *d, const char *rel, char *out, size_t len)
@@ -93,6 +96,8 @@ void std_yresolve(const ydoc *d, const char *rel, char *out, size_t len)
     const char *slash = strrchr(d->file, '/');
     size_t dir = slash ? (size_t)(slash - d->file) : 0;
     int here = !slash || (dir == 1 && d->file[0] == '.');
-    if (rel[0] == '/' || here) snprintf(out, len, "%s", rel);
-    else snprintf(out, len, "%.*s/%s", (int)dir, d->file, rel);
+    if (rel[0] == '/' || here)
+        snprintf(out, len, "%s", rel);
+    else
+        snprintf(out, len, "%.*s/%s", (int)dir, d->file, rel);
 }

@@ -12,8 +12,8 @@
 
 /* A loaded study file. Do not move it while d is in use: d's sink points back at it. */
 typedef struct std_file {
-    ydoc d;        /* what the readers take */
-    char *err;     /* where errors go (may be NULL) */
+    ydoc d;    /* what the readers take */
+    char *err; /* where errors go (may be NULL) */
     size_t errlen;
     uint64_t hash; /* FNV-1a of the file's bytes */
 } std_file;

@@ -89,14 +89,14 @@ static void an_empty_document_loads_without_a_root(void **st)
     ydoc_free(&d);
 }
 
-static const char *const text = "x: 1.5\n"          /* line 1 */
-                                "y: '2'\n"          /* line 2 */
-                                "z: [1, 2, 3]\n"    /* line 3 */
-                                "flag: On\n"        /* line 4 */
-                                "name: abc\n"       /* line 5 */
-                                "w: [1, two]\n"     /* line 6 */
-                                "x: 7\n"            /* line 7: x again */
-                                "big: 1e999\n";     /* line 8 */
+static const char *const text = "x: 1.5\n"       /* line 1 */
+                                "y: '2'\n"       /* line 2 */
+                                "z: [1, 2, 3]\n" /* line 3 */
+                                "flag: On\n"     /* line 4 */
+                                "name: abc\n"    /* line 5 */
+                                "w: [1, two]\n"  /* line 6 */
+                                "x: 7\n"         /* line 7: x again */
+                                "big: 1e999\n";  /* line 8 */
 
 static void nodes_and_their_lines(void **st)
 {

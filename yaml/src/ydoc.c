@@ -54,10 +54,13 @@ static int parse(ydoc *d, FILE *f, const char *text, size_t len)
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "cannot initialise the YAML parser");
-    if (f) yaml_parser_set_input_file(&parser, f);
-    else yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    if (f)
+        yaml_parser_set_input_file(&parser, f);
+    else
+        yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
     int rc = 0;
-    if (yaml_parser_load(&parser, &d->doc)) d->loaded = 1;
+    if (yaml_parser_load(&parser, &d->doc))
+        d->loaded = 1;
     else
         rc = ydoc_fail_line(d, (int)parser.problem_mark.line + 1, YDOC_ERR_PARSE, NULL,
                             "YAML syntax: %s%s%s", parser.problem ? parser.problem : "error",
@@ -99,9 +102,15 @@ void ydoc_free(ydoc *d)
     if (d) d->loaded = 0;
 }
 
-yaml_node_t *ydoc_root(ydoc *d) { return d->loaded ? yaml_document_get_root_node(&d->doc) : NULL; }
+yaml_node_t *ydoc_root(ydoc *d)
+{
+    return d->loaded ? yaml_document_get_root_node(&d->doc) : NULL;
+}
 
-int ydoc_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
+int ydoc_line(const yaml_node_t *n)
+{
+    return n ? (int)n->start_mark.line + 1 : 0;
+}
 
 const char *ydoc_text(const yaml_node_t *n)
 {
@@ -116,7 +125,8 @@ yaml_node_t *ydoc_node(ydoc *d, yaml_node_item_t item)
 yaml_node_t *ydoc_get(ydoc *d, const yaml_node_t *map, const char *key)
 {
     if (!map || map->type != YAML_MAPPING_NODE) return NULL;
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
         const char *k = ydoc_text(ydoc_node(d, p->key));
         if (k && !strcmp(k, key)) return ydoc_node(d, p->value);
     }
@@ -140,7 +150,8 @@ int ydoc_parse_number(const char *text, double *out)
     char *end = NULL;
     errno = 0;
     double v = strtod(text, &end);
-    while (*end == ' ') end++;
+    while (*end == ' ')
+        end++;
     if (end == text || *end || errno == ERANGE || !isfinite(v)) return -1;
     *out = v;
     return 0;
@@ -156,17 +167,20 @@ int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const cha
 {
     if (!map || map->type != YAML_MAPPING_NODE)
         return ydoc_fail(d, map, YDOC_ERR_INPUT, path, "must be a mapping of keys");
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
         yaml_node_t *kn = ydoc_node(d, p->key);
         const char *k = ydoc_text(kn);
         int found = 0;
-        for (int i = 0; k && allowed[i]; i++) found |= !strcmp(k, allowed[i]);
+        for (int i = 0; k && allowed[i]; i++)
+            found |= !strcmp(k, allowed[i]);
         if (found) continue;
         char full[256];
         snprintf(full, sizeof full, "%s%s%s", path, *path ? "." : "", k ? k : "?");
         char list[512] = "";
         for (int i = 0; allowed[i]; i++)
-            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", allowed[i]);
+            snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "",
+                     allowed[i]);
         return ydoc_fail(d, kn, YDOC_ERR_INPUT, full, "unknown key (expected one of: %s)", list);
     }
     return 0;
@@ -183,13 +197,24 @@ int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out)
     return 0;
 }
 
-int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out)
+int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char *const *yes,
+                 const char *const *no, int *out)
 {
     const char *s = ydoc_text(node);
-    if (s && (!strcasecmp(s, "true") || !strcasecmp(s, "yes") || !strcasecmp(s, "on"))) *out = 1;
-    else if (s && (!strcasecmp(s, "false") || !strcasecmp(s, "no") || !strcasecmp(s, "off"))) *out = 0;
-    else return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected true or false");
-    return 0;
+    for (int value = 1; s && value >= 0; value--)
+        for (const char *const *w = value ? yes : no; *w; w++)
+            if (!strcasecmp(s, *w)) {
+                *out = value;
+                return 0;
+            }
+    return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected true or false");
+}
+
+int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out)
+{
+    static const char *const yes[] = {"true", "yes", "on", NULL}, *const no[] = {"false", "no",
+                                                                                 "off", NULL};
+    return ydoc_bool_in(d, node, path, yes, no, out);
 }
 
 const char *ydoc_string(ydoc *d, const yaml_node_t *node, const char *path)
