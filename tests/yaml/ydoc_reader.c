@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -98,66 +99,86 @@ static const char *const text = "x: 1.5\n"       /* line 1 */
                                 "x: 7\n"         /* line 7: x again */
                                 "big: 1e999\n";  /* line 8 */
 
-static void nodes_and_their_lines(void **st)
-{
-    (void)st;
+/* The document of text with its sink, loaded before each test that reads it. */
+typedef struct loaded {
     ydoc d;
     last_error l;
-    assert_int_equal(load(&d, text, &l), 0);
-    yaml_node_t *root = ydoc_root(&d);
-    assert_non_null(root);
+} loaded;
+
+static int load_text(void **st)
+{
+    loaded *t = calloc(1, sizeof *t);
+    *st = t;
+    return t && load(&t->d, text, &t->l) == 0 && ydoc_root(&t->d) ? 0 : -1;
+}
+
+static int free_text(void **st)
+{
+    loaded *t = *st;
+    if (t) ydoc_free(&t->d);
+    free(t);
+    return 0;
+}
+
+static void nodes_and_their_lines(void **st)
+{
+    ydoc *d = &((loaded *)*st)->d;
+    yaml_node_t *root = ydoc_root(d);
     assert_int_equal(ydoc_line(root), 1);
-    assert_int_equal(ydoc_line(ydoc_get(&d, root, "flag")), 4);
-    assert_string_equal(ydoc_text(ydoc_get(&d, root, "x")), "1.5"); /* the first x */
-    assert_null(ydoc_get(&d, root, "missing"));
-    assert_null(ydoc_get(&d, ydoc_get(&d, root, "x"), "x")); /* a scalar has no keys */
-    yaml_node_t *z = ydoc_get(&d, root, "z");
+    assert_int_equal(ydoc_line(ydoc_get(d, root, "flag")), 4);
+    assert_string_equal(ydoc_text(ydoc_get(d, root, "x")), "1.5"); /* the first x */
+    assert_null(ydoc_get(d, root, "missing"));
+    assert_null(ydoc_get(d, ydoc_get(d, root, "x"), "x")); /* a scalar has no keys */
+    yaml_node_t *z = ydoc_get(d, root, "z");
     assert_int_equal(ydoc_seq_len(z), 3);
-    assert_string_equal(ydoc_text(ydoc_seq_item(&d, z, 2)), "3");
-    assert_null(ydoc_seq_item(&d, z, 3));
-    assert_null(ydoc_seq_item(&d, z, -1));
+    assert_string_equal(ydoc_text(ydoc_seq_item(d, z, 2)), "3");
+    assert_null(ydoc_seq_item(d, z, 3));
+    assert_null(ydoc_seq_item(d, z, -1));
     assert_int_equal(ydoc_seq_len(root), -1);
     assert_null(ydoc_text(z));
     assert_int_equal(ydoc_line(NULL), 0);
-    ydoc_free(&d);
 }
 
 static void typed_reads_and_their_errors(void **st)
 {
-    (void)st;
-    ydoc d;
-    last_error l;
-    assert_int_equal(load(&d, text, &l), 0);
-    yaml_node_t *root = ydoc_root(&d);
+    ydoc *d = &((loaded *)*st)->d;
+    const last_error *l = &((loaded *)*st)->l;
+    yaml_node_t *root = ydoc_root(d);
     double v = 0, vec[3] = {0};
     int b = -1;
-    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "x"), "x", &v), 0);
+    assert_int_equal(ydoc_number(d, ydoc_get(d, root, "x"), "x", &v), 0);
     assert_true(v == 1.5);
     /* a quoted scalar is a string in YAML */
-    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "y"), "y", &v), SINK_STATUS);
-    assert_int_equal(l.kind, YDOC_ERR_INPUT);
-    assert_int_equal(l.line, 2);
-    assert_string_equal(l.key, "y");
-    assert_string_equal(l.message, "expected a number");
-    assert_int_equal(ydoc_number(&d, ydoc_get(&d, root, "big"), "big", &v), SINK_STATUS);
-    assert_int_equal(l.line, 8);
-    assert_string_equal(l.message, "expected a finite number, got '1e999'");
-    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "z"), "z", vec, 3), 0);
+    assert_int_equal(ydoc_number(d, ydoc_get(d, root, "y"), "y", &v), SINK_STATUS);
+    assert_int_equal(l->kind, YDOC_ERR_INPUT);
+    assert_int_equal(l->line, 2);
+    assert_string_equal(l->key, "y");
+    assert_string_equal(l->message, "expected a number");
+    assert_int_equal(ydoc_number(d, ydoc_get(d, root, "big"), "big", &v), SINK_STATUS);
+    assert_int_equal(l->line, 8);
+    assert_string_equal(l->message, "expected a finite number, got '1e999'");
+    assert_int_equal(ydoc_vector(d, ydoc_get(d, root, "z"), "z", vec, 3), 0);
     assert_true(vec[0] == 1 && vec[1] == 2 && vec[2] == 3);
-    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "z"), "z", vec, 2), SINK_STATUS);
-    assert_string_equal(l.message, "expected a list of 2 numbers");
-    assert_int_equal(ydoc_vector(&d, ydoc_get(&d, root, "w"), "w", vec, 2), SINK_STATUS);
-    assert_string_equal(l.key, "w[1]");
-    assert_int_equal(l.line, 6);
-    assert_int_equal(ydoc_bool(&d, ydoc_get(&d, root, "flag"), "flag", &b), 0);
+    assert_int_equal(ydoc_vector(d, ydoc_get(d, root, "z"), "z", vec, 2), SINK_STATUS);
+    assert_string_equal(l->message, "expected a list of 2 numbers");
+    assert_int_equal(ydoc_vector(d, ydoc_get(d, root, "w"), "w", vec, 2), SINK_STATUS);
+    assert_string_equal(l->key, "w[1]");
+    assert_int_equal(l->line, 6);
+    assert_int_equal(ydoc_bool(d, ydoc_get(d, root, "flag"), "flag", &b), 0);
     assert_int_equal(b, 1);
-    assert_int_equal(ydoc_bool(&d, ydoc_get(&d, root, "name"), "name", &b), SINK_STATUS);
-    assert_string_equal(l.message, "expected true or false");
-    assert_string_equal(ydoc_string(&d, ydoc_get(&d, root, "name"), "name"), "abc");
-    assert_null(ydoc_string(&d, ydoc_get(&d, root, "z"), "z"));
-    assert_string_equal(l.message, "expected a string");
-    assert_int_equal(l.line, 3);
-    ydoc_free(&d);
+    assert_int_equal(ydoc_bool(d, ydoc_get(d, root, "name"), "name", &b), SINK_STATUS);
+    assert_string_equal(l->message, "expected true or false");
+    static const char *const one[] = {"1", NULL}, *const zero[] = {"0", NULL};
+    assert_int_equal(
+        ydoc_bool_in(d, ydoc_seq_item(d, ydoc_get(d, root, "z"), 0), "z[0]", one, zero, &b), 0);
+    assert_int_equal(b, 1);
+    assert_int_equal(ydoc_bool_in(d, ydoc_get(d, root, "flag"), "flag", one, zero, &b),
+                     SINK_STATUS);
+    assert_int_equal(l->line, 4);
+    assert_string_equal(ydoc_string(d, ydoc_get(d, root, "name"), "name"), "abc");
+    assert_null(ydoc_string(d, ydoc_get(d, root, "z"), "z"));
+    assert_string_equal(l->message, "expected a string");
+    assert_int_equal(l->line, 3);
 }
 
 static void plain_number_text(void **st)
@@ -212,8 +233,8 @@ int main(void)
         cmocka_unit_test(syntax_error_reaches_the_sink_with_its_line),
         cmocka_unit_test(files_that_cannot_be_read),
         cmocka_unit_test(an_empty_document_loads_without_a_root),
-        cmocka_unit_test(nodes_and_their_lines),
-        cmocka_unit_test(typed_reads_and_their_errors),
+        cmocka_unit_test_setup_teardown(nodes_and_their_lines, load_text, free_text),
+        cmocka_unit_test_setup_teardown(typed_reads_and_their_errors, load_text, free_text),
         cmocka_unit_test(plain_number_text),
         cmocka_unit_test(keys_outside_the_list_are_named),
     };
