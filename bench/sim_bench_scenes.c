@@ -32,6 +32,7 @@ extern char **environ;
 
 typedef struct run_figures {
     double wall; /* median (s) */
+    double best; /* fastest run (s): on a shared machine the one least slowed by others */
     scn_stats st; /* of the median run */
 } run_figures;
 
@@ -67,6 +68,9 @@ static int measure(const scn_scene *scene, const char *dir, run_figures *out)
     double sorted[RUNS];
     memcpy(sorted, wall, sizeof wall);
     out->wall = bench_median(sorted, RUNS);
+    out->best = wall[0];
+    for (int r = 1; r < RUNS; r++)
+        if (wall[r] < out->best) out->best = wall[r];
     for (int r = 0; r < RUNS; r++)
         if (wall[r] == out->wall) out->st = st[r];
     return 0;
@@ -131,8 +135,8 @@ static void print_row(const char *name, const char *jac, double T, const run_fig
     const scn_stats *s = &f->st;
     double per_plant = s->plant_evals ? s->time_plant / (double)s->plant_evals : 0.0;
     double other = f->wall - s->time_plant - s->time_controls - s->time_linear - s->time_jacobian;
-    printf("%-14s %-10s %7.4f %7.0f %6ld %6ld %4ld %4ld %4ld %6ld %5.2f | %6.1f %6.1f %6.1f %6.1f %6.1f | %6.1f\n",
-           name, jac, f->wall, T / f->wall, s->steps, s->rhs_evals, s->jac_evals,
+    printf("%-14s %-10s %7.4f %7.0f %7.4f %7.0f %6ld %6ld %4ld %4ld %4ld %6ld %5.2f | %6.1f %6.1f %6.1f %6.1f %6.1f | %6.1f\n",
+           name, jac, f->wall, T / f->wall, f->best, T / f->best, s->steps, s->rhs_evals, s->jac_evals,
            s->err_test_fails, s->nonlin_conv_fails, s->plant_evals, 1e6 * per_plant,
            1e3 * s->time_plant, 1e3 * s->time_controls, 1e3 * s->time_linear,
            1e3 * s->time_jacobian, 1e3 * other, 1e3 * (double)s->plant_evals * per_plant);
@@ -150,13 +154,13 @@ int main(int argc, char **argv)
         perror("mkdtemp");
         return 1;
     }
-    printf("median of %d runs, no outputs; times in ms: plant (Simbody), ctrl (shared controls "
+    printf("median of %d runs (best_s, bRTF: the fastest of them), no outputs; times in ms: plant (Simbody), ctrl (shared controls "
            "and both servo axes), linalg (dense LU and solves), jac (forming Jacobians, without "
            "their plant and ctrl calls), rest (wall minus those: CVODE itself, root functions' "
            "bookkeeping); floor = plant evaluations x the measured cost of one (us/pl); etf, ncf "
            "= error-test and convergence failures\n", RUNS);
-    printf("%-14s %-10s %7s %7s %6s %6s %4s %4s %4s %6s %5s | %6s %6s %6s %6s %6s | %6s\n", "scene",
-           "jacobian", "wall_s", "RTF", "steps", "rhs", "jac", "etf", "ncf", "plant", "us/pl",
+    printf("%-14s %-10s %7s %7s %7s %7s %6s %6s %4s %4s %4s %6s %5s | %6s %6s %6s %6s %6s | %6s\n", "scene",
+           "jacobian", "wall_s", "RTF", "best_s", "bRTF", "steps", "rhs", "jac", "etf", "ncf", "plant", "us/pl",
            "plant", "ctrl", "linalg", "jac", "rest", "floor");
     int bad = 0;
     for (int i = 0; i < n && !bad; i++) {
@@ -194,9 +198,10 @@ int main(int argc, char **argv)
         if (!bad)
             printf("%-14s outputs over the run alone (+ms): timeseries.csv %.1f, events.csv %.1f, "
                    "summary.json %.1f, plots %.1f; all (the defaults) %.4f s (%.0fx real time, "
-                   "+%.1f ms)\n",
+                   "+%.1f ms; fastest %.4f s, %.0fx)\n",
                    scn_scene_name(scene), 1e3 * alone[0], 1e3 * alone[1], 1e3 * alone[2],
-                   1e3 * alone[3], outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall));
+                   1e3 * alone[3], outs.wall, T / outs.wall, 1e3 * (outs.wall - plain.wall),
+                   outs.best, T / outs.best);
         if (!bad) bad = measure_cli(scn_scene_name(scene), path, dir, T);
         if (!bad && scn_scene_until(scene) <= 2.0 && strstr(path, "servo-step"))
             bad = bench_sampled_compare(scene, plain.wall, RUNS);
