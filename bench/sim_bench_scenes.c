@@ -82,6 +82,10 @@ static int measure_process(char *const *argv, double *wall_s, double *cpu_s)
 {
     double wall[RUNS], cpu[RUNS];
     for (int r = 0; r < RUNS; r++) {
+        /* the child's freopen would flush a copy of what this process has buffered (the
+         * figures printed so far, when stdout is a file) */
+        fflush(stdout);
+        fflush(stderr);
         double t0 = bench_now();
         pid_t pid = fork();
         if (pid < 0) return 1;
