@@ -18,10 +18,13 @@ static const char *mode_name(int m)
                                     : "?";
 }
 
-/* A dark translucent panel behind text so it reads on sky and ground alike. */
+/* A dark panel behind text so it reads on sky and ground alike: translucent enough to keep the
+ * scene's place, opaque enough that a bright line of the scene (the line of sight to the
+ * target, its trail) crossing the readout does not strike through its text (at 0.55 it did,
+ * at 0.8 it still showed). */
 static void panel(cairo_t *cr, double x, double y, double w, double h)
 {
-    cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.55);
+    cairo_set_source_rgba(cr, 0.02, 0.05, 0.08, 0.9);
     cairo_rectangle(cr, x, y, w, h);
     cairo_fill(cr);
 }
