@@ -252,7 +252,9 @@ static void sb_harvest(void *self, scn_stats *acc)
     }
     const sb_profile *p = &e->prof, *seen = &e->prof_seen;
     acc->plant_evals += p->plant_evals - seen->plant_evals;
-    acc->jac_evals -= p->jac_reused - seen->jac_reused; /* formed, not kept */
+    /* ARKODE counts every call of its Jacobian function, kept matrices too; CVODE only those
+     * its linear-system function reported current, which a kept one is not */
+    if (e->arkode) acc->jac_evals -= p->jac_reused - seen->jac_reused;
     acc->time_plant += p->plant - seen->plant;
     acc->time_controls += p->controls - seen->controls;
     acc->time_linear += p->linear - seen->linear;

@@ -75,12 +75,17 @@ static int linear_system(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, su
                          N_Vector tmp2, N_Vector tmp3)
 {
     sb_engine *e = user_data;
+    int kept = 0;
     if (!jok) {
+        const long kept_before = e->prof.jac_reused;
         int rc = e->jac(t, y, fy, e->J, user_data, tmp1, tmp2, tmp3);
         if (rc) return rc;
-        e->jac_evals++;
+        kept = e->prof.jac_reused != kept_before;
     }
-    *jcur = !jok;
+    /* a matrix kept from before a restart (sb_jacobian.c) is not current: should Newton fail
+     * with it, CVODE asks for a fresh one instead of cutting the step, and it neither counts it
+     * as a Jacobian nor restarts its age */
+    *jcur = !jok && !kept;
     const sunindextype n = SUNDenseMatrix_Rows(A);
     const double *j = SUNDenseMatrix_Data(e->J);
     double *a = SUNDenseMatrix_Data(A);
@@ -107,7 +112,6 @@ void sbi_free(sb_engine *e)
 int sbi_reinit(sb_engine *e, double t)
 {
     if (e->arkode) return ARKStepReInit(e->arkode, NULL, e->rhs, t, e->y) == ARK_SUCCESS ? 0 : -1;
-    e->jac_evals = 0;
     return CVodeReInit(e->cvode, t, e->y) == CV_SUCCESS ? 0 : -1;
 }
 
@@ -197,8 +201,7 @@ void sbi_counters(sb_engine *e, long v[SB_NCOUNTERS])
     }
     CVodeGetNumSteps(e->cvode, &v[0]);
     CVodeGetNumRhsEvals(e->cvode, &v[1]);
-    CVodeGetNumJacEvals(e->cvode, &v[2]);
-    if (e->J) v[2] = e->jac_evals; /* CVODE counts no Jacobians of a linear-system function */
+    CVodeGetNumJacEvals(e->cvode, &v[2]); /* the current ones its linear-system function reported */
     CVodeGetNumLinSolvSetups(e->cvode, &v[3]);
     CVodeGetNumErrTestFails(e->cvode, &v[4]);
     CVodeGetNumNonlinSolvConvFails(e->cvode, &v[5]);

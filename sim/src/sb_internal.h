@@ -57,7 +57,9 @@ enum { SB_STEP_DONE = 0, SB_STEP_ROOT = 1, SB_NCOUNTERS = 7 };
 
 /* The last structured Jacobian, kept across a restart at a user controller's sample: the
  * held command is an input, not a state, so df/dy does not jump with it (only the clamps
- * depend on it, and a stale matrix only slows Newton: CVODE then asks again). */
+ * depend on it). CVODE is told the kept matrix is not current (sb_integrator.c), so a Newton
+ * failure with it brings a fresh one rather than a smaller step; ARKODE, through its Jacobian
+ * function, takes it as current. */
 typedef struct sb_kept_jacobian {
     SUNMatrix J;              /* NULL if not allocated */
     int valid;                /* J holds a Jacobian that may be reused */
@@ -77,7 +79,6 @@ typedef struct sb_engine {
     SUNMatrix J;              /* CVODE with a Jacobian function: the last Jacobian, from which
                                  sbi's linear-system function forms A (NULL otherwise) */
     sb_jac_fn jac;            /* that Jacobian function */
-    long jac_evals;           /* its calls since the last restart (CVODE counts none then) */
     SUNLinearSolver LS;     /* the block LU of sb_linsol.c */
     N_Vector y, atol, scratch;
     N_Vector ewt;             /* error weights, for naming the state at fault on a failure */

@@ -86,7 +86,9 @@ static void discrete_but_inputs(const scn_sim *sim, sim_discrete *out)
 
 /* The first Jacobian call after a restart may take the kept matrix if nothing but a held
  * command changed and it is younger than CVODE's own limit between two Jacobians (51 steps,
- * CVLS_MSBJ): the matrix a run without restarts would still be using. */
+ * CVLS_MSBJ). CVODE counts the age of its Newton matrix from the restart, so a kept one may
+ * serve up to ~100 steps in all; what guards the result is Newton's convergence test, and a
+ * failure there asks for a fresh matrix (the kept one is reported not current). */
 static int reuse_kept(sb_engine *e, SUNMatrix J)
 {
     sb_kept_jacobian *k = &e->kept;

@@ -190,6 +190,7 @@ static void plain_number_text(void **st)
     v = -1;
     assert_int_equal(ydoc_parse_number("2.5x", &v), -1);
     assert_int_equal(ydoc_parse_number("", &v), -1);
+    assert_int_equal(ydoc_parse_number("   ", &v), -1); /* spaces only: no number, not 0 */
     assert_int_equal(ydoc_parse_number("inf", &v), -1);
     assert_int_equal(ydoc_parse_number("nan", &v), -1);
     assert_true(v == -1); /* unchanged by a failure */

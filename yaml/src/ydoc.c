@@ -150,9 +150,10 @@ int ydoc_parse_number(const char *text, double *out)
     char *end = NULL;
     errno = 0;
     double v = strtod(text, &end);
+    if (end == text) return -1; /* no number at all (also a text of spaces only) */
     while (*end == ' ')
         end++;
-    if (end == text || *end || errno == ERANGE || !isfinite(v)) return -1;
+    if (*end || errno == ERANGE || !isfinite(v)) return -1;
     *out = v;
     return 0;
 }
