@@ -164,9 +164,13 @@ void srv_axis_rest_state(const srv_params *p, double theta_L, double tau_L_stati
  * and in position mode u_i = G_cs R_cs i - (the control law with u_i = 0) at the inputs in, so
  * that the command u equals the current sensor's voltage (clamped to +-u_i_max; in the other
  * modes u_i stays 0). With the inputs of a load at rest on its demand x_ea', i' and omega_m'
- * are then 0. x[SRV_NSTATE]; in may not be NULL. */
-void srv_axis_trim_state(const srv_params *p, srv_mode mode, double tau_L_static,
-                         const srv_inputs *in, double *x);
+ * are then 0. x[SRV_NSTATE]; in may not be NULL.
+ * Returns NULL when that state is an equilibrium, or the name of the limit that keeps the axis
+ * from holding the load (x is then the trim with that limit's clamp, not an equilibrium):
+ * "V_bus" (the power stage would have to exceed it), "u_max" (the command would), "u_i_max"
+ * (the position integrator would). */
+const char *srv_axis_trim_state(const srv_params *p, srv_mode mode, double tau_L_static,
+                                const srv_inputs *in, double *x);
 
 /* Absolute tolerances a[SRV_NSTATE] of the axis states for an integrator, in their physical
  * units, from atol read as the accuracy wanted of the load's angle (rad) and rate (rad/s).

@@ -186,16 +186,22 @@ void srv_axis_rest_state(const srv_params *p, double theta_L, double tau_L_stati
     x[SRV_DELTA] = tau_L_static / (p->N_2 * p->k_s);
 }
 
-void srv_axis_trim_state(const srv_params *p, srv_mode mode, double tau_L_static,
-                         const srv_inputs *in, double *x)
+const char *srv_axis_trim_state(const srv_params *p, srv_mode mode, double tau_L_static,
+                                const srv_inputs *in, double *x)
 {
     srv_axis_rest_state(p, in->theta_L, tau_L_static, x);
     const double i = p->k_s * x[SRV_DELTA] / p->K_t;
-    const double v_m = (p->R_dc + p->R_cs) * i;
+    const double v_m = (p->R_dc + p->R_cs) * i, u = p->G_cs * p->R_cs * i;
     x[SRV_I] = i;
     x[SRV_X_EA] = p->T_ea * v_m / (p->A_p * p->K_ea);
-    if (mode == SRV_MODE_POSITION)
-        x[SRV_U_I] = clampd(p->G_cs * p->R_cs * i - control_law(p, mode, x, in, NULL, NULL), p->u_i_max);
+    if (fabs(v_m) > p->V_bus) return "V_bus";
+    if (fabs(u) > p->u_max) return "u_max";
+    if (mode == SRV_MODE_POSITION) {
+        const double u_i = u - control_law(p, mode, x, in, NULL, NULL);
+        x[SRV_U_I] = clampd(u_i, p->u_i_max);
+        if (fabs(u_i) > p->u_i_max) return "u_i_max";
+    }
+    return NULL;
 }
 
 double srv_axis_energy(const srv_params *p, const double *x)

@@ -209,9 +209,15 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
         sb_eval ev;
         if (sb_eval_controls(e, 0.0, y, &ev, NULL) != 0)
             return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start", "%s", sim->message);
-        for (int a = 0; a < 2; a++)
-            srv_axis_trim_state(axis_params(e, a), sim->disc.mode[a], tau_static[a], &ev.c.in[a],
-                                y + sb_base[a]);
+        for (int a = 0; a < 2; a++) {
+            const char *limit = srv_axis_trim_state(axis_params(e, a), sim->disc.mode[a],
+                                                    tau_static[a], &ev.c.in[a], y + sb_base[a]);
+            if (limit)
+                return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start",
+                                     "trimmed: the %s axis cannot hold its initial load within "
+                                     "servo.%s.%s", a ? "elevation" : "azimuth",
+                                     a ? "elevation" : "azimuth", limit);
+        }
     }
     memset(e->cv_seen, 0, sizeof e->cv_seen);
     e->prof_seen = e->prof; /* the simulation's counters start again from 0 */

@@ -19,6 +19,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "scansim/scansim.h"
 
@@ -120,10 +121,39 @@ static void engines_agree(void **st)
     assert_true(worst < 1e-8);
 }
 
+/* A trim the axis cannot hold is refused, naming the limit, on both engines: the elevation
+ * axis holds the antenna's weight with about 1 A, so a power stage limited to 1 mV cannot
+ * supply (R_dc + R_cs) i. */
+static void refused(const char *engine, const char *key, const char *limit)
+{
+    scn_error err;
+    char msg[1024];
+    scn_scene *scene = scn_scene_load(SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml", &err);
+    assert_non_null(scene);
+    assert_int_equal(scn_scene_set_text(scene, "servo.start", "trimmed", &err), 0);
+    assert_int_equal(scn_scene_set_text(scene, "engine", engine, &err), 0);
+    assert_int_equal(scn_scene_set(scene, key, 1e-3, &err), 0);
+    scn_sim *sim = scn_sim_create(scene, &err);
+    print_message("%s, %s small: %s\n", engine, key, sim ? "(created)" : scn_error_format(&err, msg, sizeof msg));
+    assert_null(sim);
+    assert_int_equal(err.status, SCN_ERR_PARAMETER);
+    assert_string_equal(err.field, "servo.start");
+    assert_non_null(strstr(err.message, limit));
+    scn_scene_free(scene);
+}
+
+static void refused_trims(void **st)
+{
+    (void)st;
+    refused("simbody", "servo.elevation.V_bus", "servo.elevation.V_bus");
+    refused("bondgraph", "servo.elevation.V_bus", "servo.elevation.V_bus");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(trimmed_simbody),
                                        cmocka_unit_test(trimmed_bondgraph),
-                                       cmocka_unit_test(engines_agree)};
+                                       cmocka_unit_test(engines_agree),
+                                       cmocka_unit_test(refused_trims)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
