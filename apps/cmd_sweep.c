@@ -4,6 +4,7 @@
  * plots the file asks for. Started again on the same DIR it resumes. */
 #define _POSIX_C_SOURCE 200809L
 #include "commands.h"
+#include "study_args.h"
 #include "study/std_plots.h"
 #include "study/std_run.h"
 
@@ -41,13 +42,7 @@ int cmd_sweep(int argc, char **argv)
             return 0;
         } else if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
-            char *end;
-            long j = strtol(argv[++i], &end, 10);
-            if (*end || j < 1 || j > 4096) {
-                fprintf(stderr, "scansim sweep: -j needs a number of threads >= 1, got '%s'\n", argv[i]);
-                return 2;
-            }
-            jobs = (int)j;
+            if (study_parse_jobs("scansim sweep", argv[++i], 4096, &jobs)) return 2;
         } else if (argv[i][0] != '-' && !file) file = argv[i];
         else {
             fprintf(stderr, "scansim sweep: unexpected argument '%s'\n", argv[i]);
@@ -59,15 +54,8 @@ int cmd_sweep(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int mpi = std_mpi_launched(), rank = 0, size = 1;
-    if (mpi && !std_mpi_available()) {
-        fprintf(stderr, "scansim sweep: started by mpirun, but this scansim was built without MPI\n");
-        return 2;
-    }
-    if (mpi && std_mpi_start(&rank, &size)) {
-        fprintf(stderr, "scansim sweep: MPI_Init failed\n");
-        return 1;
-    }
+    int mpi, rank, size, rc0 = study_start_mpi("scansim sweep", &mpi, &rank, &size);
+    if (rc0) return rc0;
     char err[2048];
     std_sweep *sw = std_sweep_load(file, err, sizeof err);
     if (!sw) {

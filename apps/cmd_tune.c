@@ -6,6 +6,7 @@
  * and after. */
 #define _POSIX_C_SOURCE 200809L
 #include "commands.h"
+#include "study_args.h"
 #include "study/std_run.h"
 #include "study/std_tune.h"
 
@@ -36,13 +37,7 @@ int cmd_tune(int argc, char **argv)
         else if (!strcmp(argv[i], "--no-plots")) opt.plots = 0;
         else if (!strcmp(argv[i], "--quiet")) opt.quiet = 1;
         else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
-            char *end;
-            long j = strtol(argv[++i], &end, 10);
-            if (*end || j < 1 || j > 64) {
-                fprintf(stderr, "scansim tune: -j needs a number of threads in 1..64, got '%s'\n", argv[i]);
-                return 2;
-            }
-            opt.jobs = (int)j;
+            if (study_parse_jobs("scansim tune", argv[++i], 64, &opt.jobs)) return 2;
         } else if (argv[i][0] != '-' && !file) file = argv[i];
         else {
             fprintf(stderr, "scansim tune: unexpected argument '%s'\n", argv[i]);
@@ -54,15 +49,8 @@ int cmd_tune(int argc, char **argv)
         usage(stderr);
         return 2;
     }
-    int mpi = std_mpi_launched(), rank = 0, size = 1;
-    if (mpi && !std_mpi_available()) {
-        fprintf(stderr, "scansim tune: started by mpirun, but this scansim was built without MPI\n");
-        return 2;
-    }
-    if (mpi && std_mpi_start(&rank, &size)) {
-        fprintf(stderr, "scansim tune: MPI_Init failed\n");
-        return 1;
-    }
+    int mpi, rank, size, rc0 = study_start_mpi("scansim tune", &mpi, &rank, &size);
+    if (rc0) return rc0;
     char err[2048], dir[1024];
     std_tune *t = std_tune_load(file, err, sizeof err); /* every rank loads it: a task is a judge's index */
     if (!t) {
