@@ -159,12 +159,8 @@ int bge_rest_servos(bge_engine *e, scn_error *err)
     for (int a = 0; a < 2; a++) {
         double x[SRV_NSTATE];
         if (s->servo.start == SCENE_SERVO_START_TRIMMED) {
-            const char *limit = srv_axis_trim_state(p[a], e->sim->disc.mode[a], tau[a], &c0.in[a], x);
-            if (limit)
-                return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start",
-                                     "trimmed: the %s axis cannot hold its initial load within "
-                                     "servo.%s.%s", a ? "elevation" : "azimuth",
-                                     a ? "elevation" : "azimuth", limit);
+            int rc = sim_controls_trim_axis(e->sim, a, tau[a], &c0.in[a], x, err);
+            if (rc) return rc;
         } else
             srv_axis_rest_state(p[a], th[a], tau[a], x);
         const char *ax = a ? "el" : "az";

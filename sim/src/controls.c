@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "error_internal.h"
 #include "mission/msn_autopilot.h"
 #include "mission/msn_demand.h"
 
@@ -33,6 +34,19 @@ static void kin_from_phys(const struct scn_sim *sim, const double *y, msn_kin *k
     k->epsilon = y[PLANT_Y_EPSILON];
     k->alpha_dot = y[PLANT_Y_ALPHA_DOT];
     k->epsilon_dot = y[PLANT_Y_EPSILON_DOT];
+}
+
+int sim_controls_trim_axis(const struct scn_sim *sim, int axis, double tau_static,
+                           const srv_inputs *in, double *x, scn_error *err)
+{
+    const scn_scene *s = &sim->scene;
+    const char *name = axis ? "elevation" : "azimuth";
+    const char *limit = srv_axis_trim_state(axis ? &s->servo.elevation : &s->servo.azimuth,
+                                            sim->disc.mode[axis], tau_static, in, x);
+    if (!limit) return SCN_OK;
+    return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start",
+                         "trimmed: the %s axis cannot hold its initial load within servo.%s.%s",
+                         name, name, limit);
 }
 
 void sim_controls_initial(const struct scn_sim *sim, const double *phys, double *xc)

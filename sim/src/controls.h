@@ -31,6 +31,13 @@ typedef struct sim_controls {
 int sim_controls_nstates(const struct scn_sim *sim);
 int sim_controls_nroots(const struct scn_sim *sim);
 
+/* servo.start: trimmed for one axis (0 azimuth, 1 elevation), the same on both engines: its
+ * states x[SRV_NSTATE] holding the static load tau_static at the inputs in
+ * (srv_axis_trim_state). Returns SCN_OK, or SCN_ERR_PARAMETER naming servo.start and the limit
+ * when the axis cannot hold the load within it. */
+int sim_controls_trim_axis(const struct scn_sim *sim, int axis, double tau_static,
+                           const srv_inputs *in, double *x, scn_error *err);
+
 /* The controls' initial states xc from the initial physical state phys[PLANT_NY]. */
 void sim_controls_initial(const struct scn_sim *sim, const double *phys, double *xc);
 

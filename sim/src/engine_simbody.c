@@ -210,13 +210,8 @@ static int sb_initial_state(sb_engine *e, scn_error *err)
         if (sb_eval_controls(e, 0.0, y, &ev, NULL) != 0)
             return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start", "%s", sim->message);
         for (int a = 0; a < 2; a++) {
-            const char *limit = srv_axis_trim_state(axis_params(e, a), sim->disc.mode[a],
-                                                    tau_static[a], &ev.c.in[a], y + sb_base[a]);
-            if (limit)
-                return scn_error_set(err, SCN_ERR_PARAMETER, s->file, 0, "servo.start",
-                                     "trimmed: the %s axis cannot hold its initial load within "
-                                     "servo.%s.%s", a ? "elevation" : "azimuth",
-                                     a ? "elevation" : "azimuth", limit);
+            int rc = sim_controls_trim_axis(sim, a, tau_static[a], &ev.c.in[a], y + sb_base[a], err);
+            if (rc) return rc;
         }
     }
     memset(e->cv_seen, 0, sizeof e->cv_seen);
