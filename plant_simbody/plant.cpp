@@ -10,9 +10,10 @@
 // and back; docs/plant.md has the derivation.
 //
 // Two ways to the accelerations (docs/plant.md, "Cost"):
-//  - the default: realize only to Stage::Dynamics (no force subsystem: nothing for it to do)
-//    and take udot from SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints with the
-//    gravity and the loads applied as body and mobility forces into preallocated vectors. With
+//  - the default: no force subsystem and no System::realize per call: Simbody's lazy position
+//    and velocity kinematics, its inverse-dynamics operator for the inertial and applied
+//    forces (gravity and the loads as body and mobility forces in preallocated vectors) and its
+//    M^-1 operator give udot (calc_udot). With
 //    fixed_aircraft the tree has no Free mobilizer at all: Simbody's Ground is then the
 //    aircraft frame B (the aircraft welded to it), gravity is applied in B as R_NB^T g, and
 //    plant_query maps the poses and momenta back to N: Simbody works on 2 dof, not 8;
@@ -138,7 +139,10 @@ struct plant {
     Vector mobility_forces;
     Vector_<SpatialVec> body_forces;
     Vector udot;
-    Vector_<SpatialVec> body_accelerations;
+    Vector zero_udot; // the known udot of the inverse dynamics: all zero
+    Vector residual;  // f_inertial - f_applied at udot = 0, negated in place
+    Vector unit;      // e_k, and the welded tree's mass matrix columns M e_k
+    Vector M_col[2];
     Vec3 g_S;       // gravity in Simbody's Ground of the evaluation in progress
     Rotation R_NS;  // Simbody's Ground in N (identity unless welded) ...
     Vec3 p_NS;      // ... and its origin in N
@@ -177,7 +181,12 @@ struct plant {
         mobility_forces.resize(s.getNU());
         body_forces.resize(matter.getNumBodies());
         udot.resize(s.getNU());
-        body_accelerations.resize(matter.getNumBodies());
+        zero_udot.resize(s.getNU());
+        zero_udot = 0.0;
+        residual.resize(s.getNU());
+        unit.resize(s.getNU());
+        for (Vector &col : M_col)
+            col.resize(s.getNU());
     }
 };
 
@@ -301,14 +310,27 @@ template <class F> int guarded(plant *pl, const char *fn, F &&body)
     return PLANT_ERR_PLANT;
 }
 
-// The default path's accelerations into pl->udot, from the State realized to Dynamics: the
+// The default path's accelerations into pl->udot, from q and u as written by load_state: the
 // gravity on the three bodies' CGs (g_S: in Simbody's Ground) and the loads as body and
-// mobility forces, as the reference path's force elements apply them, through Simbody's
-// articulated-body operator. Only Simbody's operator allocates (its own temporaries).
+// mobility forces, as the reference path's force elements apply them. No System::realize:
+// Simbody's lazy position and velocity kinematics (its tree caches, what realize(Position)
+// and realize(Velocity) compute first) are all the two operators below read:
+//   r = calcResidualForceIgnoringConstraints(udot = 0) = f_inertial(q, u) - f_applied,
+//   udot = M^-1 (-r)  (multiplyByMInv, Simbody's articulated-body inertias),
+// the equations of motion M udot + f_inertial = f_applied solved by Simbody's own recursions
+// (an inverse-dynamics pass, then the O(n) M^-1 operator). Simbody documents the residual
+// operator as needing Stage::Velocity; what it reads are the tree position and velocity caches,
+// and a cache entry read out of date throws (StateImpl::getCacheEntry), never returns stale
+// values, so a Simbody that needed more would fail loudly (tests/plant/plant_fast_path.c).
+// Skipped that way per call: the three subsystems' realizePosition, realizeVelocity and
+// realizeDynamics (the force caches, the mobilized bodies' stage hooks), and their state
+// digests (docs/plant.md, "Cost"). Only Simbody's operators allocate (their temporaries).
 void calc_udot(plant *pl)
 {
     const State &s = pl->s;
     const plant_inputs &in = pl->in;
+    pl->matter.realizePositionKinematics(s);
+    pl->matter.realizeVelocityKinematics(s);
     pl->mobility_forces = 0.0;
     pl->body_forces = SpatialVec(Vec3(0), Vec3(0));
     pl->mobility_forces[pl->ug] = in.tau_az; // the pins' mobility forces: torque and reaction
@@ -329,8 +351,26 @@ void calc_udot(plant *pl)
         Vec3 tq = R * Vec3(in.tau_c[0], in.tau_c[1], in.tau_c[2]);
         pl->body_forces[pl->air.getMobilizedBodyIndex()] += SpatialVec(tq, f);
     }
-    pl->matter.calcAccelerationIgnoringConstraints(s, pl->mobility_forces, pl->body_forces,
-                                                   pl->udot, pl->body_accelerations);
+    pl->matter.calcResidualForceIgnoringConstraints(s, pl->mobility_forces, pl->body_forces,
+                                                    pl->zero_udot, pl->residual);
+    pl->residual *= -1.0;
+    if (pl->welded) {
+        // 2 dof: M's columns M e_k from Simbody's O(n) M operator (no articulated-body
+        // inertias; calcM does the same with a new Vector per column) and the 2 x 2 solved
+        const int j[2] = {pl->ug, pl->ue};
+        for (int k = 0; k < 2; k++) {
+            pl->unit = 0.0;
+            pl->unit[j[k]] = 1.0;
+            pl->matter.multiplyByM(s, pl->unit, pl->M_col[k]);
+        }
+        const double a = pl->M_col[0][j[0]], b = pl->M_col[1][j[0]];
+        const double c = pl->M_col[0][j[1]], d = pl->M_col[1][j[1]];
+        const double det = a * d - b * c, f0 = pl->residual[j[0]], f1 = pl->residual[j[1]];
+        pl->udot[j[0]] = (d * f0 - b * f1) / det;
+        pl->udot[j[1]] = (a * f1 - c * f0) / det;
+        return;
+    }
+    pl->matter.multiplyByMInv(s, pl->residual, pl->udot);
 }
 
 // ydot from the accelerations ud (Simbody's udot) and y.
@@ -515,9 +555,13 @@ int plant_deriv(plant *pl, double t, const double *y, const plant_inputs *in, do
     (void)t; // autonomous model: every load comes in through in
     return guarded(pl, "plant_deriv", [&]() {
         double R[9];
-        int rc = enter(pl, y, in, pl->reference ? Stage::Acceleration : Stage::Dynamics, R);
+        if (pl->reference) {
+            int rc = enter(pl, y, in, Stage::Acceleration, R);
+            return rc != 0 ? rc : deriv_out(pl, y, R, pl->s.getUDot(), ydot);
+        }
+        // Stage::Instance: realized at construction, so no realize here (calc_udot)
+        int rc = enter(pl, y, in, Stage::Instance, R);
         if (rc != 0) return rc;
-        if (pl->reference) return deriv_out(pl, y, R, pl->s.getUDot(), ydot);
         calc_udot(pl);
         return deriv_out(pl, y, R, pl->udot, ydot);
     });
