@@ -13,10 +13,10 @@
 //  - the default: no force subsystem and no System::realize per call: Simbody's lazy position
 //    and velocity kinematics, its inverse-dynamics operator for the inertial and applied
 //    forces (gravity and the loads as body and mobility forces in preallocated vectors) and its
-//    M^-1 operator give udot (calc_udot). With
-//    fixed_aircraft the tree has no Free mobilizer at all: Simbody's Ground is then the
-//    aircraft frame B (the aircraft welded to it), gravity is applied in B as R_NB^T g, and
-//    plant_query maps the poses and momenta back to N: Simbody works on 2 dof, not 8;
+//    M^-1 operator give udot (calc_udot). With fixed_aircraft the tree has no Free mobilizer
+//    at all: Simbody's Ground is then the aircraft frame B (the aircraft is Ground, the
+//    gimbal's pin on it), gravity is applied in B as R_NB^T g, and plant_query maps the poses
+//    and momenta back to N: Simbody works on 2 dof, not 8;
 //  - the reference (plant_create_reference): Force::UniformGravity and a Force::Custom in a
 //    force subsystem, realize(Stage::Acceleration), and with fixed_aircraft the Free
 //    mobilizer locked. tests/plant/plant_fast_path.c checks that both agree.
@@ -113,10 +113,13 @@ class Loads : public Force::Custom::Implementation
 };
 
 // The aircraft: Free (Euler angles, frames turned by P) in flight and in the reference path;
-// welded to Ground (which is then B) when it is held fixed in the default path.
+// Simbody's Ground itself (which is then B) when it is held fixed in the default path: a body
+// welded to Ground moves with it and takes no part in the dynamics, and a Weld mobilizer of its
+// own cost ~7 % of an evaluation in Simbody's recursions (its node in every pass). What the
+// aircraft's mass still enters, the system mass centre, query_out adds (its CG is B's origin).
 MobilizedBody make_aircraft(SimbodyMatterSubsystem &matter, const plant_params &p, bool welded)
 {
-    if (welded) return MobilizedBody::Weld(matter.Ground(), Transform(), make_body(p.aircraft), Transform());
+    if (welded) return matter.updGround();
     return MobilizedBody::Free(matter.Ground(), Transform(perm_rotation()), make_body(p.aircraft),
                                Transform(perm_rotation()));
 }
@@ -444,8 +447,16 @@ int query_out(plant *pl, const double *y, plant_outputs *out)
     out->alpha_dot = dot(wN_G - wN_B, XB.R().z());
     out->epsilon_dot = dot(wN_A - wN_G, XG.R().y());
     const Vec3 v = R_NS * pl->air.getBodyOriginVelocity(s);
-    const Vec3 c = X_NS * pl->matter.calcSystemMassCenterLocationInGround(s);
-    const Vec3 vc = R_NS * pl->matter.calcSystemMassCenterVelocityInGround(s);
+    Vec3 c_S = pl->matter.calcSystemMassCenterLocationInGround(s);
+    Vec3 vc_S = pl->matter.calcSystemMassCenterVelocityInGround(s);
+    if (pl->welded) {
+        // Simbody's bodies are G and A only; the aircraft's mass sits at rest at S's origin
+        const double share = (pl->par.gimbal.mass + pl->par.antenna.mass) / pl->mass_total;
+        c_S *= share;
+        vc_S *= share;
+    }
+    const Vec3 c = X_NS * c_S;
+    const Vec3 vc = R_NS * vc_S;
     for (int i = 0; i < 3; i++) {
         out->v_cg[i] = v[i];
         out->sys_cg[i] = c[i];
