@@ -109,17 +109,21 @@ static int sb_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user_data)
     return sb_eval_model(user_data, t, N_VGetArrayPointer(y), &ev, N_VGetArrayPointer(ydot));
 }
 
-/* One root function per axis: the servo mode switch with hysteresis. */
+/* One root function per axis: the servo mode switch with hysteresis, and the shared controls'
+ * roots. Both read the controls' outputs only (the axes' inputs, the line of sight), so the
+ * servo axes' derivatives are not formed (CVODE calls this once a step). */
 static int sb_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *user_data)
 {
     sb_engine *e = user_data;
-    sb_eval ev;
+    sim_controls c;
     const double *yy = N_VGetArrayPointer(y);
-    if (sb_eval_model(e, t, yy, &ev, NULL) < 0) return -1;
+    const double t0 = sb_now();
+    sim_controls_eval(e->sim, t, yy, yy + SB_Y_C, &c);
     for (int a = 0; a < 2; a++)
         srv_axis_switch_functions(axis_params(e, a), e->sim->disc.mode[a], yy + sb_base[a],
-                                  &ev.c.in[a], &gout[SIM_ROOT_MODE_AZ + a]);
-    sim_controls_roots(e->sim, &ev.c, gout + SIM_NROOTS);
+                                  &c.in[a], &gout[SIM_ROOT_MODE_AZ + a]);
+    sim_controls_roots(e->sim, &c, gout + SIM_NROOTS);
+    e->prof.controls += sb_now() - t0;
     return 0;
 }
 
