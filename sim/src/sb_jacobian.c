@@ -84,6 +84,14 @@ static void discrete_but_inputs(const scn_sim *sim, sim_discrete *out)
     out->u_ext[0] = out->u_ext[1] = 0.0;
 }
 
+/* dst = src for two dense n x n matrices (SUNDIALS' SUNMatCopy and SUNMatZero, compiled
+ * without optimisation in Debian's package, cost ~39 k and ~17 k instructions at n = 40). */
+static void dense_copy(SUNMatrix src, SUNMatrix dst)
+{
+    memcpy(SUNDenseMatrix_Data(dst), SUNDenseMatrix_Data(src),
+           (size_t)SUNDenseMatrix_LData(src) * sizeof(sunrealtype));
+}
+
 /* The first Jacobian call after a restart may take the kept matrix if nothing but a held
  * command changed and it is younger than CVODE's own limit between two Jacobians (51 steps,
  * CVLS_MSBJ). CVODE counts the age of its Newton matrix from the restart, so a kept one may
@@ -98,7 +106,7 @@ static int reuse_kept(sb_engine *e, SUNMatrix J)
     sim_discrete now;
     discrete_but_inputs(e->sim, &now);
     if (memcmp(&now, &k->disc, sizeof now) != 0) return 0;
-    if (SUNMatCopy(k->J, J) != 0) return 0;
+    dense_copy(k->J, J);
     e->prof.jac_reused++;
     return 1;
 }
@@ -107,7 +115,8 @@ static int reuse_kept(sb_engine *e, SUNMatrix J)
 static void keep(sb_engine *e, SUNMatrix J)
 {
     sb_kept_jacobian *k = &e->kept;
-    k->valid = k->J && SUNMatCopy(J, k->J) == 0;
+    k->valid = k->J != NULL;
+    if (k->valid) dense_copy(J, k->J);
     k->step = total_steps(e);
     discrete_but_inputs(e->sim, &k->disc);
 }
@@ -127,7 +136,7 @@ int sb_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *user
         e->prof.jacobian += sb_now() - t_start;
         return 0;
     }
-    SUNMatZero(J);
+    memset(SUNDenseMatrix_Data(J), 0, (size_t)SUNDenseMatrix_LData(J) * sizeof(sunrealtype));
 
     /* the cheap part and the torques at y; the weights set the increments as CVODE's own
      * difference quotients do (srur max(|y_j|, 1/ewt_j)) */
