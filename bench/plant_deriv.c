@@ -72,7 +72,7 @@ int main(int argc, char **argv)
         }
         printf("plant_deriv, %s aircraft, %s, %d x 100 calls:\n", fixed ? "fixed" : "free",
                reference ? "reference path (force subsystem, realize(Acceleration))"
-                         : "default path (realize(Dynamics), Simbody's forward-dynamics operator)",
+                         : "default path (lazy kinematics, Simbody's inverse-dynamics and M operators)",
                nb);
         double med = run(pl, nb);
         if (med < 0) {

@@ -1,6 +1,6 @@
-/* The default path of plant_create (realize to Dynamics, gravity and loads applied through
- * Simbody's forward-dynamics operator; with a fixed aircraft a 2-dof tree with the aircraft
- * welded to Ground, which is then B) against the reference path of plant_create_reference
+/* The default path of plant_create (no System::realize: Simbody's lazy kinematics, gravity and
+ * loads through its inverse-dynamics and M operators; with a fixed aircraft a 2-dof tree with
+ * the aircraft as Ground, which is then B) against the reference path of plant_create_reference
  * (Simbody's force subsystem, realize(Acceleration), the Free mobilizer locked for a fixed
  * aircraft), on random states and loads, free and fixed aircraft: plant_deriv, plant_query,
  * plant_static_joint_torques and plant_load_response.
