@@ -110,10 +110,11 @@ plant *plant_create(const plant_params *p, char *err, size_t errlen);
 /* The same plant on the original path, as a reference for tests: Simbody's force subsystem
  * (Force::UniformGravity and a Force::Custom with the loads), realize(Stage::Acceleration),
  * and with fixed_aircraft the Free mobilizer locked (8 dof). plant_create's default path
- * realizes to Stage::Dynamics only, applies gravity and the loads itself through
- * SimbodyMatterSubsystem::calcAccelerationIgnoringConstraints, and with fixed_aircraft welds
- * the aircraft (2 dof); every function of this header gives the same values on both, to
- * rounding (tests/plant/plant_fast_path.c). Returns NULL as plant_create does. */
+ * realizes no stage per plant_deriv: it applies gravity and the loads itself and takes udot
+ * from Simbody's lazy kinematics and its inverse-dynamics and mass-matrix operators, and with
+ * fixed_aircraft the aircraft is Simbody's Ground (2 dof); every function of this header
+ * gives the same values on both, to rounding (tests/plant/plant_fast_path.c). Returns NULL
+ * as plant_create does. */
 plant *plant_create_reference(const plant_params *p, char *err, size_t errlen);
 
 /* Free the plant; safe on NULL. */
