@@ -49,8 +49,9 @@ typedef struct ydoc {
 
 /* Open and parse path into d; errors to sink. Returns 0, or the sink's status for
  * YDOC_ERR_IO ("cannot open: <reason>", "cannot read: is a directory"), YDOC_ERR_NOMEM or
- * YDOC_ERR_PARSE ("YAML syntax: <libyaml's problem and context>" at its line). An empty
- * document loads (ydoc_root is then NULL). path must outlive d. */
+ * YDOC_ERR_PARSE ("YAML syntax: <libyaml's problem and context>" at its line, or "YAML
+ * input: <problem> (byte offset N, value V)" for bytes that are not UTF-8, at the line holding
+ * them). An empty document loads (ydoc_root is then NULL). path must outlive d. */
 int ydoc_load_file(ydoc *d, const char *path, ydoc_sink sink);
 
 /* Parse an open file f (not closed here) into d; name stands for it in errors. Returns as

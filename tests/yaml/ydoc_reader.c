@@ -1,6 +1,7 @@
 /* The shared YAML reader (yaml/ydoc.h): every error reaches the caller's sink with its kind,
  * file, line and key, the call returns the sink's status, and the typed reads follow the rules
  * the header states. The expected lines are counted by hand in the texts below. */
+#define _POSIX_C_SOURCE 200809L /* mkstemp, fdopen */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -228,10 +229,40 @@ static void keys_outside_the_list_are_named(void **st)
     ydoc_free(&d);
 }
 
+/* An invalid UTF-8 byte is found by libyaml's reader, which knows only its byte offset: the
+ * error still names its line, from a buffer and from a file (read again to count lines). */
+static void encoding_error_names_its_line(void **st)
+{
+    (void)st;
+    const char text[] = "a: 1\nb: 2\nc: \xff\n"; /* the 0xff is on line 3, 13 bytes from the start */
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, text, &l), SINK_STATUS);
+    assert_int_equal(l.kind, YDOC_ERR_PARSE);
+    assert_int_equal(l.line, 3);
+    assert_non_null(strstr(l.message, "YAML input: invalid leading UTF-8 octet (byte offset 13, value 255)"));
+    ydoc_free(&d);
+
+    char path[] = "/tmp/ydoc_encoding_XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "wb");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+    memset(&l, 0, sizeof l);
+    assert_int_equal(ydoc_load_file(&d, path, (ydoc_sink){keep, &l}), SINK_STATUS);
+    assert_int_equal(l.line, 3);
+    assert_string_equal(l.file, path);
+    ydoc_free(&d);
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(syntax_error_reaches_the_sink_with_its_line),
+        cmocka_unit_test(encoding_error_names_its_line),
         cmocka_unit_test(files_that_cannot_be_read),
         cmocka_unit_test(an_empty_document_loads_without_a_root),
         cmocka_unit_test_setup_teardown(nodes_and_their_lines, load_text, free_text),

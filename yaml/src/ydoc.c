@@ -48,6 +48,24 @@ static void start(ydoc *d, const char *name, ydoc_sink sink)
     d->sink = sink;
 }
 
+/* The 1-based line holding byte offset of the input (the open file f, read again from its
+ * start, or text of len bytes). */
+static int line_of_offset(FILE *f, const char *text, size_t len, size_t offset)
+{
+    int line = 1;
+    if (f) {
+        if (fseek(f, 0, SEEK_SET) != 0) return 0;
+        for (size_t k = 0; k < offset; k++) {
+            int c = fgetc(f);
+            if (c == EOF) break;
+            line += c == '\n';
+        }
+        return line;
+    }
+    for (size_t k = 0; k < offset && k < len; k++) line += text[k] == '\n';
+    return line;
+}
+
 /* Parse from an open file (f) or from memory (text, len) into d, set up by start(). */
 static int parse(ydoc *d, FILE *f, const char *text, size_t len)
 {
@@ -61,6 +79,14 @@ static int parse(ydoc *d, FILE *f, const char *text, size_t len)
     int rc = 0;
     if (yaml_parser_load(&parser, &d->doc))
         d->loaded = 1;
+    else if (parser.error == YAML_MEMORY_ERROR)
+        rc = ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "out of memory while reading the YAML");
+    else if (parser.error == YAML_READER_ERROR)
+        /* the reader (encoding) stage knows only a byte offset, not a line: count it */
+        rc = ydoc_fail_line(d, line_of_offset(f, text, len, parser.problem_offset), YDOC_ERR_PARSE,
+                            NULL, "YAML input: %s (byte offset %zu, value %d)",
+                            parser.problem ? parser.problem : "cannot decode",
+                            parser.problem_offset, parser.problem_value);
     else
         rc = ydoc_fail_line(d, (int)parser.problem_mark.line + 1, YDOC_ERR_PARSE, NULL,
                             "YAML syntax: %s%s%s", parser.problem ? parser.problem : "error",
