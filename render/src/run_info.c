@@ -27,16 +27,12 @@ static int to_buffer(void *ctx, const ydoc_error *e)
     return -1;
 }
 
-/* 0 with *out when n is a scalar that strtod reads whole (as replays always have: an inf
- * passes, a trailing space does not). */
+/* 0 with *out when n is a scalar holding one finite number (ydoc_parse_number: an inf or a
+ * NaN in a resolved scene is refused, as the scene loader refuses it). */
 static int number_of(const yaml_node_t *n, double *out)
 {
     const char *t = ydoc_text(n);
-    char *end = NULL;
-    double v = t ? strtod(t, &end) : 0;
-    if (!t || end == t || *end) return -1;
-    *out = v;
-    return 0;
+    return t ? ydoc_parse_number(t, out) : -1;
 }
 
 static const char *base_name(const char *path)

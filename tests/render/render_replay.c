@@ -191,6 +191,12 @@ static void r_S_is_read_from_the_scene(void **st)
     fclose(f);
     assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), -1);
     assert_non_null(strstr(err, "run_rs/scene.resolved.yaml:3: scanner.r_S"));
+    /* an infinite component is no position either (strtod would read "inf") */
+    f = fopen("run_rs/scene.resolved.yaml", "w");
+    fprintf(f, "scene: x\nscanner:\n  r_S: [1, inf, 3]\n");
+    fclose(f);
+    assert_int_equal(rnd_run_info_read("run_rs", &info, err, sizeof err), -1);
+    assert_non_null(strstr(err, "run_rs/scene.resolved.yaml:3: scanner.r_S"));
     /* the beam half-angle, when the scene has a radar; 2 deg without */
     f = fopen("run_rs/scene.resolved.yaml", "w");
     fprintf(f, "scene: x\nradar:\n  beam_half_angle: 0.05    # rad\n");
