@@ -68,6 +68,15 @@ void sim_controls_roots(const struct scn_sim *sim, const sim_controls *c, double
     if (msn_phase_is_tracking(sim->mission->phase)) g[MSN_ROOT_APPROACH] = 1.0;
 }
 
+void sim_controls_root_directions(const struct scn_sim *sim, int *dir)
+{
+    for (int k = 0; k < sim_controls_nroots(sim); k++) dir[k] = 0;
+    /* the closest approach is the falling crossing (closing turns to opening); a rising one
+     * (the boresight turning back towards the line of sight) would only stop and restart the
+     * integrator, for the phase rule to ignore it */
+    if (sim->mission) dir[MSN_ROOT_APPROACH] = -1;
+}
+
 void sim_controls_eval(const struct scn_sim *sim, double t, const double *y, const double *xc,
                        sim_controls *c)
 {

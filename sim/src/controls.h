@@ -48,6 +48,10 @@ void sim_controls_eval(const struct scn_sim *sim, double t, const double *phys, 
 /* The controls' root functions at the evaluation c into g[sim_controls_nroots]. */
 void sim_controls_roots(const struct scn_sim *sim, const sim_controls *c, double *g);
 
+/* The crossings each of those root functions is wanted for, as the solvers take them:
+ * dir[sim_controls_nroots], -1 only falling, 0 both. */
+void sim_controls_root_directions(const struct scn_sim *sim, int *dir);
+
 /* The parts of the sensors that come from the physical state and the controls (everything but
  * the servo's own measurements: currents, commands, tachometers, torques). */
 void sim_controls_sensors(const struct scn_sim *sim, double t, const double *phys,

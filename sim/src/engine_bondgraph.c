@@ -232,8 +232,10 @@ static int bge_start(bge_engine *e, scn_error *err)
     e->starting = !!e->sim->mission; /* the restart before the first step is the real start */
     if (bg_sim_reset(e->s, msg, sizeof msg))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
+    int dir[SIM_MAX_ROOTS];
+    sim_controls_root_directions(e->sim, dir);
     if (e->nroots > SIM_NROOTS &&
-        bg_sim_set_roots(e->s, e->nroots - SIM_NROOTS, NULL, bge_roots, e, msg, sizeof msg))
+        bg_sim_set_roots(e->s, e->nroots - SIM_NROOTS, dir, bge_roots, e, msg, sizeof msg))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     for (int a = 0; a < 2; a++) e->graph_mode[a] = (int)lround(bg_sim_discrete(e->s, a ? "el_mode" : "az_mode"));
     e->steps_seen = e->res_seen = 0;

@@ -181,6 +181,9 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     int rc = sbi_create(e, so->method == SCENE_METHOD_ESDIRK, sb_rhs, sb_roots, sb_error_handler,
                         e->sim, so->rtol, 100000, so->max_step);
     if (!rc && so->jacobian == SCENE_JACOBIAN_STRUCTURED) rc = sbi_set_jacobian(e, sb_jacobian);
+    int dir[SIM_MAX_ROOTS] = {0}; /* the mode roots both ways, then the controls' own */
+    sim_controls_root_directions(e->sim, dir + SIM_NROOTS);
+    if (!rc) rc = sbi_set_root_directions(e, dir);
     if (rc) return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "integrator set-up failed");
     return SCN_OK;
 }

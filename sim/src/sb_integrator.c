@@ -66,6 +66,13 @@ int sbi_create(sb_engine *e, int esdirk, sb_rhs_fn rhs, sb_root_fn roots, sb_err
     return rc ? -1 : 0;
 }
 
+int sbi_set_root_directions(sb_engine *e, int *dir)
+{
+    if (e->nroots == 0) return 0;
+    int rc = e->arkode ? ARKStepSetRootDirection(e->arkode, dir) : CVodeSetRootDirection(e->cvode, dir);
+    return rc ? -1 : 0;
+}
+
 /* CVODE's linear-system function: A = I - gamma J from the kept J, and J anew only when CVODE
  * says it is stale (!jok). CVODE's own path does the same with SUNMatCopy and SUNMatScaleAddI,
  * which Debian's unoptimised SUNDIALS runs at ~5 % of maneuver-hold's instructions; here it is

@@ -124,6 +124,9 @@ SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx);
 int sbi_create(sb_engine *e, int esdirk, sb_rhs_fn rhs, sb_root_fn roots, sb_err_fn on_error,
                void *err_data, double rtol, int max_steps, double max_step);
 int sbi_set_jacobian(sb_engine *e, sb_jac_fn jac);
+/* Which crossings of each of the e->nroots root functions stop the integrator: dir[k] -1 only
+ * falling, +1 only rising, 0 both (kept across restarts). */
+int sbi_set_root_directions(sb_engine *e, int *dir);
 void sbi_free(sb_engine *e); /* safe on an engine without one */
 /* Restart from e->y at t (the counters start again from 0). */
 int sbi_reinit(sb_engine *e, double t);
