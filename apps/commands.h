@@ -9,6 +9,9 @@ int cmd_run(int argc, char **argv);   /* scansim run SCENE ...          (apps/cm
 int cmd_scene(int argc, char **argv); /* scansim scene keys|default     (apps/cmd_scene.c) */
 int cmd_sweep(int argc, char **argv); /* scansim sweep FILE ...         (apps/cmd_sweep.c) */
 int cmd_tune(int argc, char **argv);  /* scansim tune FILE ...          (apps/cmd_tune.c) */
+/* scansim sweep|tune in the scansim program: becomes scansim-study (apps/study_exec.c), which
+ * runs cmd_sweep and cmd_tune; argv[0] is "sweep" or "tune". Returns only on failure (1). */
+int cmd_study(int argc, char **argv);
 int cmd_render(int argc, char **argv);
 int cmd_validate(int argc, char **argv); /* scansim validate [SCENE ...]  (apps/cmd_validate.c) */
 int cmd_compare(int argc, char **argv);  /* scansim compare RUN_A RUN_B  (apps/cmd_compare.c) */ /* scansim render RUN_DIR ...    (apps/cmd_render.c) */

@@ -17,10 +17,10 @@ static const command commands[] = {
     {"servo", cmd_servo, "servo tools: step response and Bode plots of one axis"},
     {"render", cmd_render, "draw a saved run's frames again (PNG, optionally a video)"},
     {"bg", cmd_bg, "bond-graph engine: analyze, equations, dot, simulate a .yaml bond graph"},
-    {"sweep", cmd_sweep, "run a sweep of scenes (grid, Latin hypercube, Monte Carlo): results.csv"},
+    {"sweep", cmd_study, "run a sweep of scenes (grid, Latin hypercube, Monte Carlo): results.csv"},
     {"validate", cmd_validate, "run scenes on both engines and compare them: table, validate.csv, overlay plots"},
     {"compare", cmd_compare, "compare two saved runs' timeseries.csv: largest differences, overlay plots"},
-    {"tune", cmd_tune, "tune gains against step, margin and scene constraints (NLopt)"},
+    {"tune", cmd_study, "tune gains against step, margin and scene constraints (NLopt)"},
 };
 
 static void usage(FILE *to)

@@ -29,4 +29,8 @@ for c in "$src"/examples/*.c; do
   echo "-- pc_$name"
   "$work/pc_$name" "$src/scenes/servo-step.yaml"
 done
+echo "== the installed program and its study program (libexec/scansim/scansim-study)"
+"$prefix/bin/scansim" --version
+"$prefix/bin/scansim" sweep --help | grep -q "usage: scansim sweep" || { echo "scansim sweep: no usage"; exit 1; }
+"$prefix/bin/scansim" tune --help | grep -q "usage: scansim tune" || { echo "scansim tune: no usage"; exit 1; }
 echo "install consumer: ok"
