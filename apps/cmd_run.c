@@ -19,6 +19,7 @@
 
 #include "commands.h"
 #include "run_args.h"
+#include "render/draw.h"
 #include "scansim/scansim.h"
 
 typedef struct run_ctx {
@@ -93,7 +94,7 @@ static void usage(FILE *to)
                 "  --until T        simulated end time (s); default: the scene's until\n");
 }
 
-int cmd_run(int argc, char **argv)
+static int run_scene(int argc, char **argv)
 {
     run_args args;
     int rc_args = run_args_parse(argc, argv, &args);
@@ -121,6 +122,9 @@ int cmd_run(int argc, char **argv)
     if (until <= 0) until = scn_scene_until(scene);
     scn_outputs outs;
     scn_scene_outputs(scene, &outs);
+    /* The drawing module and PLplot's first-time set-up (its cairo driver, pango, fontconfig)
+     * load on a thread, on the other core, while the scene runs (render/draw.h). */
+    if (outs.plots || outs.frames) rnd_draw_preload();
     scn_results *res = scn_results_open(scene, out, &err);
     if (!res) {
         fprintf(stderr, "scansim run: %s\n", scn_error_format(&err, msg, sizeof msg));
@@ -173,4 +177,11 @@ int cmd_run(int argc, char **argv)
                rows, dir);
     scn_sim_destroy(sim);
     return rc || crc ? 1 : 0;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    int rc = run_scene(argc, argv);
+    rnd_draw_preload_wait(); /* a run that ended before its plots leaves no thread loading */
+    return rc;
 }

@@ -9,22 +9,38 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 find_package(Threads REQUIRED)
 find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CSV tables
 # csv_number.cpp wraps double-conversion (C++) behind a C function for csv.c
+# The drawing code (plots, figures, their canvas and PNG encoding, the frame writer and its
+# overlay) is the module libscansim_render_draw.so, loaded at its first use or ahead of time
+# (render/draw.h, src/draw_module.h): linked into every program, PLplot, cairo, pango, libpng
+# and the X11 libraries behind them cost each scansim command ~1000 page faults and their
+# constructors. The library keeps the rest and forwards the drawing functions (draw_module.c).
+set(RND_DRAW_SOURCES src/plot.c src/figure.c src/canvas.c src/envelope.c src/png.c
+  src/frame_state.c src/files.c src/math3.c src/views.c src/gl_module.c src/hud.c src/frames.c)
 scansim_module(scansim_render SOURCES
-  src/plot.c src/figure.c src/canvas.c src/envelope.c src/csv.c src/csv_number.cpp src/png.c src/files.c
-  src/table.c src/run_info.c src/replay.c
-  src/frame_state.c src/math3.c src/views.c src/gl_module.c src/hud.c src/frames.c
-  DOOR render HEADERS csv.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)
-target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO
-  PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY} ${CMAKE_DL_LIBS}
-  PRIVATE double-conversion::double-conversion)
+  src/envelope.c src/csv.c src/csv_number.cpp src/files.c src/table.c src/run_info.c src/replay.c
+  src/frame_state.c src/math3.c src/views.c src/draw_module.c
+  DOOR render HEADERS csv.h draw.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)
+target_link_libraries(scansim_render PUBLIC PkgConfig::YAML Threads::Threads ${MATH_LIBRARY}
+  ${CMAKE_DL_LIBS} PRIVATE double-conversion::double-conversion)
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
 
-# The OpenGL drawer (OSMesa, and through it LLVM) as a module the frame writer loads when it
-# opens (render_internal.h, gl_module.c): linked into every program it cost each scansim
-# command ~85 ms of start-up. It is looked for in scansim/ beside lib/ (the build tree's
+include(GNUInstallDirs)
+add_library(scansim_render_draw MODULE ${RND_DRAW_SOURCES} src/draw_entry.c)
+set_target_properties(scansim_render_draw PROPERTIES C_VISIBILITY_PRESET hidden PREFIX "lib"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/scansim)
+target_link_libraries(scansim_render_draw PRIVATE PkgConfig::PLPLOT PkgConfig::CAIRO PkgConfig::PNG
+  Threads::Threads scansim_units ${MATH_LIBRARY} ${CMAKE_DL_LIBS})
+target_link_options(scansim_render_draw PRIVATE -Wl,--no-undefined)
+target_include_directories(scansim_render_draw PRIVATE ${CMAKE_BINARY_DIR}/doors/scansim_render)
+scansim_warnings(scansim_render_draw)
+add_dependencies(scansim_render scansim_render_draw) # whatever links render can draw
+install(TARGETS scansim_render_draw LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/scansim)
+
+# The OpenGL drawer (OSMesa, and through it LLVM) as a module the frame writer (in the drawing
+# module) loads when it opens (render_internal.h, gl_module.c): linked into every program it
+# cost each scansim command ~85 ms of start-up. It is looked for in scansim/ beside lib/ (the build tree's
 # <build>/lib/scansim/, an install's <libdir>/scansim/), found from the file that holds the
 # loader. Only its entry point (gl_entry.c) is exported.
-include(GNUInstallDirs)
 add_library(scansim_render_gl MODULE src/gl_entry.c src/scene_gl.c src/models_gl.c src/math3.c
   src/views.c)
 set_target_properties(scansim_render_gl PROPERTIES C_VISIBILITY_PRESET hidden PREFIX "lib"
@@ -35,5 +51,8 @@ scansim_warnings(scansim_render_gl)
 add_dependencies(scansim_render scansim_render_gl) # whatever links render can draw frames
 install(TARGETS scansim_render_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/scansim)
 file(RELATIVE_PATH SCANSIM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH SCANSIM_LIBEXEC_TO_LIB ${CMAKE_INSTALL_FULL_LIBEXECDIR}/scansim ${CMAKE_INSTALL_FULL_LIBDIR})
 target_compile_definitions(scansim_render PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
+  SCANSIM_LIBEXEC_TO_LIB="${SCANSIM_LIBEXEC_TO_LIB}" SCANSIM_DRAW_MODULE_NAME="libscansim_render_draw.so")
+target_compile_definitions(scansim_render_draw PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
   SCANSIM_GL_MODULE_NAME="libscansim_render_gl.so")

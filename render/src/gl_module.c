@@ -26,10 +26,11 @@ const rnd_gl_api *rnd_gl_module_load(char *err, size_t errlen)
         if (slash) *slash = '\0';
         else snprintf(dir, sizeof dir, ".");
     }
-    /* beside a library in lib/; an installed program's bin/ to lib/; a built program's bin/
-     * or tests/ beside lib/ */
+    /* beside the drawing module (draw_module.h) in lib/scansim/, which holds this code; beside
+     * a library in lib/; an installed program's bin/ to lib/; a built program's bin/ or tests/
+     * beside lib/ */
     static const char bin_to_lib[] = "/" SCANSIM_BIN_TO_LIB; /* one literal, joined on purpose */
-    const char *const rel[] = {"", bin_to_lib, "/../lib"};
+    const char *const rel[] = {"/..", "", bin_to_lib, "/../lib"};
     char path[1200], why[600] = "";
     for (size_t k = 0; k < sizeof rel / sizeof rel[0]; k++) {
         snprintf(path, sizeof path, "%s%s/scansim/%s", dir, rel[k], SCANSIM_GL_MODULE_NAME);

@@ -33,4 +33,10 @@ echo "== the installed program and its study program (libexec/scansim/scansim-st
 "$prefix/bin/scansim" --version
 "$prefix/bin/scansim" sweep --help | grep -q "usage: scansim sweep" || { echo "scansim sweep: no usage"; exit 1; }
 "$prefix/bin/scansim" tune --help | grep -q "usage: scansim tune" || { echo "scansim tune: no usage"; exit 1; }
+# the plots come from the drawing module in <libdir>/scansim/, found from the program itself,
+# also when it is found through PATH (argv[0] without a directory)
+(cd "$work" && PATH="$prefix/bin:$PATH" scansim run "$src/scenes/servo-step.yaml" --until 0.2 --out "$work/run")
+for png in scanner aircraft; do
+  [ -s "$work/run/$png.png" ] || { echo "installed scansim run: no $png.png"; exit 1; }
+done
 echo "install consumer: ok"

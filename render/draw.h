@@ -1,0 +1,24 @@
+/* Loading the drawing code ahead of its use (rnd_ prefix). The plots and frames (render/plot.h,
+ * figure.h, png.h, frames.h) are in a module loaded at their first use; a program that knows
+ * it will draw (scansim run with plots) starts that loading, and the first figure's set-up
+ * (PLplot's cairo driver, pango, fontconfig), on a thread of their own at its start, so that it
+ * overlaps the simulation on another core. */
+#ifndef SCANSIM_RENDER_DRAW_H
+#define SCANSIM_RENDER_DRAW_H
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Start loading the drawing module on a thread (once per process; later calls, and calls
+ * once it is loaded, do nothing). The first drawing function called waits for it. PLplot is
+ * used by that thread until it ends: call this before any plot, not while one is drawn. */
+void rnd_draw_preload(void);
+
+/* Wait for a preload started by rnd_draw_preload (nothing if none is under way): for a
+ * program that ends without drawing, so that no thread is left inside the loader at exit. */
+void rnd_draw_preload_wait(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,214 @@
+/* Loading the drawing module (draw_module.h) and the functions of render/plot.h, figure.h,
+ * png.h and frames.h that forward to it; the preload of render/draw.h. */
+#define _GNU_SOURCE /* dladdr, RTLD_NODELETE */
+#include "draw_module.h"
+#include "render/draw.h"
+#include "render/png.h"
+
+#include <dlfcn.h>
+#include <link.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifndef SCANSIM_DRAW_MODULE_NAME
+#define SCANSIM_DRAW_MODULE_NAME "libscansim_render_draw.so"
+#endif
+#ifndef SCANSIM_BIN_TO_LIB /* the installed bin/ to lib/, relative */
+#define SCANSIM_BIN_TO_LIB "../lib"
+#endif
+#ifndef SCANSIM_LIBEXEC_TO_LIB /* the installed libexec/scansim/ to lib/, relative */
+#define SCANSIM_LIBEXEC_TO_LIB "../../lib"
+#endif
+
+/* Its address tells dladdr which file (program or library) holds this code. */
+static const char where_am_i = 0;
+
+/* The module's state: NOTHING, LOADING on the preload thread, or DONE (api set, or why_not). */
+enum { NOTHING, LOADING, DONE };
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+static int state = NOTHING;
+static pthread_t loader;
+static const rnd_draw_api *api;
+static char why_not[1400];
+
+/* The directory of the file that holds this code: the library's, or the program's (dladdr
+ * names a program by its argv[0], which has no directory when it was found through PATH, so a
+ * program's is /proc/self/exe's). */
+static void own_dir(char *dir, size_t len)
+{
+    Dl_info info;
+    struct link_map *map = NULL;
+    snprintf(dir, len, ".");
+    if (!dladdr1(&where_am_i, &info, (void **)&map, RTLD_DL_LINKMAP)) return;
+    if (map && map->l_name && map->l_name[0]) {
+        snprintf(dir, len, "%s", map->l_name);
+    } else {
+        ssize_t n = readlink("/proc/self/exe", dir, len - 1);
+        if (n <= 0 || (size_t)n >= len - 1) {
+            snprintf(dir, len, "%s", info.dli_fname ? info.dli_fname : ".");
+        } else {
+            dir[n] = '\0';
+        }
+    }
+    char *slash = strrchr(dir, '/');
+    if (slash) *slash = '\0';
+    else snprintf(dir, len, ".");
+}
+
+/* Find and open the module in scansim/ beside the file that holds this code: lib/ for the
+ * library; an installed program's bin/ to lib/; a built program's bin/ or tests/ beside lib/;
+ * the study program's libexec/scansim/ to lib/ (installed, built). Sets api or why_not. */
+static void load(void)
+{
+    char dir[1024];
+    own_dir(dir, sizeof dir);
+    static const char bin_to_lib[] = "/" SCANSIM_BIN_TO_LIB; /* one literal, joined on purpose */
+    static const char libexec_to_lib[] = "/" SCANSIM_LIBEXEC_TO_LIB;
+    const char *const rel[] = {"", bin_to_lib, "/../lib", libexec_to_lib, "/../../lib"};
+    char path[1200], why[600] = "";
+    for (size_t k = 0; k < sizeof rel / sizeof rel[0]; k++) {
+        snprintf(path, sizeof path, "%s%s/scansim/%s", dir, rel[k], SCANSIM_DRAW_MODULE_NAME);
+        /* never unloaded: PLplot, pango and fontconfig keep process-lifetime state */
+        void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
+        if (!h) {
+            const char *e = dlerror();
+            if (!why[0] || (e && !strstr(e, "No such file"))) snprintf(why, sizeof why, "%s", e ? e : "");
+            continue;
+        }
+        const rnd_draw_api *(*entry)(void) = NULL;
+        void *sym = dlsym(h, RND_DRAW_MODULE_ENTRY);
+        memcpy(&entry, &sym, sizeof entry); /* POSIX: a data pointer that is a function's */
+        const rnd_draw_api *a = entry ? entry() : NULL;
+        if (a && a->version == RND_DRAW_API_VERSION && a->size == sizeof *a) {
+            api = a;
+            return;
+        }
+        snprintf(why, sizeof why, "%.500s: not the drawing module of this version", path);
+    }
+    snprintf(why_not, sizeof why_not, "the drawing module %s was not found in %.500s/scansim/ (or %.500s%s/scansim/): %s",
+             SCANSIM_DRAW_MODULE_NAME, dir, dir, "/" SCANSIM_BIN_TO_LIB, why);
+}
+
+static void *preload_main(void *unused)
+{
+    (void)unused;
+    load();
+    if (api) api->warm_up();
+    return NULL;
+}
+
+void rnd_draw_preload(void)
+{
+    pthread_mutex_lock(&lock);
+    if (state == NOTHING && pthread_create(&loader, NULL, preload_main, NULL) == 0) state = LOADING;
+    pthread_mutex_unlock(&lock);
+}
+
+/* With lock held: the preload thread's work is finished and seen (the join orders PLplot's
+ * globals that it set before whatever this thread draws next). */
+static void join_locked(void)
+{
+    if (state != LOADING) return;
+    pthread_join(loader, NULL);
+    state = DONE;
+}
+
+void rnd_draw_preload_wait(void)
+{
+    pthread_mutex_lock(&lock);
+    join_locked();
+    pthread_mutex_unlock(&lock);
+}
+
+const rnd_draw_api *rnd_draw_module(char *err, size_t errlen)
+{
+    pthread_mutex_lock(&lock);
+    join_locked();
+    if (state == NOTHING) {
+        load();
+        state = DONE;
+    }
+    const rnd_draw_api *a = api;
+    pthread_mutex_unlock(&lock);
+    if (!a && err) snprintf(err, errlen, "%s", why_not);
+    return a;
+}
+
+/* ---- the drawing functions, forwarded */
+
+int rnd_plot_panels(const char *png_path, const rnd_figure *fig, const double *x, size_t n,
+                    const rnd_panel *panels, int npanels, char *err, size_t errlen)
+{
+    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    return a ? a->plot_panels(png_path, fig, x, n, panels, npanels, err, errlen) : -1;
+}
+
+rnd_canvas *rnd_canvas_create(void)
+{
+    const rnd_draw_api *a = rnd_draw_module(NULL, 0);
+    return a ? a->canvas_create() : NULL;
+}
+
+int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen)
+{
+    return canvas ? api->canvas_finish(canvas, err, errlen) : 0; /* a canvas: api is loaded */
+}
+
+void rnd_canvas_destroy(rnd_canvas *canvas)
+{
+    if (canvas) api->canvas_destroy(canvas);
+}
+
+int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
+                  char *err, size_t errlen)
+{
+    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    return a ? a->plot_axes(png_path, width, height, axes, naxes, err, errlen) : -1;
+}
+
+int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int height,
+                     const rnd_axes *axes, int naxes, char *err, size_t errlen)
+{
+    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    return a ? a->plot_axes_on(canvas, png_path, width, height, axes, naxes, err, errlen) : -1;
+}
+
+int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size_t stride,
+                       int level, int filter, char *err, size_t errlen)
+{
+    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    return a ? a->png_write_bgrx(path, bgrx, w, h, stride, level, filter, err, errlen) : -1;
+}
+
+rnd_frames *rnd_frames_open(const char *dir, const rnd_frame_options *o, char *err, size_t errlen)
+{
+    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    return a ? a->frames_open(dir, o, err, errlen) : NULL;
+}
+
+/* A writer exists only once the module is loaded, so api is set whenever w is not NULL. */
+int rnd_frames_add(rnd_frames *w, const rnd_frame_state *s)
+{
+    return w ? api->frames_add(w, s) : -1;
+}
+
+int rnd_frames_close(rnd_frames *w, rnd_frame_stats *stats, char *err, size_t errlen)
+{
+    if (!w) {
+        if (stats) memset(stats, 0, sizeof *stats);
+        return 0;
+    }
+    return api->frames_close(w, stats, err, errlen);
+}
+
+long rnd_frames_count(const rnd_frames *w)
+{
+    return w ? api->frames_count(w) : 0;
+}
+
+const char *rnd_frames_error(const rnd_frames *w)
+{
+    return w ? api->frames_error(w) : "";
+}
