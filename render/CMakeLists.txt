@@ -30,7 +30,10 @@ set_target_properties(scansim_render_draw PROPERTIES C_VISIBILITY_PRESET hidden 
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/scansim)
 target_link_libraries(scansim_render_draw PRIVATE PkgConfig::PLPLOT PkgConfig::CAIRO PkgConfig::PNG
   Threads::Threads scansim_units ${MATH_LIBRARY} ${CMAKE_DL_LIBS})
-target_link_options(scansim_render_draw PRIVATE -Wl,--no-undefined)
+if(NOT SCANSIM_TSAN AND NOT SCANSIM_FUZZ AND NOT SCANSIM_SANITIZE)
+  # every symbol resolved in the module's own libraries (a sanitizer's runtime is the program's)
+  target_link_options(scansim_render_draw PRIVATE -Wl,--no-undefined)
+endif()
 target_include_directories(scansim_render_draw PRIVATE ${CMAKE_BINARY_DIR}/doors/scansim_render)
 scansim_warnings(scansim_render_draw)
 add_dependencies(scansim_render scansim_render_draw) # whatever links render can draw
