@@ -39,4 +39,7 @@ echo "== the installed program and its study program (libexec/scansim/scansim-st
 for png in scanner aircraft; do
   [ -s "$work/run/$png.png" ] || { echo "installed scansim run: no $png.png"; exit 1; }
 done
+# and from scansim-study in <libexecdir>/scansim/ (the tuning's plots)
+"$prefix/bin/scansim" tune "$src/tests/study/data/tune_zeta.yaml" -j 1 --quiet --out "$work/tune" > "$work/tune.log"
+[ -s "$work/tune/convergence.png" ] || { echo "installed scansim tune: no convergence.png"; exit 1; }
 echo "install consumer: ok"
