@@ -29,4 +29,17 @@ for c in "$src"/examples/*.c; do
   echo "-- pc_$name"
   "$work/pc_$name" "$src/scenes/servo-step.yaml"
 done
+echo "== the installed program and its study program (libexec/scansim/scansim-study)"
+"$prefix/bin/scansim" --version
+"$prefix/bin/scansim" sweep --help | grep -q "usage: scansim sweep" || { echo "scansim sweep: no usage"; exit 1; }
+"$prefix/bin/scansim" tune --help | grep -q "usage: scansim tune" || { echo "scansim tune: no usage"; exit 1; }
+# the plots come from the drawing module in <libdir>/scansim/, found from the program itself,
+# also when it is found through PATH (argv[0] without a directory)
+(cd "$work" && PATH="$prefix/bin:$PATH" scansim run "$src/scenes/servo-step.yaml" --until 0.2 --out "$work/run")
+for png in scanner aircraft; do
+  [ -s "$work/run/$png.png" ] || { echo "installed scansim run: no $png.png"; exit 1; }
+done
+# and from scansim-study in <libexecdir>/scansim/ (the tuning's plots)
+"$prefix/bin/scansim" tune "$src/tests/study/data/tune_zeta.yaml" -j 1 --quiet --out "$work/tune" > "$work/tune.log"
+[ -s "$work/tune/convergence.png" ] || { echo "installed scansim tune: no convergence.png"; exit 1; }
 echo "install consumer: ok"
