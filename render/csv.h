@@ -50,6 +50,16 @@ rnd_csv *rnd_csv_open_columns(const char *path, const rnd_csv_column *cols, int 
 rnd_csv *rnd_csv_open(const char *path, const char *const *names, int ncols, char *err,
                       size_t errlen);
 
+/* From now on format and write the rows on a thread of the writer's own, so that the caller
+ * (a simulation) does not wait for them: rnd_csv_row copies the values and returns. The file
+ * gets the same bytes. A failed write shows at a later rnd_csv_row (within a few hundred
+ * rows), at rnd_csv_flush and at rnd_csv_close, with errno set; the file then still ends
+ * with the last complete block of rows. rnd_csv_flush and rnd_csv_close wait until every
+ * row so far is written; close joins the thread. Use one writer from one thread at a time,
+ * as ever. Returns 0, or -1 (no thread could be started, or a write already failed): the
+ * writer then stays as it was, writing in the foreground. */
+int rnd_csv_write_in_background(rnd_csv *csv);
+
 /* Add one row of ncols values (shortest round-trip form; NaN, an undefined value, as an empty
  * field; infinities as "inf",
  * "-inf"). Returns 0, or < 0 if a write failed (now or at an earlier block). */

@@ -1,7 +1,8 @@
 /* The results files of a run (scansim.h, "results files"): scene.resolved.yaml, timeseries.csv,
  * events.csv, summary.json and the plots. Rows are written whole (timeseries.csv in blocks of
- * whole rows, render/csv.h; events.csv flushed as they come), so a run that stops early leaves
- * valid files up to where it stopped; every write is checked. */
+ * whole rows, formatted and written on a thread of its writer, render/csv.h; events.csv
+ * flushed as they come), so a run that stops early leaves valid files up to where it stopped;
+ * every write is checked (a timeseries.csv write that fails shows a few rows later). */
 #define _POSIX_C_SOURCE 200809L
 #include "scansim/units.h"
 #include <errno.h>
@@ -182,6 +183,10 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
             results_free(r);
             return NULL;
         }
+        /* the rows are formatted and written on a thread of the writer's own, beside the
+         * simulation (on a second core its ~10 ms for maneuver-hold leave the run's path);
+         * if no thread can be started it writes them here, as before */
+        (void)rnd_csv_write_in_background(r->ts);
     }
     if (r->outs.events) {
         snprintf(path, sizeof path, "%s/events.csv", r->dir);
