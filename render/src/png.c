@@ -1,4 +1,4 @@
-/* PNG writing with libpng: BGRX rows in, RGB out (the unused byte is stripped by libpng). */
+/* PNG writing with libpng: BGRX rows in, RGB out (each row converted here, then written). */
 #include "render/png.h"
 
 #include <errno.h>
@@ -29,9 +29,20 @@ static void on_png_warning(png_structp png, png_const_charp msg)
 static const int filters[5] = {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, PNG_FILTER_AVG,
                                PNG_FILTER_PAETH};
 
+/* One row of w BGRX pixels as RGB bytes. Done here rather than by libpng's transforms
+ * (png_set_bgr, png_set_filler), which cost a fifth of the encoding time of a plot. */
+static void bgrx_to_rgb(const uint8_t *bgrx, int w, png_bytep rgb)
+{
+    for (int x = 0; x < w; x++, bgrx += 4, rgb += 3) {
+        rgb[0] = bgrx[2];
+        rgb[1] = bgrx[1];
+        rgb[2] = bgrx[0];
+    }
+}
+
 /* The libpng part, separate so that setjmp's restrictions on locals stay in one frame. */
 static int encode(FILE *f, const uint8_t *bgrx, int w, int h, size_t stride, int level, int filter,
-                  png_job *job, png_bytep *rows)
+                  png_job *job, png_bytep rgb)
 {
     png_structp png =
         png_create_write_struct(PNG_LIBPNG_VER_STRING, job, on_png_error, on_png_warning);
@@ -51,11 +62,10 @@ static int encode(FILE *f, const uint8_t *bgrx, int w, int h, size_t stride, int
     png_set_compression_level(png, level);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, filters[filter]);
     png_write_info(png, info);
-    png_set_bgr(png);
-    png_set_filler(png, 0, PNG_FILLER_AFTER); /* the input has a 4th byte that is not written */
-    for (int y = 0; y < h; y++)
-        rows[y] = (png_bytep)(bgrx + (size_t)y * stride);
-    png_write_image(png, rows);
+    for (int y = 0; y < h; y++) {
+        bgrx_to_rgb(bgrx + (size_t)y * stride, w, rgb);
+        png_write_row(png, rgb);
+    }
     png_write_end(png, NULL);
     png_destroy_write_struct(&png, &info);
     return 0;
@@ -70,10 +80,10 @@ int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size
     }
     size_t n = strlen(path) + 5;
     char *tmp = malloc(n);
-    png_bytep *rows = malloc((size_t)h * sizeof *rows);
-    if (!tmp || !rows) {
+    png_bytep rgb = malloc((size_t)w * 3);
+    if (!tmp || !rgb) {
         free(tmp);
-        free(rows);
+        free(rgb);
         if (err) snprintf(err, errlen, "%s: out of memory", path);
         return -1;
     }
@@ -84,7 +94,7 @@ int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size
     if (!f) {
         if (err) snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
     } else {
-        rc = encode(f, bgrx, w, h, stride, level, filter, &job, rows);
+        rc = encode(f, bgrx, w, h, stride, level, filter, &job, rgb);
         if (fclose(f) != 0 && rc == 0) {
             if (err) snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
             rc = -1;
@@ -96,6 +106,6 @@ int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size
         if (rc != 0) remove(tmp);
     }
     free(tmp);
-    free(rows);
+    free(rgb);
     return rc;
 }
