@@ -17,9 +17,11 @@
  * third of the time of zlib's default level with adaptive filters, 10 % larger. */
 enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
 
-/* Pages in flight: a figure is drawn on one while the one before it is encoded (each fresh
- * page costs its first-touch page faults: two, not more). */
-enum { CANVAS_PAGES = 2 };
+/* Pages in flight: a figure is drawn on one while those before it are encoded. Three, one per
+ * figure of a run: with two, the third figure waited for the first one's encoding (~9 ms for
+ * scanner.png) before PLplot could draw it; each fresh page costs its first-touch page
+ * faults, ~0.5 ms in huge pages. */
+enum { CANVAS_PAGES = 3 };
 
 struct rnd_canvas_page {
     unsigned char *pixels;
