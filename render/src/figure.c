@@ -4,14 +4,17 @@
  * pngcairo driver wrote with cairo's PNG writer at zlib's default level and adaptive filters,
  * a third of a run's wall time for three plots. Each curve is thinned to its envelope per
  * pixel column (render/envelope.h) before cairo strokes it. */
+#define _POSIX_C_SOURCE 200809L /* open, close, O_CLOEXEC */
 #include "render/figure.h"
 
 #include <cairo.h>
+#include <fcntl.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "canvas_internal.h"
 #include "render/envelope.h"
@@ -203,12 +206,15 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
         if (err) snprintf(err, errlen, "%s: nothing to plot", png_path ? png_path : "(null)");
         return -1;
     }
-    FILE *probe = fopen(png_path, "wb"); /* fail before drawing, with the file's name */
-    if (!probe) {
+    /* fail before drawing, with the file's name. Not truncated: the PNG is written beside it
+     * and renamed over it (render/png.h), which frees an old file's blocks on the encoding
+     * thread; truncating one here cost the drawing thread 1 to 3 ms a figure on ext4. */
+    int probe = open(png_path, O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+    if (probe < 0) {
         if (err) snprintf(err, errlen, "%s: cannot open for writing", png_path);
         return -3;
     }
-    fclose(probe);
+    close(probe);
     PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
     cairo_surface_t *surface = NULL;
     rnd_canvas_page *page = rnd_canvas_page_get(canvas, width, height, &surface);

@@ -91,6 +91,7 @@ int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size
     png_job job = {err, errlen, path};
     int rc = -1;
     FILE *f = fopen(tmp, "wb");
+    if (f) setvbuf(f, NULL, _IOFBF, (size_t)1 << 16); /* libpng writes 8 KiB at a time */
     if (!f) {
         if (err) snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
     } else {
