@@ -76,6 +76,16 @@ typedef struct rnd_canvas rnd_canvas;
  * memory. */
 rnd_canvas *rnd_canvas_create(void);
 
+/* Have the canvas's next n pages (at most three: the pages in flight) ready for figures of
+ * widths[i] x heights[i] pixels, in the order they will be drawn: their memory reserved and
+ * cleared to white on a thread of the canvas's own, for example while a simulation runs, so
+ * that drawing finds its pixels touched already (a fresh 5 MB image costs its page faults,
+ * ~1 ms in a warm process, 10 to 20 ms in a fresh one on a virtual machine). A figure larger
+ * than its page gets new memory then. The thread is joined by the first figure drawn, by
+ * rnd_canvas_finish and by rnd_canvas_destroy. Returns 0, or -1 (no thread: the pages are
+ * made when drawn, as without this call). */
+int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n);
+
 /* Wait until every figure drawn on canvas is written. Returns 0, or < 0 with the first
  * failure's message (naming the file) in err (may be NULL). Safe on NULL. */
 int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen);

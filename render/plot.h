@@ -43,6 +43,10 @@ typedef struct rnd_figure {
     rnd_canvas *canvas;  /* pixels shared with other figures (render/figure.h); NULL: none */
 } rnd_figure;
 
+/* The size in pixels of a figure of npanels panels: fig's width and height, or where they are
+ * 0 the default 1000 x (260 per panel + 80); for rnd_canvas_prepare. */
+void rnd_plot_panels_size(const rnd_figure *fig, int npanels, int *width, int *height);
+
 /* Write png_path with the panels over x[0..n-1]. Returns 0 on success; on failure
  * returns < 0 and writes a message naming the file into err (may be NULL). NaN values
  * are skipped, so a curve may have gaps. */

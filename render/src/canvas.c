@@ -26,6 +26,7 @@ enum { CANVAS_PAGES = 3 };
 struct rnd_canvas_page {
     unsigned char *pixels;
     size_t size;            /* bytes allocated */
+    int clean;              /* all of it white, never drawn on (rnd_canvas_prepare) */
     int width, height, stride;
     int encoding;           /* a thread is writing it */
     pthread_t thread;
@@ -37,11 +38,53 @@ struct rnd_canvas_page {
 struct rnd_canvas {
     rnd_canvas_page pages[CANVAS_PAGES];
     int next;
+    int preparing;          /* a thread is preparing the pages (rnd_canvas_prepare) */
+    pthread_t prep_thread;
+    size_t prep_need[CANVAS_PAGES]; /* bytes each page is prepared for */
     int rc;                 /* the first failure of a finished encoding */
     char err[1300];
 };
 
 rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
+
+static int page_reserve(rnd_canvas_page *p, size_t need);
+static void page_wait(rnd_canvas *c, rnd_canvas_page *p);
+
+/* Wait for the preparation of the pages, if any: from then on they are this thread's. */
+static void prepared_wait(rnd_canvas *c)
+{
+    if (!c->preparing) return;
+    pthread_join(c->prep_thread, NULL);
+    c->preparing = 0;
+}
+
+/* The preparing thread: each page reserved and cleared to white. A page it could not get
+ * stays empty, to be made when a figure is drawn on it. */
+static void *prepare_main(void *arg)
+{
+    rnd_canvas *c = arg;
+    for (int i = 0; i < CANVAS_PAGES; i++) {
+        rnd_canvas_page *p = &c->pages[i];
+        if (!c->prep_need[i] || page_reserve(p, c->prep_need[i]) < 0) continue;
+        memset(p->pixels, 0xff, p->size);
+        p->clean = 1;
+    }
+    return NULL;
+}
+
+int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n)
+{
+    if (!canvas || !widths || !heights || n < 1 || canvas->preparing) return -1;
+    for (int i = 0; i < CANVAS_PAGES; i++) {
+        int k = (canvas->next + i) % CANVAS_PAGES; /* the order the pages are handed out */
+        int stride = i < n ? cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, widths[i]) : 0;
+        canvas->prep_need[k] = stride > 0 && heights[i] > 0 ? (size_t)stride * (size_t)heights[i] : 0;
+    }
+    for (int i = 0; i < CANVAS_PAGES; i++) prepared_wait(canvas), page_wait(canvas, &canvas->pages[i]);
+    if (pthread_create(&canvas->prep_thread, NULL, prepare_main, canvas) != 0) return -1;
+    canvas->preparing = 1;
+    return 0;
+}
 
 /* Wait for the page's encoding, keeping the canvas's first failure. */
 static void page_wait(rnd_canvas *c, rnd_canvas_page *p)
@@ -58,6 +101,7 @@ static void page_wait(rnd_canvas *c, rnd_canvas_page *p)
 int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen)
 {
     if (!canvas) return 0;
+    prepared_wait(canvas);
     for (int i = 0; i < CANVAS_PAGES; i++) page_wait(canvas, &canvas->pages[i]);
     int rc = canvas->rc;
     if (rc && err) snprintf(err, errlen, "%s", canvas->err);
@@ -82,6 +126,7 @@ static int page_reserve(rnd_canvas_page *p, size_t need)
     free(p->pixels);
     p->pixels = NULL;
     p->size = 0;
+    p->clean = 0;
     const size_t huge = (size_t)2 << 20;
     size_t size = (need + huge - 1) / huge * huge;
     void *mem = NULL;
@@ -102,6 +147,7 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
     if (stride <= 0) return NULL;
     rnd_canvas_page *p;
     if (canvas) {
+        prepared_wait(canvas);
         p = &canvas->pages[canvas->next];
         canvas->next = (canvas->next + 1) % CANVAS_PAGES;
         page_wait(canvas, p);
@@ -114,7 +160,8 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
         return NULL;
     }
     p->width = width, p->height = height, p->stride = stride;
-    memset(p->pixels, 0xff, need); /* the background, white */
+    if (!p->clean) memset(p->pixels, 0xff, need); /* the background, white */
+    p->clean = 0;
     *surface = cairo_image_surface_create_for_data(p->pixels, CAIRO_FORMAT_RGB24, width, height, stride);
     if (cairo_surface_status(*surface) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(*surface);

@@ -4,6 +4,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+void rnd_plot_panels_size(const rnd_figure *fig, int npanels, int *width, int *height)
+{
+    *width = fig && fig->width > 0 ? fig->width : 1000;
+    *height = fig && fig->height > 0 ? fig->height : 260 * npanels + 80;
+}
+
 int rnd_plot_panels(const char *png_path, const rnd_figure *fig, const double *x, size_t n,
                     const rnd_panel *panels, int npanels, char *err, size_t errlen)
 {
@@ -40,8 +46,8 @@ int rnd_plot_panels(const char *png_path, const rnd_figure *fig, const double *x
         for (int s = 0; s < pn->nseries; s++, c++)
             *c = (rnd_curve){pn->series[s].name, x, pn->series[s].y, n, s, pn->series[s].dashed ? RND_DASHED : RND_LINE, 0};
     }
-    int width = fig->width > 0 ? fig->width : 1000;
-    int height = fig->height > 0 ? fig->height : 260 * npanels + 80;
+    int width, height;
+    rnd_plot_panels_size(fig, npanels, &width, &height);
     int rc = rnd_plot_axes_on(fig->canvas, png_path, width, height, axes, npanels, err, errlen);
     free(axes);
     free(curves);

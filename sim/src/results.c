@@ -15,6 +15,7 @@
 #include "error_internal.h"
 #include "mission/msn_phase.h"
 #include "render/csv.h"
+#include "render/figure.h"
 #include "render/files.h"
 #include "render/frames.h"
 #include "results_internal.h"
@@ -63,6 +64,7 @@ struct scn_results {
     sim_mission_stats *mission; /* NULL unless the scene runs the mission */
     double t_last;
     rnd_frames *frames;       /* output.frames: the PNG frame writer, else NULL */
+    rnd_canvas *canvas;       /* output.plots: the plots' pixels, made ready during the run */
     double r_S[3], beam_half_angle;
     scn_sim *fed_by;          /* the simulation that feeds these results, or NULL */
 };
@@ -116,6 +118,7 @@ static void results_free(scn_results *r)
 {
     if (!r) return;
     rnd_csv_close(r->ts);
+    rnd_canvas_destroy(r->canvas);
     rnd_frames_close(r->frames, NULL, NULL, 0);
     if (r->events) fclose(r->events);
     free(r->col[0]);
@@ -188,6 +191,8 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
          * if no thread can be started it writes them here, as before */
         (void)rnd_csv_write_in_background(r->ts);
     }
+    if (r->outs.plots && (r->canvas = rnd_canvas_create()) != NULL)
+        sim_results_plots_prepare(r->canvas); /* the pixels' page faults beside the run */
     if (r->outs.events) {
         snprintf(path, sizeof path, "%s/events.csv", r->dir);
         r->events = fopen(path, "w");
@@ -440,6 +445,18 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     if (!err) err = &local; /* the summary needs the message of a failed close */
     int rc = SCN_OK;
     char path[1100];
+    /* the plots first, while timeseries.csv's writer formats its last rows on its thread
+     * beside them; their failure is reported after those of the files before them */
+    scn_error plot_err;
+    int plot_rc = SCN_OK;
+    scn_error_clear(&plot_err);
+    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
+        char perr[600];
+        if (sim_results_plots(r->canvas, r->dir, r->scene_name, r->col, r->n, perr, sizeof perr))
+            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
+        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !plot_rc)
+            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
+    }
     snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
     if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->ts = NULL;
@@ -450,12 +467,9 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     if (r->frames && rnd_frames_close(r->frames, NULL, ferr, sizeof ferr) < 0 && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, "output.frames", "%s", ferr);
     r->frames = NULL;
-    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
-        char perr[600];
-        if (sim_results_plots(r->dir, r->scene_name, r->col, r->n, perr, sizeof perr) && !rc)
-            rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
-        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !rc)
-            rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
+    if (plot_rc && !rc) {
+        *err = plot_err;
+        rc = plot_rc;
     }
     /* a results file that failed makes the run a failure: the summary must not say ok */
     char why[1200];

@@ -2,6 +2,7 @@
 #ifndef SCANSIM_SIM_RESULTS_INTERNAL_H
 #define SCANSIM_SIM_RESULTS_INTERNAL_H
 
+#include "render/figure.h"
 #include "scansim/scansim.h"
 
 /* One output sample: a timeseries row and the kept plot columns. Returns 0 or < 0 when the
@@ -24,9 +25,14 @@ scn_sim *sim_results_fed_by(const scn_results *res);
 const char *sim_results_error(const scn_results *res);
 
 /* The plots of a run from its kept columns (results_plots.c): scanner.png, aircraft.png,
- * track.png in dir. col holds n values of each sample-table column. Returns 0 or < 0 with a
- * message naming the file in err. */
-int sim_results_plots(const char *dir, const char *title, double *const *col, size_t n, char *err,
-                      size_t errlen);
+ * track.png in dir, drawn on canvas (NULL: one of their own; the canvas is finished, its
+ * PNGs complete, on return). col holds n values of each sample-table column. Returns 0 or < 0
+ * with a message naming the file in err. */
+int sim_results_plots(rnd_canvas *canvas, const char *dir, const char *title, double *const *col,
+                      size_t n, char *err, size_t errlen);
+
+/* Have canvas's pages made ready for the plots of sim_results_plots on a thread of its own
+ * (rnd_canvas_prepare), while the run goes on. */
+void sim_results_plots_prepare(rnd_canvas *canvas);
 
 #endif

@@ -44,8 +44,21 @@ static double spread(const double *v, size_t n)
     return hi > lo ? hi - lo : 0.0;
 }
 
-int sim_results_plots(const char *dir, const char *title, double *const *col, size_t n, char *err,
-                      size_t errlen)
+/* scanner.png has 4 or 5 panels (with the pointing error where it is defined), aircraft.png 3,
+ * track.png is 800 x 800. */
+enum { SCANNER_PANELS_MAX = 5, AIRCRAFT_PANELS = 3, TRACK_SIZE = 800 };
+
+void sim_results_plots_prepare(rnd_canvas *canvas)
+{
+    int w[3], h[3];
+    rnd_plot_panels_size(NULL, SCANNER_PANELS_MAX, &w[0], &h[0]); /* at its largest */
+    rnd_plot_panels_size(NULL, AIRCRAFT_PANELS, &w[1], &h[1]);
+    w[2] = h[2] = TRACK_SIZE;
+    (void)rnd_canvas_prepare(canvas, w, h, 3); /* without a thread the pages come when drawn */
+}
+
+int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, double *const *col,
+                      size_t n, char *err, size_t errlen)
 {
     static const struct { const char *name; double scale; } want[NCOLS] = {
         {"t", 1}, {"alpha", SCN_R2D}, {"alpha_d", SCN_R2D}, {"epsilon", SCN_R2D}, {"epsilon_d", SCN_R2D},
@@ -56,7 +69,8 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     int rc = 0;
     for (int k = 0; k < NCOLS && !rc; k++)
         if (!(c[k] = column(col, n, want[k].name, want[k].scale))) rc = -1;
-    rnd_canvas *canvas = rnd_canvas_create(); /* the three figures share their pixels */
+    /* the three figures share their pixels */
+    rnd_canvas *canvas = shared ? shared : rnd_canvas_create();
     if (rc || !canvas) {
         rc = -1;
         snprintf(err, errlen, "out of memory");
@@ -71,7 +85,7 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     rnd_series errs[] = {{"azimuth", c[C_AERR]}, {"elevation", c[C_EERR]}}; /* demand - resolver */
     rnd_series pointing[] = {{"error", c[C_PE]}};
     rnd_series currents[] = {{"i_az", c[C_IAZ]}, {"i_el", c[C_IEL]}};
-    rnd_panel scanner[5] = {{"azimuth (deg)", az, 2}, {"elevation (deg)", el, 2},
+    rnd_panel scanner[SCANNER_PANELS_MAX] = {{"azimuth (deg)", az, 2}, {"elevation (deg)", el, 2},
                             {"error (deg)", errs, 2}, {"current (A)", currents, 2}};
     int np = 4;
     if (any_finite(c[C_PE], n)) { /* before the currents */
@@ -87,12 +101,12 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     rnd_series att[] = {{"psi", c[C_PSI]}, {"theta", c[C_THETA]}, {"phi", c[C_PHI]}};
     rnd_series rates[] = {{"p", c[C_P]}, {"q", c[C_Q]}, {"r", c[C_R]}};
     rnd_series alt[] = {{"altitude", c[C_ALT]}};
-    rnd_panel aircraft[] = {{"attitude (deg)", att, 3}, {"body rate (deg/s)", rates, 3},
-                            {"altitude (m)", alt, 1}};
+    rnd_panel aircraft[AIRCRAFT_PANELS] = {{"attitude (deg)", att, 3}, {"body rate (deg/s)", rates, 3},
+                                           {"altitude (m)", alt, 1}};
     snprintf(head, sizeof head, "%s: aircraft", title);
     fig.title = head;
     snprintf(path, sizeof path, "%s/aircraft.png", dir);
-    if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, aircraft, 3, err, errlen))) goto done;
+    if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, aircraft, AIRCRAFT_PANELS, err, errlen))) goto done;
 
     /* track.png: the north-east track at equal scales; none when the aircraft stays put */
     if (spread(c[C_NORTH], n) + spread(c[C_EAST], n) < 1.0) goto done;
@@ -101,10 +115,10 @@ int sim_results_plots(const char *dir, const char *title, double *const *col, si
     rnd_axes map = {.title = head, .xlabel = "east (m)", .ylabel = "north (m)", .equal = 1,
                     .curves = &track, .ncurves = 1};
     snprintf(path, sizeof path, "%s/track.png", dir);
-    rc = rnd_plot_axes_on(canvas, path, 800, 800, &map, 1, err, errlen);
+    rc = rnd_plot_axes_on(canvas, path, TRACK_SIZE, TRACK_SIZE, &map, 1, err, errlen);
 done:
     if (rnd_canvas_finish(canvas, rc ? NULL : err, errlen) && !rc) rc = -3; /* the PNGs written */
-    rnd_canvas_destroy(canvas);
+    if (!shared) rnd_canvas_destroy(canvas);
     for (int k = 0; k < NCOLS; k++) free(c[k]);
     return rc;
 }

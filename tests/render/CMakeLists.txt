@@ -19,3 +19,8 @@ scansim_add_test(NAME render_envelope SOURCES render_envelope.c LIBS scansim_ren
 scansim_add_test(NAME render_csv_background SOURCES render_csv_background.c LIBS scansim_render
   TIMEOUT 60)
 set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
+# The plots' pages made ready on the canvas's thread during a run give the same pixels (issue
+# 15); ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c LIBS scansim_render
+  PkgConfig::PNG TIMEOUT 60)
+set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
