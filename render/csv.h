@@ -52,8 +52,8 @@ rnd_csv *rnd_csv_open(const char *path, const char *const *names, int ncols, cha
 
 /* From now on format and write the rows on a thread of the writer's own, so that the caller
  * (a simulation) does not wait for them: rnd_csv_row copies the values and returns. The file
- * gets the same bytes. A failed write shows at a later rnd_csv_row (within a few hundred
- * rows), at rnd_csv_flush and at rnd_csv_close, with errno set; the file then still ends
+ * gets the same bytes. A failed write shows at a later rnd_csv_row (the rows in flight:
+ * at most ~2 500), at rnd_csv_flush and at rnd_csv_close, with errno set; the file then still ends
  * with the last complete block of rows. rnd_csv_flush and rnd_csv_close wait until every
  * row so far is written; close joins the thread. Use one writer from one thread at a time,
  * as ever. Returns 0, or -1 (no thread could be started, or a write already failed): the

@@ -25,9 +25,11 @@
 #define CSV_BLOCK 65536
 
 /* The background writer's batches: rows handed over at a time, and batches in flight (the
- * producer waits when all are, so memory stays bounded if the disk is slow). A small batch
- * leaves little to format at close; handing one over costs a lock and a wake-up. */
-enum { CSV_BATCH_ROWS = 64, CSV_BATCHES = 8 };
+ * producer waits when all are, so memory stays bounded if the disk is slow: 0.75 MB for 46
+ * columns). A small batch leaves little to format at close; handing one over costs a lock
+ * and a wake-up. Rows come in bursts (a long integrator step gives many output rows at
+ * once): with 8 batches maneuver-hold's run waited for the writer 4 times, ~0.6 ms. */
+enum { CSV_BATCH_ROWS = 64, CSV_BATCHES = 32 };
 
 /* The background writer's state; the fields under mu are shared, the rest belong to one side. */
 typedef struct csv_background {

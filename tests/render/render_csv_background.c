@@ -166,11 +166,11 @@ static void failure_reported_rows_kept(void **st)
     assert_true(nb > 0 && nb <= limit);
     assert_memory_equal(a, b, nb); /* what was written is the foreground's, unchanged */
     assert_int_equal(b[nb - 1], '\n');  /* ending with a complete row */
-    /* the rows of the complete blocks, and the failure shown a few batches after them (in
-     * flight: at most 8 batches of 64 rows and a block's ~450 rows) */
+    /* the rows of the complete blocks, and the failure shown some batches after them (in
+     * flight: at most 32 batches of 64 rows, and a block's ~450 rows) */
     long rows = count_lines("cut.csv") - 1;
     assert_true(rows > 500);
-    assert_true(failed_at >= rows && failed_at < rows + 1200);
+    assert_true(failed_at >= rows && failed_at < rows + 2600);
     free(a);
     free(b);
 }
