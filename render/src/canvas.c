@@ -1,6 +1,8 @@
 /* rnd_canvas (render/figure.h): the pages figures are drawn on, reused from figure to figure,
  * and their PNG encoding on a thread per page, so that one figure is written while PLplot
- * draws the next (PLplot itself keeps global state and draws on one thread only). */
+ * draws the next (PLplot itself keeps global state and draws on one thread only). A figure
+ * PLplot drew into a cairo recording is replayed onto its page on that thread too: cairo's
+ * rasterising, most of a figure's drawing, then runs beside PLplot's next figure. */
 #define _DEFAULT_SOURCE /* madvise, posix_memalign */
 #include "canvas_internal.h"
 
@@ -29,6 +31,7 @@ struct rnd_canvas_page {
     int clean;              /* all of it white, never drawn on (rnd_canvas_prepare) */
     int width, height, stride;
     int encoding;           /* a thread is writing it */
+    cairo_surface_t *recording; /* the figure to replay onto the pixels first, or NULL */
     pthread_t thread;
     char path[1100];
     int rc;
@@ -142,7 +145,7 @@ static int page_reserve(rnd_canvas_page *p, size_t need)
 rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
                                      cairo_surface_t **surface)
 {
-    *surface = NULL;
+    if (surface) *surface = NULL;
     int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
     if (stride <= 0) return NULL;
     rnd_canvas_page *p;
@@ -160,6 +163,10 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
         return NULL;
     }
     p->width = width, p->height = height, p->stride = stride;
+    if (!surface) { /* a recording will cover every pixel (rnd_canvas_page_write_recording) */
+        p->clean = 0;
+        return p;
+    }
     if (!p->clean) memset(p->pixels, 0xff, need); /* the background, white */
     p->clean = 0;
     *surface = cairo_image_surface_create_for_data(p->pixels, CAIRO_FORMAT_RGB24, width, height, stride);
@@ -177,12 +184,44 @@ void rnd_canvas_page_drop(rnd_canvas *canvas, rnd_canvas_page *page)
     if (page && !canvas) free(page->pixels), free(page);
 }
 
+/* Replay the page's recording onto its pixels: the SOURCE operator and a recording that
+ * paints the page white first give the same pixels as drawing on them directly. Returns 0, or
+ * -2 with the message in the page. */
+static int replay(rnd_canvas_page *p)
+{
+    cairo_surface_t *rec = p->recording;
+    p->recording = NULL;
+    cairo_surface_t *target = cairo_image_surface_create_for_data(p->pixels, CAIRO_FORMAT_RGB24,
+                                                                  p->width, p->height, p->stride);
+    cairo_t *cr = cairo_create(target);
+    cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+    cairo_set_source_surface(cr, rec, 0, 0);
+    cairo_paint(cr);
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(target);
+    cairo_surface_destroy(target);
+    cairo_surface_destroy(rec);
+    if (st == CAIRO_STATUS_SUCCESS) return 0;
+    snprintf(p->err, sizeof p->err, "%s: cairo: %s", p->path, cairo_status_to_string(st));
+    return -2;
+}
+
 static void *encode_main(void *arg)
 {
     rnd_canvas_page *p = arg;
+    if (p->recording && (p->rc = replay(p)) != 0) return NULL;
     p->rc = rnd_png_write_bgrx(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
                                PLOT_PNG_LEVEL, PLOT_PNG_FILTER, p->err, sizeof p->err) ? -3 : 0;
     return NULL;
+}
+
+int rnd_canvas_page_write_recording(rnd_canvas *canvas, rnd_canvas_page *page,
+                                    cairo_surface_t *recording, const char *png_path, char *err,
+                                    size_t errlen)
+{
+    page->recording = recording;
+    return rnd_canvas_page_write(canvas, page, png_path, err, errlen);
 }
 
 int rnd_canvas_page_write(rnd_canvas *canvas, rnd_canvas_page *page, const char *png_path,

@@ -1,6 +1,7 @@
 /* PLplot implementation of rnd_plot_axes (see render/figure.h). PLplot draws through its
  * extcairo driver onto a page of ours (canvas.c), which is then written with render/png.h at
- * a low zlib level, on a thread of its own when the figure is drawn on a canvas: PLplot's
+ * a low zlib level, on a thread of its own when the figure is drawn on a canvas (there PLplot
+ * draws into a cairo recording that the thread replays onto the page first): PLplot's
  * pngcairo driver wrote with cairo's PNG writer at zlib's default level and adaptive filters,
  * a third of a run's wall time for three plots. Each curve is thinned to its envelope per
  * pixel column (render/envelope.h) before cairo strokes it. */
@@ -216,9 +217,16 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     }
     close(probe);
     PLFLT *bx = malloc(nmax * sizeof *bx), *by = malloc(nmax * sizeof *by);
+    /* On a canvas PLplot draws into a recording, which the page's encoding thread replays onto
+     * the pixels (canvas_internal.h): the rasterising, most of the drawing, runs beside the
+     * next figure. The recording starts white, as the page would. */
     cairo_surface_t *surface = NULL;
-    rnd_canvas_page *page = rnd_canvas_page_get(canvas, width, height, &surface);
-    cairo_t *cr = surface ? cairo_create(surface) : NULL;
+    rnd_canvas_page *page = rnd_canvas_page_get(canvas, width, height, canvas ? NULL : &surface);
+    if (page && canvas) {
+        cairo_rectangle_t extents = {0, 0, width, height};
+        surface = cairo_recording_surface_create(CAIRO_CONTENT_COLOR, &extents);
+    }
+    cairo_t *cr = page && surface ? cairo_create(surface) : NULL;
     if (!bx || !by || !cr || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
         free(bx);
         free(by);
@@ -227,6 +235,12 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
         rnd_canvas_page_drop(canvas, page);
         if (err) snprintf(err, errlen, "%s: out of memory", png_path);
         return -2;
+    }
+    if (canvas) {
+        cairo_save(cr);
+        cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+        cairo_paint(cr);
+        cairo_restore(cr);
     }
     char geometry[32];
     snprintf(geometry, sizeof geometry, "%dx%d", width, height);
@@ -327,6 +341,7 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     free(bx);
     free(by);
     cairo_destroy(cr);
+    if (canvas) return rnd_canvas_page_write_recording(canvas, page, surface, png_path, err, errlen);
     cairo_surface_flush(surface);
     cairo_surface_destroy(surface);
     return rnd_canvas_page_write(canvas, page, png_path, err, errlen);
