@@ -81,9 +81,10 @@ rnd_canvas *rnd_canvas_create(void);
  * cleared to white on a thread of the canvas's own, for example while a simulation runs, so
  * that drawing finds its pixels touched already (a fresh 5 MB image costs its page faults,
  * ~1 ms in a warm process, 10 to 20 ms in a fresh one on a virtual machine). A figure larger
- * than its page gets new memory then. The thread is joined by the first figure drawn, by
- * rnd_canvas_finish and by rnd_canvas_destroy. Returns 0, or -1 (no thread: the pages are
- * made when drawn, as without this call). */
+ * than its page gets new memory then; a figure whose page the thread has not begun yet takes
+ * it back and makes it itself, and one whose page is being made waits for it. The thread is
+ * joined by rnd_canvas_finish, by rnd_canvas_destroy and by the next rnd_canvas_prepare.
+ * Returns 0, or -1 (no thread: the pages are made when drawn, as without this call). */
 int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n);
 
 /* Wait until every figure drawn on canvas is written. Returns 0, or < 0 with the first

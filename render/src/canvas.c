@@ -44,6 +44,10 @@ struct rnd_canvas {
     int preparing;          /* a thread is preparing the pages (rnd_canvas_prepare) */
     pthread_t prep_thread;
     size_t prep_need[CANVAS_PAGES]; /* bytes each page is prepared for */
+    int prep_order[CANVAS_PAGES];   /* the pages in the order they will be handed out */
+    pthread_mutex_t prep_mu;
+    pthread_cond_t prep_done;
+    int prep_state[CANVAS_PAGES];   /* under prep_mu: a prep_state */
     int rc;                 /* the first failure of a finished encoding */
     char err[1300];
 };
@@ -53,38 +57,78 @@ rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
 static int page_reserve(rnd_canvas_page *p, size_t need);
 static void page_wait(rnd_canvas *c, rnd_canvas_page *p);
 
-/* Wait for the preparation of the pages, if any: from then on they are this thread's. */
+/* A page's preparation: wanted and not started, being made, made, or taken back by the
+ * drawing thread before the preparing thread came to it (it is then made when drawn). */
+enum prep_state { PREP_NONE, PREP_PENDING, PREP_BUSY, PREP_DONE, PREP_TAKEN };
+
+/* Wait for the preparing thread to end, if any: from then on the pages are this thread's. */
 static void prepared_wait(rnd_canvas *c)
 {
     if (!c->preparing) return;
     pthread_join(c->prep_thread, NULL);
+    pthread_cond_destroy(&c->prep_done);
+    pthread_mutex_destroy(&c->prep_mu);
     c->preparing = 0;
 }
 
-/* The preparing thread: each page reserved and cleared to white. A page it could not get
- * stays empty, to be made when a figure is drawn on it. */
+/* Page i for drawing: waits while the preparing thread makes it, takes it back if that has
+ * not begun (a starved thread, for example on a loaded machine, does not hold up a figure). */
+static void page_claim(rnd_canvas *c, int i)
+{
+    if (!c->preparing) return;
+    pthread_mutex_lock(&c->prep_mu);
+    if (c->prep_state[i] == PREP_PENDING) c->prep_state[i] = PREP_TAKEN;
+    while (c->prep_state[i] == PREP_BUSY) pthread_cond_wait(&c->prep_done, &c->prep_mu);
+    pthread_mutex_unlock(&c->prep_mu);
+}
+
+/* The preparing thread: each page wanted reserved and cleared to white, in the order the
+ * pages are handed out. A page it could not get stays empty, to be made when drawn on. */
 static void *prepare_main(void *arg)
 {
     rnd_canvas *c = arg;
-    for (int i = 0; i < CANVAS_PAGES; i++) {
+    for (int n = 0; n < CANVAS_PAGES; n++) {
+        int i = c->prep_order[n];
+        pthread_mutex_lock(&c->prep_mu);
+        int mine = c->prep_state[i] == PREP_PENDING;
+        if (mine) c->prep_state[i] = PREP_BUSY;
+        pthread_mutex_unlock(&c->prep_mu);
+        if (!mine) continue;
         rnd_canvas_page *p = &c->pages[i];
-        if (!c->prep_need[i] || page_reserve(p, c->prep_need[i]) < 0) continue;
-        memset(p->pixels, 0xff, p->size);
-        p->clean = 1;
+        if (page_reserve(p, c->prep_need[i]) == 0) {
+            memset(p->pixels, 0xff, p->size);
+            p->clean = 1;
+        }
+        pthread_mutex_lock(&c->prep_mu);
+        c->prep_state[i] = PREP_DONE;
+        pthread_cond_broadcast(&c->prep_done);
+        pthread_mutex_unlock(&c->prep_mu);
     }
     return NULL;
 }
 
 int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n)
 {
-    if (!canvas || !widths || !heights || n < 1 || canvas->preparing) return -1;
+    if (!canvas || !widths || !heights || n < 1) return -1;
+    prepared_wait(canvas); /* an earlier preparation, finished or not */
+    for (int i = 0; i < CANVAS_PAGES; i++) page_wait(canvas, &canvas->pages[i]);
     for (int i = 0; i < CANVAS_PAGES; i++) {
         int k = (canvas->next + i) % CANVAS_PAGES; /* the order the pages are handed out */
         int stride = i < n ? cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, widths[i]) : 0;
+        canvas->prep_order[i] = k;
         canvas->prep_need[k] = stride > 0 && heights[i] > 0 ? (size_t)stride * (size_t)heights[i] : 0;
+        canvas->prep_state[k] = canvas->prep_need[k] ? PREP_PENDING : PREP_NONE;
     }
-    for (int i = 0; i < CANVAS_PAGES; i++) prepared_wait(canvas), page_wait(canvas, &canvas->pages[i]);
-    if (pthread_create(&canvas->prep_thread, NULL, prepare_main, canvas) != 0) return -1;
+    if (pthread_mutex_init(&canvas->prep_mu, NULL) != 0) return -1;
+    if (pthread_cond_init(&canvas->prep_done, NULL) != 0) {
+        pthread_mutex_destroy(&canvas->prep_mu);
+        return -1;
+    }
+    if (pthread_create(&canvas->prep_thread, NULL, prepare_main, canvas) != 0) {
+        pthread_cond_destroy(&canvas->prep_done);
+        pthread_mutex_destroy(&canvas->prep_mu);
+        return -1;
+    }
     canvas->preparing = 1;
     return 0;
 }
@@ -150,7 +194,7 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
     if (stride <= 0) return NULL;
     rnd_canvas_page *p;
     if (canvas) {
-        prepared_wait(canvas);
+        page_claim(canvas, canvas->next);
         p = &canvas->pages[canvas->next];
         canvas->next = (canvas->next + 1) % CANVAS_PAGES;
         page_wait(canvas, p);
