@@ -3,10 +3,11 @@
  * draws the next (PLplot itself keeps global state and draws on one thread only). A figure
  * PLplot drew into a cairo recording is replayed onto its page on that thread too: cairo's
  * rasterising, most of a figure's drawing, then runs beside PLplot's next figure. */
-#define _DEFAULT_SOURCE /* madvise, posix_memalign */
+#define _DEFAULT_SOURCE /* madvise, MAP_ANONYMOUS */
 #include "canvas_internal.h"
 
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,6 +56,7 @@ struct rnd_canvas {
 rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
 
 static int page_reserve(rnd_canvas_page *p, size_t need);
+static void pixels_free(rnd_canvas_page *p);
 static void page_wait(rnd_canvas *c, rnd_canvas_page *p);
 
 /* A page's preparation: wanted and not started, being made, made, or taken back by the
@@ -160,7 +162,7 @@ void rnd_canvas_destroy(rnd_canvas *canvas)
 {
     if (!canvas) return;
     rnd_canvas_finish(canvas, NULL, 0);
-    for (int i = 0; i < CANVAS_PAGES; i++) free(canvas->pages[i].pixels);
+    for (int i = 0; i < CANVAS_PAGES; i++) pixels_free(&canvas->pages[i]);
     free(canvas);
 }
 
@@ -170,20 +172,31 @@ void rnd_canvas_destroy(rnd_canvas *canvas)
 static int page_reserve(rnd_canvas_page *p, size_t need)
 {
     if (need <= p->size) return 0;
-    free(p->pixels);
-    p->pixels = NULL;
-    p->size = 0;
-    p->clean = 0;
+    pixels_free(p);
     const size_t huge = (size_t)2 << 20;
     size_t size = (need + huge - 1) / huge * huge;
-    void *mem = NULL;
-    if (posix_memalign(&mem, huge, size) != 0) return -1;
+    /* mapped here, 2 MiB aligned, not by posix_memalign: once glibc had given such a block
+     * back, it served the next from its heap, where the pages came 4 KiB at a time again
+     * (~27 ms for a run's 14 MB against ~1.5 ms, measured alternating on this machine) */
+    unsigned char *map = mmap(NULL, size + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (map == MAP_FAILED) return -1;
+    unsigned char *mem = (unsigned char *)(((uintptr_t)map + huge - 1) & ~(uintptr_t)(huge - 1));
+    if (mem > map) munmap(map, (size_t)(mem - map));
+    if (mem + size < map + size + huge) munmap(mem + size, (size_t)(map + size + huge - (mem + size)));
 #ifdef MADV_HUGEPAGE
     (void)madvise(mem, size, MADV_HUGEPAGE); /* advice only: 4 KiB pages still work */
 #endif
     p->pixels = mem;
     p->size = size;
     return 0;
+}
+
+static void pixels_free(rnd_canvas_page *p)
+{
+    if (p->pixels) munmap(p->pixels, p->size);
+    p->pixels = NULL;
+    p->size = 0;
+    p->clean = 0;
 }
 
 rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
@@ -217,7 +230,7 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
     if (cairo_surface_status(*surface) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(*surface);
         *surface = NULL;
-        if (!canvas) free(p->pixels), free(p);
+        if (!canvas) pixels_free(p), free(p);
         return NULL;
     }
     return p;
@@ -225,7 +238,7 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
 
 void rnd_canvas_page_drop(rnd_canvas *canvas, rnd_canvas_page *page)
 {
-    if (page && !canvas) free(page->pixels), free(page);
+    if (page && !canvas) pixels_free(page), free(page);
 }
 
 /* Replay the page's recording onto its pixels: the SOURCE operator and a recording that
@@ -281,6 +294,6 @@ int rnd_canvas_page_write(rnd_canvas *canvas, rnd_canvas_page *page, const char 
     encode_main(page); /* no canvas, or no thread: now */
     int rc = page->rc;
     if (rc && err) snprintf(err, errlen, "%s", page->err);
-    if (!canvas) free(page->pixels), free(page);
+    if (!canvas) pixels_free(page), free(page);
     return rc;
 }
