@@ -18,6 +18,8 @@ target_link_libraries(scansim_render PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO
   PkgConfig::PNG PkgConfig::YAML Threads::Threads ${MATH_LIBRARY} ${CMAKE_DL_LIBS}
   PRIVATE double-conversion::double-conversion)
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
+find_package(ZLIB REQUIRED) # png.c: the plots' PNG writer's checksums (crc32, adler32)
+target_link_libraries(scansim_render PRIVATE ZLIB::ZLIB)
 
 # The OpenGL drawer (OSMesa, and through it LLVM) as a module the frame writer loads when it
 # opens (render_internal.h, gl_module.c): linked into every program it cost each scansim
