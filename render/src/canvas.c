@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include "render/png.h"
 
@@ -33,6 +34,7 @@ struct rnd_canvas_page {
     int width, height, stride;
     int encoding;           /* a thread is writing it */
     cairo_surface_t *recording; /* the figure to replay onto the pixels first, or NULL */
+    struct rnd_canvas *canvas;  /* while its thread runs: the canvas that counts it */
     pthread_t thread;
     char path[1100];
     int rc;
@@ -49,11 +51,34 @@ struct rnd_canvas {
     pthread_mutex_t prep_mu;
     pthread_cond_t prep_done;
     int prep_state[CANVAS_PAGES];   /* under prep_mu: a prep_state */
+    pthread_mutex_t enc_mu;
+    pthread_cond_t enc_done;
+    int enc_running;                /* under enc_mu: pages being replayed and encoded */
+    int enc_max;                    /* at most this many at once: the cores */
     int rc;                 /* the first failure of a finished encoding */
     char err[1300];
 };
 
-rnd_canvas *rnd_canvas_create(void) { return calloc(1, sizeof(rnd_canvas)); }
+rnd_canvas *rnd_canvas_create(void)
+{
+    rnd_canvas *c = calloc(1, sizeof *c);
+    if (!c) return NULL;
+    if (pthread_mutex_init(&c->enc_mu, NULL) != 0) {
+        free(c);
+        return NULL;
+    }
+    if (pthread_cond_init(&c->enc_done, NULL) != 0) {
+        pthread_mutex_destroy(&c->enc_mu);
+        free(c);
+        return NULL;
+    }
+    /* as many pages replayed and encoded at once as there are cores: with more, the first
+     * and largest figure shared its core with the smaller ones and finished last, a core idle
+     * (~5 ms for maneuver-hold's three plots on 2 cores) */
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    c->enc_max = cores < 1 ? 1 : cores > CANVAS_PAGES ? CANVAS_PAGES : (int)cores;
+    return c;
+}
 
 static int page_reserve(rnd_canvas_page *p, size_t need);
 static void pixels_free(rnd_canvas_page *p);
@@ -163,6 +188,8 @@ void rnd_canvas_destroy(rnd_canvas *canvas)
     if (!canvas) return;
     rnd_canvas_finish(canvas, NULL, 0);
     for (int i = 0; i < CANVAS_PAGES; i++) pixels_free(&canvas->pages[i]);
+    pthread_cond_destroy(&canvas->enc_done);
+    pthread_mutex_destroy(&canvas->enc_mu);
     free(canvas);
 }
 
@@ -267,9 +294,16 @@ static int replay(rnd_canvas_page *p)
 static void *encode_main(void *arg)
 {
     rnd_canvas_page *p = arg;
-    if (p->recording && (p->rc = replay(p)) != 0) return NULL;
-    p->rc = rnd_png_write_bgrx_flat(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
-                                    p->err, sizeof p->err) ? -3 : 0;
+    if (!p->recording || (p->rc = replay(p)) == 0)
+        p->rc = rnd_png_write_bgrx_flat(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
+                                        p->err, sizeof p->err) ? -3 : 0;
+    rnd_canvas *c = p->canvas;
+    if (c) { /* a thread's end: room for the next page */
+        pthread_mutex_lock(&c->enc_mu);
+        c->enc_running--;
+        pthread_cond_signal(&c->enc_done);
+        pthread_mutex_unlock(&c->enc_mu);
+    }
     return NULL;
 }
 
@@ -287,9 +321,21 @@ int rnd_canvas_page_write(rnd_canvas *canvas, rnd_canvas_page *page, const char 
     snprintf(page->path, sizeof page->path, "%s", png_path);
     page->rc = 0;
     page->err[0] = '\0';
-    if (canvas && pthread_create(&page->thread, NULL, encode_main, page) == 0) {
-        page->encoding = 1;
-        return 0;
+    page->canvas = NULL;
+    if (canvas) {
+        pthread_mutex_lock(&canvas->enc_mu);
+        while (canvas->enc_running >= canvas->enc_max) pthread_cond_wait(&canvas->enc_done, &canvas->enc_mu);
+        canvas->enc_running++;
+        pthread_mutex_unlock(&canvas->enc_mu);
+        page->canvas = canvas;
+        if (pthread_create(&page->thread, NULL, encode_main, page) == 0) {
+            page->encoding = 1;
+            return 0;
+        }
+        page->canvas = NULL;
+        pthread_mutex_lock(&canvas->enc_mu);
+        canvas->enc_running--;
+        pthread_mutex_unlock(&canvas->enc_mu);
     }
     encode_main(page); /* no canvas, or no thread: now */
     int rc = page->rc;
