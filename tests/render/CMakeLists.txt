@@ -14,3 +14,17 @@ scansim_add_test(NAME render_not_clipped SOURCES render_not_clipped.c LIBS scans
   TIMEOUT 60)
 # The plots' per-pixel-column envelope keeps every column's extremes (issue 15).
 scansim_add_test(NAME render_envelope SOURCES render_envelope.c LIBS scansim_render TIMEOUT 60)
+# timeseries.csv formatted and written on the CSV writer's thread: the same bytes, a failed
+# write reported with the rows before it kept (issue 15); ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_csv_background SOURCES render_csv_background.c LIBS scansim_render
+  TIMEOUT 60)
+set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
+# The plots' pages made ready on the canvas's thread during a run give the same pixels (issue
+# 15); ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c LIBS scansim_render
+  PkgConfig::PNG TIMEOUT 60)
+set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
+# The plots' PNG writer (fixed deflate codes, matches against the byte, pixel and row before)
+# is lossless: libpng reads back every pixel (issue 15).
+scansim_add_test(NAME render_png_flat SOURCES render_png_flat.c LIBS scansim_render PkgConfig::PNG
+  TIMEOUT 60)
