@@ -23,8 +23,6 @@ scansim_module(scansim_render SOURCES
 target_link_libraries(scansim_render PUBLIC PkgConfig::YAML Threads::Threads ${MATH_LIBRARY}
   ${CMAKE_DL_LIBS} PRIVATE double-conversion::double-conversion)
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
-find_package(ZLIB REQUIRED) # png.c: the plots' PNG writer's checksums (crc32, adler32)
-target_link_libraries(scansim_render PRIVATE ZLIB::ZLIB)
 
 include(GNUInstallDirs)
 add_library(scansim_render_draw MODULE ${RND_DRAW_SOURCES} src/draw_entry.c)

@@ -16,13 +16,6 @@ extern "C" {
 int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size_t stride,
                        int level, int filter, char *err, size_t errlen);
 
-/* rnd_png_write_bgrx for images with large flat areas, plots: one deflate block with the fixed
- * codes, its matches found only against the byte, the pixel and the row before, no filter.
- * Lossless like the other (the same pixels); for a plot ~4x faster than zlib's level 1 and
- * the file larger (docs/solver-speed.md, "Output"). w at most 10 000. */
-int rnd_png_write_bgrx_flat(const char *path, const uint8_t *bgrx, int w, int h, size_t stride,
-                            char *err, size_t errlen);
-
 #ifdef __cplusplus
 }
 #endif

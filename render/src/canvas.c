@@ -16,10 +16,10 @@
 
 #include "render/png.h"
 
-/* The PNGs are written by render/png.h's flat-image writer (fixed deflate codes, matches
- * against the byte, the pixel and the row before): for maneuver-hold's plots 2.6 times faster
- * than zlib's level 1 without a filter, which was itself a third of the time of zlib's
- * default level with adaptive filters, and ~5 % larger (docs/solver-speed.md, "Output"). */
+/* The PNG's zlib level and filter (render/png.h), measured on the plots of maneuver-hold
+ * (docs/solver-speed.md, "Output"): level 1 without a filter encodes scanner.png in about a
+ * third of the time of zlib's default level with adaptive filters, 10 % larger. */
+enum { PLOT_PNG_LEVEL = 1, PLOT_PNG_FILTER = 0 };
 
 /* Pages in flight: a figure is drawn on one while those before it are encoded. Three, one per
  * figure of a run: with two, the third figure waited for the first one's encoding (~9 ms for
@@ -295,8 +295,8 @@ static void *encode_main(void *arg)
 {
     rnd_canvas_page *p = arg;
     if (!p->recording || (p->rc = replay(p)) == 0)
-        p->rc = rnd_png_write_bgrx_flat(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
-                                        p->err, sizeof p->err) ? -3 : 0;
+        p->rc = rnd_png_write_bgrx(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
+                                   PLOT_PNG_LEVEL, PLOT_PNG_FILTER, p->err, sizeof p->err) ? -3 : 0;
     rnd_canvas *c = p->canvas;
     if (c) { /* a thread's end: room for the next page */
         pthread_mutex_lock(&c->enc_mu);

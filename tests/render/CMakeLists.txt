@@ -24,7 +24,3 @@ set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
 scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c LIBS scansim_render
   PkgConfig::PNG TIMEOUT 60)
 set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
-# The plots' PNG writer (fixed deflate codes, matches against the byte, pixel and row before)
-# is lossless: libpng reads back every pixel (issue 15).
-scansim_add_test(NAME render_png_flat SOURCES render_png_flat.c LIBS scansim_render PkgConfig::PNG
-  TIMEOUT 60)
