@@ -161,6 +161,22 @@ void rnd_canvas_destroy(rnd_canvas *canvas)
     if (canvas) api->canvas_destroy(canvas);
 }
 
+int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n)
+{
+    if (!canvas) return -1;
+    return api->canvas_prepare(canvas, widths, heights, n); /* a canvas: api is loaded */
+}
+
+void rnd_plot_panels_size(const rnd_figure *fig, int npanels, int *width, int *height)
+{
+    const rnd_draw_api *a = rnd_draw_module(NULL, 0);
+    if (a) {
+        a->plot_panels_size(fig, npanels, width, height);
+        return;
+    }
+    *width = *height = 0; /* nothing can be drawn without the module either */
+}
+
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                   char *err, size_t errlen)
 {

@@ -16,7 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define RND_DRAW_API_VERSION 1
+#define RND_DRAW_API_VERSION 2
 #define RND_DRAW_MODULE_ENTRY "scansim_render_draw_entry"
 
 typedef struct rnd_draw_api {
@@ -30,6 +30,8 @@ typedef struct rnd_draw_api {
     rnd_canvas *(*canvas_create)(void);
     int (*canvas_finish)(rnd_canvas *canvas, char *err, size_t errlen);
     void (*canvas_destroy)(rnd_canvas *canvas);
+    int (*canvas_prepare)(rnd_canvas *canvas, const int *widths, const int *heights, int n);
+    void (*plot_panels_size)(const rnd_figure *fig, int npanels, int *width, int *height);
     int (*plot_axes)(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
                      char *err, size_t errlen);
     int (*plot_axes_on)(rnd_canvas *canvas, const char *png_path, int width, int height,
