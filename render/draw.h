@@ -5,6 +5,7 @@
  * overlaps the simulation on another core. */
 #ifndef SCANSIM_RENDER_DRAW_H
 #define SCANSIM_RENDER_DRAW_H
+#include <stddef.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -17,6 +18,11 @@ void rnd_draw_preload(void);
 /* Wait for a preload started by rnd_draw_preload (nothing if none is under way): for a
  * program that ends without drawing, so that no thread is left inside the loader at exit. */
 void rnd_draw_preload_wait(void);
+
+/* Load the drawing module if it is not loaded yet (waiting for a preload under way). Returns 0,
+ * or -1 with the reason in err (may be NULL): where it was looked for, or why the one found
+ * could not be used. For a caller that must tell a missing module from another failure. */
+int rnd_draw_available(char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -1,16 +1,13 @@
 /* Loading the drawing module (draw_module.h) and the functions of render/plot.h, figure.h,
  * png.h and frames.h that forward to it; the preload of render/draw.h. */
-#define _GNU_SOURCE /* dladdr, RTLD_NODELETE */
 #include "draw_module.h"
+#include "module_open.h"
 #include "render/draw.h"
 #include "render/png.h"
 
-#include <dlfcn.h>
-#include <link.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #ifndef SCANSIM_DRAW_MODULE_NAME
 #define SCANSIM_DRAW_MODULE_NAME "libscansim_render_draw.so"
@@ -22,7 +19,7 @@
 #define SCANSIM_LIBEXEC_TO_LIB "../../lib"
 #endif
 
-/* Its address tells dladdr which file (program or library) holds this code. */
+/* Its address tells rnd_module_own_dir which file (program or library) holds this code. */
 static const char where_am_i = 0;
 
 /* The module's state: NOTHING, LOADING on the preload thread, or DONE (api set, or why_not). */
@@ -31,30 +28,12 @@ static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static int state = NOTHING;
 static pthread_t loader;
 static const rnd_draw_api *api;
-static char why_not[1400];
+static char why_not[2200];
 
-/* The directory of the file that holds this code: the library's, or the program's (dladdr
- * names a program by its argv[0], which has no directory when it was found through PATH, so a
- * program's is /proc/self/exe's). */
-static void own_dir(char *dir, size_t len)
+static int is_this_build(const void *table)
 {
-    Dl_info info;
-    struct link_map *map = NULL;
-    snprintf(dir, len, ".");
-    if (!dladdr1(&where_am_i, &info, (void **)&map, RTLD_DL_LINKMAP)) return;
-    if (map && map->l_name && map->l_name[0]) {
-        snprintf(dir, len, "%s", map->l_name);
-    } else {
-        ssize_t n = readlink("/proc/self/exe", dir, len - 1);
-        if (n <= 0 || (size_t)n >= len - 1) {
-            snprintf(dir, len, "%s", info.dli_fname ? info.dli_fname : ".");
-        } else {
-            dir[n] = '\0';
-        }
-    }
-    char *slash = strrchr(dir, '/');
-    if (slash) *slash = '\0';
-    else snprintf(dir, len, ".");
+    const rnd_draw_api *a = table;
+    return a->version == RND_DRAW_API_VERSION && a->size == sizeof *a;
 }
 
 /* Find and open the module in scansim/ beside the file that holds this code: lib/ for the
@@ -62,33 +41,18 @@ static void own_dir(char *dir, size_t len)
  * the study program's libexec/scansim/ to lib/ (installed, built). Sets api or why_not. */
 static void load(void)
 {
-    char dir[1024];
-    own_dir(dir, sizeof dir);
+    char dir[4096], why[1600];
+    if (rnd_module_own_dir(&where_am_i, dir, sizeof dir)) {
+        snprintf(why_not, sizeof why_not, "the drawing module %s: cannot tell where this program or "
+                 "library is installed (no /proc/self/exe?)", SCANSIM_DRAW_MODULE_NAME);
+        return;
+    }
     static const char bin_to_lib[] = "/" SCANSIM_BIN_TO_LIB; /* one literal, joined on purpose */
     static const char libexec_to_lib[] = "/" SCANSIM_LIBEXEC_TO_LIB;
     const char *const rel[] = {"", bin_to_lib, "/../lib", libexec_to_lib, "/../../lib"};
-    char path[1200], why[600] = "";
-    for (size_t k = 0; k < sizeof rel / sizeof rel[0]; k++) {
-        snprintf(path, sizeof path, "%s%s/scansim/%s", dir, rel[k], SCANSIM_DRAW_MODULE_NAME);
-        /* never unloaded: PLplot, pango and fontconfig keep process-lifetime state */
-        void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
-        if (!h) {
-            const char *e = dlerror();
-            if (!why[0] || (e && !strstr(e, "No such file"))) snprintf(why, sizeof why, "%s", e ? e : "");
-            continue;
-        }
-        const rnd_draw_api *(*entry)(void) = NULL;
-        void *sym = dlsym(h, RND_DRAW_MODULE_ENTRY);
-        memcpy(&entry, &sym, sizeof entry); /* POSIX: a data pointer that is a function's */
-        const rnd_draw_api *a = entry ? entry() : NULL;
-        if (a && a->version == RND_DRAW_API_VERSION && a->size == sizeof *a) {
-            api = a;
-            return;
-        }
-        snprintf(why, sizeof why, "%.500s: not the drawing module of this version", path);
-    }
-    snprintf(why_not, sizeof why_not, "the drawing module %s was not found in %.500s/scansim/ (or %.500s%s/scansim/): %s",
-             SCANSIM_DRAW_MODULE_NAME, dir, dir, "/" SCANSIM_BIN_TO_LIB, why);
+    api = rnd_module_open(dir, rel, sizeof rel / sizeof rel[0], SCANSIM_DRAW_MODULE_NAME,
+                          RND_DRAW_MODULE_ENTRY, is_this_build, "drawing module", why, sizeof why);
+    if (!api) snprintf(why_not, sizeof why_not, "the drawing module %s: %s", SCANSIM_DRAW_MODULE_NAME, why);
 }
 
 static void *preload_main(void *unused)
@@ -134,6 +98,11 @@ const rnd_draw_api *rnd_draw_module(char *err, size_t errlen)
     pthread_mutex_unlock(&lock);
     if (!a && err) snprintf(err, errlen, "%s", why_not);
     return a;
+}
+
+int rnd_draw_available(char *err, size_t errlen)
+{
+    return rnd_draw_module(err, errlen) ? 0 : -1;
 }
 
 /* ---- the drawing functions, forwarded */

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/draw.h"
 #include "render/figure.h"
 #include "render/plot.h"
 #include "results_internal.h"
@@ -71,9 +72,9 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
         if (!(c[k] = column(col, n, want[k].name, want[k].scale))) rc = -1;
     /* the three figures share their pixels */
     rnd_canvas *canvas = shared ? shared : rnd_canvas_create();
-    if (rc || !canvas) {
+    if (rc || !canvas) { /* no memory, unless the drawing module is missing (it says where) */
+        if (rc || rnd_draw_available(err, errlen) == 0) snprintf(err, errlen, "out of memory");
         rc = -1;
-        snprintf(err, errlen, "out of memory");
         goto done;
     }
     char path[1200], head[256];

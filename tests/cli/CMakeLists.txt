@@ -21,3 +21,6 @@ set_tests_properties(sim_cli_run_signal sim_cli_run_write_failure PROPERTIES TIM
 add_test(NAME sim_cli_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_units.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/units)
 set_tests_properties(sim_cli_units PROPERTIES TIMEOUT 300)
+# a program found without its drawing module says so, after writing what it could
+add_test(NAME sim_cli_no_draw_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_no_draw_module.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/no_draw_module)
