@@ -1,5 +1,7 @@
 /* The drawing module's entry (draw_module.h): its table of functions, and the warm-up. */
+#define _POSIX_C_SOURCE 200809L /* access */
 #include "draw_module.h"
+#include "plplot_device.h"
 #include "render/png.h"
 
 #include <cairo.h>
@@ -13,7 +15,7 @@ static void warm_up(void)
 {
     cairo_surface_t *surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 100, 100);
     cairo_t *cr = cairo_create(surface);
-    if (cairo_status(cr) == CAIRO_STATUS_SUCCESS) {
+    if (cairo_status(cr) == CAIRO_STATUS_SUCCESS && rnd_plplot_has_extcairo()) {
         PLINT stream;
         plmkstrm(&stream);
         plsdev("extcairo");

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "canvas_internal.h"
+#include "plplot_device.h"
 #include "render/envelope.h"
 
 static const int palette[RND_PALETTE_SIZE][3] = {
@@ -206,6 +207,11 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     if (!png_path || !axes || naxes < 1 || !points || width < 100 || height < 100) {
         if (err) snprintf(err, errlen, "%s: nothing to plot", png_path ? png_path : "(null)");
         return -1;
+    }
+    if (!rnd_plplot_has_extcairo()) {
+        if (err) snprintf(err, errlen, "%s: PLplot has no extcairo device (its cairo driver, "
+                          "plplot-driver-cairo, is not installed or PLPLOT_DRV_DIR points elsewhere)", png_path);
+        return -3;
     }
     /* fail before drawing, with the file's name. Not truncated: the PNG is written beside it
      * and renamed over it (render/png.h), which frees an old file's blocks on the encoding

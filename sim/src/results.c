@@ -445,18 +445,6 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     if (!err) err = &local; /* the summary needs the message of a failed close */
     int rc = SCN_OK;
     char path[1100];
-    /* the plots first, while timeseries.csv's writer formats its last rows on its thread
-     * beside them; their failure is reported after those of the files before them */
-    scn_error plot_err;
-    int plot_rc = SCN_OK;
-    scn_error_clear(&plot_err);
-    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
-        char perr[600];
-        if (sim_results_plots(r->canvas, r->dir, r->scene_name, r->col, r->n, perr, sizeof perr))
-            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
-        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !plot_rc)
-            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
-    }
     snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
     if (r->ts && rnd_csv_close(r->ts) < 0) rc = scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed: %s", strerror(errno ? errno : EIO));
     r->ts = NULL;
@@ -467,6 +455,19 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     if (r->frames && rnd_frames_close(r->frames, NULL, ferr, sizeof ferr) < 0 && !rc)
         rc = scn_error_set(err, SCN_ERR_IO, NULL, 0, "output.frames", "%s", ferr);
     r->frames = NULL;
+    /* the plots after the tables and frames are complete and their threads joined: PLplot
+     * ends the process on an error of its own (plexit calls exit), which must not cost the
+     * rows still queued for timeseries.csv, nor draw text beside the frames' threads */
+    scn_error plot_err;
+    int plot_rc = SCN_OK;
+    scn_error_clear(&plot_err);
+    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
+        char perr[600];
+        if (sim_results_plots(r->canvas, r->dir, r->scene_name, r->col, r->n, perr, sizeof perr))
+            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
+        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !plot_rc)
+            plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
+    }
     if (plot_rc && !rc) {
         *err = plot_err;
         rc = plot_rc;
