@@ -255,6 +255,17 @@ static void encoding_error_names_its_line(void **st)
     assert_int_equal(l.line, 3);
     assert_string_equal(l.file, path);
     ydoc_free(&d);
+    /* a stream that starts after a line of something else counts from where it starts */
+    f = fopen(path, "w+b");
+    assert_non_null(f);
+    fputs("not yaml\n", f);
+    fputs(text, f);
+    fseek(f, 9, SEEK_SET);
+    memset(&l, 0, sizeof l);
+    assert_int_equal(ydoc_load_stream(&d, "stream", f, (ydoc_sink){keep, &l}), SINK_STATUS);
+    assert_int_equal(l.line, 3);
+    fclose(f);
+    ydoc_free(&d);
     remove(path);
 }
 

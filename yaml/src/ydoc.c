@@ -48,18 +48,21 @@ static void start(ydoc *d, const char *name, ydoc_sink sink)
     d->sink = sink;
 }
 
-/* The 1-based line holding byte offset of the input (the open file f, read again from its
- * start, or text of len bytes). */
-static int line_of_offset(FILE *f, const char *text, size_t len, size_t offset)
+/* The 1-based line holding byte offset of the input: the open file f, whose input began at
+ * start (read again from there, and left where it was), or text of len bytes. 0 when the
+ * file cannot be read again (a pipe): the message still gives the offset. */
+static int line_of_offset(FILE *f, long start, const char *text, size_t len, size_t offset)
 {
     int line = 1;
     if (f) {
-        if (fseek(f, 0, SEEK_SET) != 0) return 0;
+        long was = ftell(f);
+        if (start < 0 || was < 0 || fseek(f, start, SEEK_SET) != 0) return 0;
         for (size_t k = 0; k < offset; k++) {
             int c = fgetc(f);
             if (c == EOF) break;
             line += c == '\n';
         }
+        fseek(f, was, SEEK_SET);
         return line;
     }
     for (size_t k = 0; k < offset && k < len; k++) line += text[k] == '\n';
@@ -72,6 +75,7 @@ static int parse(ydoc *d, FILE *f, const char *text, size_t len)
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "cannot initialise the YAML parser");
+    long start = f ? ftell(f) : 0; /* a stream need not begin at the file's start */
     if (f)
         yaml_parser_set_input_file(&parser, f);
     else
@@ -83,7 +87,7 @@ static int parse(ydoc *d, FILE *f, const char *text, size_t len)
         rc = ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "out of memory while reading the YAML");
     else if (parser.error == YAML_READER_ERROR)
         /* the reader (encoding) stage knows only a byte offset, not a line: count it */
-        rc = ydoc_fail_line(d, line_of_offset(f, text, len, parser.problem_offset), YDOC_ERR_PARSE,
+        rc = ydoc_fail_line(d, line_of_offset(f, start, text, len, parser.problem_offset), YDOC_ERR_PARSE,
                             NULL, "YAML input: %s (byte offset %zu, value %d)",
                             parser.problem ? parser.problem : "cannot decode",
                             parser.problem_offset, parser.problem_value);
