@@ -498,7 +498,20 @@ plant *create(const plant_params *p, bool reference, char *err, size_t errlen)
 
 plant *plant_create(const plant_params *p, char *err, size_t errlen)
 {
-    return create(p, false, err, errlen);
+    plant *pl = create(p, false, err, errlen);
+    if (!pl) return nullptr;
+    // The default path calls Simbody's residual-force and mass-matrix operators on lazily
+    // realized kinematics, below the stages their documentation names (above). Simbody 3.7
+    // checks every cache it reads there and throws rather than return a stale value; a Simbody
+    // that needed more would throw at every call. One trial evaluation here finds that, and the
+    // plant is then built on the reference path (System::realize) instead.
+    double y[PLANT_NY] = {0}, ydot[PLANT_NY];
+    y[PLANT_Y_EPSILON] = 0.1;
+    y[PLANT_Y_ALPHA_DOT] = 0.2;
+    plant_inputs in = {};
+    if (plant_deriv(pl, 0.0, y, &in, ydot) == 0) return pl;
+    plant_destroy(pl);
+    return create(p, true, err, errlen);
 }
 
 plant *plant_create_reference(const plant_params *p, char *err, size_t errlen)

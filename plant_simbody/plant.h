@@ -104,7 +104,8 @@ typedef struct plant_initial {
 typedef struct plant plant;
 
 /* Build the Simbody model. Returns NULL on failure (bad parameters, Simbody error) with a
- * message in err (may be NULL). */
+ * message in err (may be NULL). One trial evaluation checks that this Simbody accepts the
+ * default path (below); if it throws there, the plant is built on the reference path. */
 plant *plant_create(const plant_params *p, char *err, size_t errlen);
 
 /* The same plant on the original path, as a reference for tests: Simbody's force subsystem
