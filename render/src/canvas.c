@@ -297,6 +297,7 @@ static void *encode_main(void *arg)
     if (!p->recording || (p->rc = replay(p)) == 0)
         p->rc = rnd_png_write_bgrx(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
                                    PLOT_PNG_LEVEL, PLOT_PNG_FILTER, p->err, sizeof p->err) ? -3 : 0;
+    if (p->rc) remove(p->path); /* not an earlier run's figure left looking current */
     rnd_canvas *c = p->canvas;
     if (c) { /* a thread's end: room for the next page */
         pthread_mutex_lock(&c->enc_mu);

@@ -58,6 +58,9 @@ void sim_results_plots_prepare(rnd_canvas *canvas)
     (void)rnd_canvas_prepare(canvas, w, h, 3); /* without a thread the pages come when drawn */
 }
 
+/* The figures of a run, in the order they are drawn. */
+static const char *const figure_names[3] = {"scanner.png", "aircraft.png", "track.png"};
+
 int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, double *const *col,
                       size_t n, char *err, size_t errlen)
 {
@@ -67,7 +70,7 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
         {"psi", SCN_R2D}, {"theta", SCN_R2D}, {"phi", SCN_R2D}, {"p", SCN_R2D}, {"q", SCN_R2D}, {"r", SCN_R2D},
         {"x", 1}, {"y", 1}, {"z", -1}};
     double *c[NCOLS] = {0};
-    int rc = 0;
+    int rc = 0, drawn = 0; /* drawn: figures handed to the canvas, as figure_names */
     for (int k = 0; k < NCOLS && !rc; k++)
         if (!(c[k] = column(col, n, want[k].name, want[k].scale))) rc = -1;
     /* the three figures share their pixels */
@@ -98,6 +101,7 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
     rnd_figure fig = {.title = head, .xlabel = "t (s)", .canvas = canvas};
     snprintf(path, sizeof path, "%s/scanner.png", dir);
     if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, scanner, np, err, errlen))) goto done;
+    drawn = 1;
 
     rnd_series att[] = {{"psi", c[C_PSI]}, {"theta", c[C_THETA]}, {"phi", c[C_PHI]}};
     rnd_series rates[] = {{"p", c[C_P]}, {"q", c[C_Q]}, {"r", c[C_R]}};
@@ -108,6 +112,7 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
     fig.title = head;
     snprintf(path, sizeof path, "%s/aircraft.png", dir);
     if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, aircraft, AIRCRAFT_PANELS, err, errlen))) goto done;
+    drawn = 2;
 
     /* track.png: the north-east track at equal scales; none when the aircraft stays put */
     if (spread(c[C_NORTH], n) + spread(c[C_EAST], n) < 1.0) goto done;
@@ -117,8 +122,16 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
                     .curves = &track, .ncurves = 1};
     snprintf(path, sizeof path, "%s/track.png", dir);
     rc = rnd_plot_axes_on(canvas, path, TRACK_SIZE, TRACK_SIZE, &map, 1, err, errlen);
+    if (!rc) drawn = 3;
 done:
     if (rnd_canvas_finish(canvas, rc ? NULL : err, errlen) && !rc) rc = -3; /* the PNGs written */
+    /* a figure not drawn this time (after a failure, or track.png for an aircraft that stays
+     * put) must not be left from an earlier run in this directory, looking current; one whose
+     * encoding failed was removed by the canvas */
+    for (int k = drawn; k < 3; k++) {
+        snprintf(path, sizeof path, "%s/%s", dir, figure_names[k]);
+        remove(path);
+    }
     if (!shared) rnd_canvas_destroy(canvas);
     for (int k = 0; k < NCOLS; k++) free(c[k]);
     return rc;

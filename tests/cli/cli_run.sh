@@ -5,7 +5,12 @@ set -euo pipefail
 scansim=$1 src=$2 out=$3
 . "$src/tests/cli/cli_lib.sh"
 rm -rf "$out"
+# a track.png from an earlier run in this directory (the servo-step aircraft stays put, so this
+# run draws none): it must not be left looking like this run's
+mkdir -p "$out"
+echo "an earlier run's figure" > "$out/track.png"
 "$scansim" run "$src/scenes/servo-step.yaml" --out "$out" > "$out.log" 2>&1 || fail "exit code $?"
+[ ! -e "$out/track.png" ] || fail "an earlier run's track.png was left beside this run's figures"
 for f in timeseries.csv events.csv summary.json scene.resolved.yaml; do
   [ -s "$out/$f" ] || fail "missing $out/$f"
 done
