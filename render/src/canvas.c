@@ -74,7 +74,7 @@ rnd_canvas *rnd_canvas_create(void)
     }
     /* as many pages replayed and encoded at once as there are cores: with more, the first
      * and largest figure shared its core with the smaller ones and finished last, a core idle
-     * (~5 ms for maneuver-hold's three plots on 2 cores) */
+     * (~0.7 ms a run of maneuver-hold's three plots on 2 cores, docs/solver-speed.md) */
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     c->enc_max = cores < 1 ? 1 : cores > CANVAS_PAGES ? CANVAS_PAGES : (int)cores;
     return c;

@@ -9,7 +9,8 @@
  *    fill an scn_error record that names the file, line and field at fault.
  *  - User callbacks take a void *user_data and return 0 for ok, > 0 for a recoverable
  *    problem (the integrator retries with a smaller step), < 0 to stop the run.
- *  - The library keeps no global state and never calls exit().
+ *  - The library keeps no global state of its objects (the drawing module, once loaded for
+ *    plots or frames, stays loaded for the process) and never calls exit().
  *  - Threads: distinct objects (scenes, simulations, results) may be used from distinct
  *    threads at the same time, and runs in parallel threads give the same bits as one by one
  *    (tests/api/api_threads.c, run under ThreadSanitizer by `make test-tsan`). One object must
