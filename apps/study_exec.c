@@ -43,14 +43,18 @@ int cmd_study(int argc, char **argv)
     for (int i = 0; i < argc; i++) args[i + 1] = argv[i];
     args[argc + 1] = NULL;
     int why = ENOENT;
+    char tried[2600] = "";
     for (size_t k = 0; k < sizeof rel / sizeof rel[0]; k++) {
+        if (k > 0 && !strcmp(rel[k], rel[0])) continue; /* the same layout twice */
         snprintf(path, sizeof path, "%s%s/scansim/" STUDY_PROGRAM, dir, rel[k]);
         fflush(NULL);
         execv(path, args); /* returns only on failure */
         if (errno != ENOENT || why == ENOENT) why = errno;
+        size_t used = strlen(tried);
+        snprintf(tried + used, sizeof tried - used, "%s%.1200s", used ? ", " : "", path);
     }
-    fprintf(stderr, "scansim %s: cannot run %s%s/scansim/" STUDY_PROGRAM ": %s\n", argv[0], dir,
-            bin_to_libexec, strerror(why));
+    fprintf(stderr, "scansim %s: cannot run %s (tried %s): %s\n", argv[0], STUDY_PROGRAM, tried,
+            strerror(why));
     free(args);
     return 1;
 }
