@@ -397,7 +397,10 @@ SCN_API int scn_sim_set_results(scn_sim *sim, scn_results *res);
 /* The directory res writes into ("" for NULL). */
 SCN_API const char *scn_results_dir(const scn_results *res);
 
-/* Output rows written so far; 0 for NULL. */
+/* Output rows taken so far; 0 for NULL. timeseries.csv is formatted and written on a thread of
+ * the results' own, so up to ~2000 of these rows may still be on their way to the file until
+ * scn_results_close, which writes them all; a process killed before it loses those (the file
+ * then ends at a complete row). */
 SCN_API long scn_results_rows(const scn_results *res);
 
 /* Write summary.json (status "ok" when run_status is 0, "interrupted" for SCN_ERR_INTERRUPTED,
