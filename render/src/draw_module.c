@@ -22,10 +22,22 @@
 /* Its address tells rnd_module_own_dir which file (program or library) holds this code. */
 static const char where_am_i = 0;
 
-/* The module's state: NOTHING, LOADING on the preload thread, or DONE (api set, or why_not). */
+/* The module's state: NOTHING, LOADING on the preload thread, or DONE (api set, or why_not).
+ * While LOADING, loaded says that the preload thread has opened the module (api or why_not
+ * set) and is warming PLplot up: what does not draw may use the module from then on. */
 enum { NOTHING, LOADING, DONE };
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+static pthread_cond_t loaded_cv = PTHREAD_COND_INITIALIZER; /* loaded or finished is set */
 static int state = NOTHING;
+static int loaded, finished; /* under lock: the preload thread's progress */
+/* A canvas preparation asked for while the preload thread warms up (rnd_canvas_prepare), made
+ * by that thread when the warm-up is done; warmed: it is done, nothing is deferred any more. */
+enum { DEFER_PAGES = 4 };
+static struct {
+    rnd_canvas *canvas; /* NULL: none */
+    int widths[DEFER_PAGES], heights[DEFER_PAGES], n;
+} deferred;
+static int warmed;
 static pthread_t loader;
 static const rnd_draw_api *api;
 static char why_not[2200];
@@ -59,7 +71,22 @@ static void *preload_main(void *unused)
 {
     (void)unused;
     load();
+    pthread_mutex_lock(&lock);
+    loaded = 1; /* api and why_not are written: the lock hands them to the waiting threads */
+    pthread_cond_broadcast(&loaded_cv);
+    pthread_mutex_unlock(&lock);
     if (api) api->warm_up();
+    pthread_mutex_lock(&lock);
+    warmed = 1;
+    rnd_canvas *canvas = deferred.canvas;
+    deferred.canvas = NULL;
+    pthread_mutex_unlock(&lock);
+    /* the canvas is this thread's until it is joined: its other functions join first */
+    if (canvas) (void)api->canvas_prepare(canvas, deferred.widths, deferred.heights, deferred.n);
+    pthread_mutex_lock(&lock);
+    finished = 1;
+    pthread_cond_broadcast(&loaded_cv);
+    pthread_mutex_unlock(&lock);
     return NULL;
 }
 
@@ -71,10 +98,12 @@ void rnd_draw_preload(void)
 }
 
 /* With lock held: the preload thread's work is finished and seen (the join orders PLplot's
- * globals that it set before whatever this thread draws next). */
+ * globals that it set before whatever this thread draws next). The lock is let go while the
+ * thread works, since it takes the lock itself to say how far it is. */
 static void join_locked(void)
 {
-    if (state != LOADING) return;
+    while (state == LOADING && !finished) pthread_cond_wait(&loaded_cv, &lock);
+    if (state != LOADING) return; /* another thread joined it meanwhile */
     pthread_join(loader, NULL);
     state = DONE;
 }
@@ -84,6 +113,25 @@ void rnd_draw_preload_wait(void)
     pthread_mutex_lock(&lock);
     join_locked();
     pthread_mutex_unlock(&lock);
+}
+
+/* The module's table for what does not draw with PLplot (the canvas's pages, the sizes of
+ * figures, PNG encoding): waits only until a preload has opened the module, not for its
+ * warm-up figure. scn_results_open creates the canvas right after the preload starts, and
+ * waiting there for the warm-up (~20 ms on its own core, 40 when the core is shared) held
+ * the whole run back by as much (docs/solver-speed.md, "Start-up, first use and exit"). */
+static const rnd_draw_api *module_loaded(char *err, size_t errlen)
+{
+    pthread_mutex_lock(&lock);
+    while (state == LOADING && !loaded) pthread_cond_wait(&loaded_cv, &lock);
+    if (state == NOTHING) {
+        load();
+        state = DONE;
+    }
+    const rnd_draw_api *a = api;
+    pthread_mutex_unlock(&lock);
+    if (!a && err) snprintf(err, errlen, "%s", why_not);
+    return a;
 }
 
 const rnd_draw_api *rnd_draw_module(char *err, size_t errlen)
@@ -116,29 +164,58 @@ int rnd_plot_panels(const char *png_path, const rnd_figure *fig, const double *x
 
 rnd_canvas *rnd_canvas_create(void)
 {
-    const rnd_draw_api *a = rnd_draw_module(NULL, 0);
+    const rnd_draw_api *a = module_loaded(NULL, 0);
     return a ? a->canvas_create() : NULL;
+}
+
+/* With lock held: the preload thread may prepare canvas (a deferred rnd_canvas_prepare):
+ * join it before touching the canvas. */
+static void canvas_own_locked(const rnd_canvas *canvas)
+{
+    if (state == LOADING && (deferred.canvas == canvas || (warmed && canvas))) join_locked();
 }
 
 int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen)
 {
-    return canvas ? api->canvas_finish(canvas, err, errlen) : 0; /* a canvas: api is loaded */
+    if (!canvas) return 0;
+    pthread_mutex_lock(&lock);
+    canvas_own_locked(canvas);
+    pthread_mutex_unlock(&lock);
+    return api->canvas_finish(canvas, err, errlen); /* a canvas: api is loaded */
 }
 
 void rnd_canvas_destroy(rnd_canvas *canvas)
 {
-    if (canvas) api->canvas_destroy(canvas);
+    if (!canvas) return;
+    pthread_mutex_lock(&lock);
+    canvas_own_locked(canvas);
+    pthread_mutex_unlock(&lock);
+    api->canvas_destroy(canvas);
 }
 
+/* While the preload thread warms PLplot up, the preparation is left to it for afterwards:
+ * started at once, its page faults (1 to 20 ms of kernel time for a run's 14 MB, as the
+ * virtual machine backs the huge pages) made a third thread beside the run and the warm-up
+ * (and the CSV writer) on two cores, and the run's own thread lost its core for as long. */
 int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n)
 {
-    if (!canvas) return -1;
+    if (!canvas || !widths || !heights || n < 1) return -1;
+    pthread_mutex_lock(&lock);
+    canvas_own_locked(canvas);
+    if (state == LOADING && !warmed && !deferred.canvas && n <= DEFER_PAGES) {
+        for (int i = 0; i < n; i++) deferred.widths[i] = widths[i], deferred.heights[i] = heights[i];
+        deferred.n = n;
+        deferred.canvas = canvas;
+        pthread_mutex_unlock(&lock);
+        return 0;
+    }
+    pthread_mutex_unlock(&lock);
     return api->canvas_prepare(canvas, widths, heights, n); /* a canvas: api is loaded */
 }
 
 void rnd_plot_panels_size(const rnd_figure *fig, int npanels, int *width, int *height)
 {
-    const rnd_draw_api *a = rnd_draw_module(NULL, 0);
+    const rnd_draw_api *a = module_loaded(NULL, 0);
     if (a) {
         a->plot_panels_size(fig, npanels, width, height);
         return;
@@ -163,7 +240,7 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
 int rnd_png_write_bgrx(const char *path, const uint8_t *bgrx, int w, int h, size_t stride,
                        int level, int filter, char *err, size_t errlen)
 {
-    const rnd_draw_api *a = rnd_draw_module(err, errlen);
+    const rnd_draw_api *a = module_loaded(err, errlen);
     return a ? a->png_write_bgrx(path, bgrx, w, h, stride, level, filter, err, errlen) : -1;
 }
 

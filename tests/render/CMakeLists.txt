@@ -24,3 +24,8 @@ set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
 scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c LIBS scansim_render
   PkgConfig::PNG TIMEOUT 60)
 set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
+# The drawing module preloaded while a canvas is made and prepared, as a run does it: no
+# deadlock joining the preload, the same pixels (issue 15); ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_preload SOURCES render_preload.c LIBS scansim_render PkgConfig::PNG
+  TIMEOUT 60) # a deadlock shows as a timeout
+set_tests_properties(render_preload PROPERTIES LABELS tsan)
