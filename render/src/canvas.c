@@ -32,6 +32,9 @@ struct rnd_canvas_page {
     size_t size;            /* bytes allocated */
     int clean;              /* all of it white, never drawn on (rnd_canvas_prepare) */
     int width, height, stride;
+    int index;              /* its place in the canvas */
+    int claim;              /* its encoding thread claims and reserves it (a recording's page) */
+    struct rnd_canvas *owner;   /* with claim: the canvas it is claimed from */
     int encoding;           /* a thread is writing it */
     cairo_surface_t *recording; /* the figure to replay onto the pixels first, or NULL */
     struct rnd_canvas *canvas;  /* while its thread runs: the canvas that counts it */
@@ -137,8 +140,9 @@ static void *prepare_main(void *arg)
 int rnd_canvas_prepare(rnd_canvas *canvas, const int *widths, const int *heights, int n)
 {
     if (!canvas || !widths || !heights || n < 1) return -1;
-    prepared_wait(canvas); /* an earlier preparation, finished or not */
+    /* the encodings first: one may still be claiming its page from the preparation */
     for (int i = 0; i < CANVAS_PAGES; i++) page_wait(canvas, &canvas->pages[i]);
+    prepared_wait(canvas); /* an earlier preparation, finished or not */
     for (int i = 0; i < CANVAS_PAGES; i++) {
         int k = (canvas->next + i) % CANVAS_PAGES; /* the order the pages are handed out */
         int stride = i < n ? cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, widths[i]) : 0;
@@ -175,8 +179,9 @@ static void page_wait(rnd_canvas *c, rnd_canvas_page *p)
 int rnd_canvas_finish(rnd_canvas *canvas, char *err, size_t errlen)
 {
     if (!canvas) return 0;
-    prepared_wait(canvas);
+    /* the encodings first: one may still be claiming its page from the preparation */
     for (int i = 0; i < CANVAS_PAGES; i++) page_wait(canvas, &canvas->pages[i]);
+    prepared_wait(canvas);
     int rc = canvas->rc;
     if (rc && err) snprintf(err, errlen, "%s", canvas->err);
     canvas->rc = 0;
@@ -234,10 +239,22 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
     if (stride <= 0) return NULL;
     rnd_canvas_page *p;
     if (canvas) {
-        page_claim(canvas, canvas->next);
         p = &canvas->pages[canvas->next];
+        p->index = canvas->next;
         canvas->next = (canvas->next + 1) % CANVAS_PAGES;
         page_wait(canvas, p);
+        if (!surface) {
+            /* a recording: its pixels are first needed by the encoding thread, which claims
+             * the page from the preparing thread and reserves it there. Claimed here, a page
+             * whose preparation was under way held PLplot's thread back (the huge pages'
+             * first-touch faults took from 0.5 to 12 ms per figure on a virtual machine) */
+            p->width = width, p->height = height, p->stride = stride;
+            p->clean = 0;
+            p->claim = 1;
+            p->owner = canvas;
+            return p;
+        }
+        page_claim(canvas, p->index);
     } else if (!(p = calloc(1, sizeof *p))) {
         return NULL;
     }
@@ -294,7 +311,19 @@ static int replay(rnd_canvas_page *p)
 static void *encode_main(void *arg)
 {
     rnd_canvas_page *p = arg;
-    if (!p->recording || (p->rc = replay(p)) == 0)
+    if (p->claim) { /* a recording's page (rnd_canvas_page_get) */
+        p->claim = 0;
+        page_claim(p->owner, p->index);
+        if (page_reserve(p, (size_t)p->stride * (size_t)p->height) < 0) {
+            cairo_surface_destroy(p->recording);
+            p->recording = NULL;
+            snprintf(p->err, sizeof p->err, "%s: out of memory", p->path);
+            p->rc = -2;
+        }
+    }
+    if (p->rc) {
+        /* not reserved: nothing to write */
+    } else if (!p->recording || (p->rc = replay(p)) == 0)
         p->rc = rnd_png_write_bgrx(p->path, p->pixels, p->width, p->height, (size_t)p->stride,
                                    PLOT_PNG_LEVEL, PLOT_PNG_FILTER, p->err, sizeof p->err) ? -3 : 0;
     if (p->rc) remove(p->path); /* not an earlier run's figure left looking current */
