@@ -249,8 +249,7 @@ rnd_canvas_page *rnd_canvas_page_get(rnd_canvas *canvas, int width, int height,
              * whose preparation was under way held PLplot's thread back (the huge pages'
              * first-touch faults took from 0.5 to 12 ms per figure on a virtual machine) */
             p->width = width, p->height = height, p->stride = stride;
-            p->clean = 0;
-            p->claim = 1;
+            p->claim = 1; /* pixels, size and clean are the preparation's until claimed */
             p->owner = canvas;
             return p;
         }
@@ -314,6 +313,7 @@ static void *encode_main(void *arg)
     if (p->claim) { /* a recording's page (rnd_canvas_page_get) */
         p->claim = 0;
         page_claim(p->owner, p->index);
+        p->clean = 0; /* the recording covers every pixel */
         if (page_reserve(p, (size_t)p->stride * (size_t)p->height) < 0) {
             cairo_surface_destroy(p->recording);
             p->recording = NULL;
