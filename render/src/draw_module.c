@@ -115,15 +115,20 @@ void rnd_draw_preload_wait(void)
     pthread_mutex_unlock(&lock);
 }
 
-/* The module's table for what does not draw with PLplot (the canvas's pages, the sizes of
- * figures, PNG encoding): waits only until a preload has opened the module, not for its
- * warm-up figure. scn_results_open creates the canvas right after the preload starts, and
- * waiting there for the warm-up (~20 ms on its own core, 40 when the core is shared) held
- * the whole run back by as much (docs/solver-speed.md, "Start-up, first use and exit"). */
-static const rnd_draw_api *module_loaded(char *err, size_t errlen)
+/* The module's table, loading it if no preload did. whole: after the preload's warm-up figure
+ * too, as anything drawing with PLplot must wait (rnd_draw_module); else only until a preload
+ * has opened the module, for what does not draw with PLplot (the canvas's pages, the sizes of
+ * figures, PNG encoding; module_loaded). scn_results_open creates the canvas right after the
+ * preload starts, and waiting there for the warm-up (~20 ms on its own core, 40 when the core
+ * is shared) held the whole run back by as much (docs/solver-speed.md, "Start-up, first use
+ * and exit"). */
+static const rnd_draw_api *module_table(int whole, char *err, size_t errlen)
 {
     pthread_mutex_lock(&lock);
-    while (state == LOADING && !loaded) pthread_cond_wait(&loaded_cv, &lock);
+    if (whole)
+        join_locked();
+    else
+        while (state == LOADING && !loaded) pthread_cond_wait(&loaded_cv, &lock);
     if (state == NOTHING) {
         load();
         state = DONE;
@@ -134,18 +139,14 @@ static const rnd_draw_api *module_loaded(char *err, size_t errlen)
     return a;
 }
 
+static const rnd_draw_api *module_loaded(char *err, size_t errlen)
+{
+    return module_table(0, err, errlen);
+}
+
 const rnd_draw_api *rnd_draw_module(char *err, size_t errlen)
 {
-    pthread_mutex_lock(&lock);
-    join_locked();
-    if (state == NOTHING) {
-        load();
-        state = DONE;
-    }
-    const rnd_draw_api *a = api;
-    pthread_mutex_unlock(&lock);
-    if (!a && err) snprintf(err, errlen, "%s", why_not);
-    return a;
+    return module_table(1, err, errlen);
 }
 
 int rnd_draw_available(char *err, size_t errlen)

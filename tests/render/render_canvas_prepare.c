@@ -14,48 +14,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "figure_test_util.h"
 #include "render/plot.h"
 
 enum { N = 500 };
 static double x[N], a[N], b[N];
 
-/* The RGB pixels of a PNG (free with free); *w, *h its size. */
-static unsigned char *pixels(const char *path, unsigned *w, unsigned *h)
-{
-    png_image img;
-    memset(&img, 0, sizeof img);
-    img.version = PNG_IMAGE_VERSION;
-    assert_true(png_image_begin_read_from_file(&img, path));
-    img.format = PNG_FORMAT_RGB;
-    unsigned char *buf = malloc(PNG_IMAGE_SIZE(img));
-    assert_non_null(buf);
-    assert_true(png_image_finish_read(&img, NULL, buf, 0, NULL));
-    *w = img.width;
-    *h = img.height;
-    return buf;
-}
-
-static void same_pixels(const char *p, const char *q)
-{
-    unsigned w1, h1, w2, h2;
-    unsigned char *u = pixels(p, &w1, &h1), *v = pixels(q, &w2, &h2);
-    assert_int_equal(w1, w2);
-    assert_int_equal(h1, h2);
-    assert_memory_equal(u, v, (size_t)w1 * h1 * 3);
-    free(u);
-    free(v);
-}
-
-/* Figure k (0..3) of the series, w x h, on canvas (NULL: an image of its own) as path. */
 static void draw(rnd_canvas *canvas, int k, int w, int h, const char *path)
 {
-    rnd_series s1[] = {{"sin", a}, {"demand", b, 1}}, s2[] = {{"cos", b}};
-    rnd_panel panels[] = {{"a (deg)", s1, 2}, {"b (m)", s2, 1}};
-    char title[64];
-    snprintf(title, sizeof title, "figure %d", k);
-    rnd_figure fig = {.title = title, .xlabel = "t (s)", .width = w, .height = h, .canvas = canvas};
-    char err[256] = "";
-    assert_int_equal(rnd_plot_panels(path, &fig, x, N, panels, 1 + k % 2, err, sizeof err), 0);
+    draw_test_figure(x, a, b, N, canvas, k, w, h, path);
 }
 
 static void prepared_pages_same_pixels(void **st)
@@ -93,9 +60,9 @@ static void prepared_pages_same_pixels(void **st)
         char p[64], q[64];
         snprintf(p, sizeof p, "alone%d.png", k);
         snprintf(q, sizeof q, "prepared%d.png", k);
-        same_pixels(p, q);
+        assert_same_pixels(p, q);
     }
-    same_pixels("alone0.png", "again0.png");
+    assert_same_pixels("alone0.png", "again0.png");
 
     /* prepared, then destroyed with no figure drawn: the thread is joined, nothing leaks */
     canvas = rnd_canvas_create();
