@@ -17,9 +17,9 @@ find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CS
 set(RND_DRAW_SOURCES src/plot.c src/figure.c src/canvas.c src/envelope.c src/png.c
   src/frame_state.c src/files.c src/math3.c src/views.c src/gl_module.c src/module_open.c src/hud.c src/frames.c)
 scansim_module(scansim_render SOURCES
-  src/envelope.c src/csv.c src/csv_number.cpp src/files.c src/table.c src/run_info.c src/replay.c
+  src/envelope.c src/keep.c src/csv.c src/csv_number.cpp src/files.c src/table.c src/run_info.c src/replay.c
   src/frame_state.c src/math3.c src/views.c src/draw_module.c src/module_open.c
-  DOOR render HEADERS csv.h draw.h envelope.h plot.h figure.h files.h frames.h png.h replay.h table.h)
+  DOOR render HEADERS csv.h draw.h envelope.h keep.h plot.h figure.h files.h frames.h png.h replay.h table.h)
 target_link_libraries(scansim_render PUBLIC PkgConfig::YAML Threads::Threads ${MATH_LIBRARY}
   ${CMAKE_DL_LIBS} PRIVATE double-conversion::double-conversion)
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml

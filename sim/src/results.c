@@ -18,14 +18,16 @@
 #include "render/figure.h"
 #include "render/files.h"
 #include "render/frames.h"
+#include "render/keep.h"
 #include "results_internal.h"
 #include "results_mission.h"
 #include "samples_internal.h"
 #include "scene/scene.h"
 #include "sim_internal.h"
 
-/* The plots keep at most this many points per column: beyond it every other point is dropped
- * and the stride doubles, so memory stays bounded on long runs (a plot is ~1000 px wide). */
+/* The plots keep at most this many rows: beyond, bins of samples, each two rows with every
+ * column's extremes (render/keep.h), so memory stays bounded on long runs and no peak is lost
+ * (a plot is ~1000 px wide). */
 #define PLOT_POINTS_MAX 16384
 
 /* The response of one axis to one demand step, followed sample by sample. */
@@ -55,8 +57,8 @@ struct scn_results {
     FILE *events;
     long rows;
     /* kept columns for the plots */
-    double *col[64];          /* into one block: one allocation, one release */
-    size_t n, stride, skipped;
+    rnd_keep keep;            /* the rows, in one block: one allocation, one release */
+    double *col[64];          /* keep's columns */
     int failed;
     char error[1700];
     axis_response resp[2];
@@ -121,7 +123,7 @@ static void results_free(scn_results *r)
     rnd_canvas_destroy(r->canvas);
     rnd_frames_close(r->frames, NULL, NULL, 0);
     if (r->events) fclose(r->events);
-    free(r->col[0]);
+    rnd_keep_free(&r->keep);
     free(r->mission);
     free(r);
 }
@@ -142,7 +144,6 @@ scn_results *scn_results_open(const scn_scene *scene, const char *dir, scn_error
     snprintf(r->dir, sizeof r->dir, "%s", dir ? dir : r->outs.dir);
     snprintf(r->scene_file, sizeof r->scene_file, "%s", scene->file);
     snprintf(r->scene_name, sizeof r->scene_name, "%s", scene->scene);
-    r->stride = 1;
     r->peak_pointing = NAN;
     int axes = scene->demand.mode == SCENE_DEMAND_AXES;
     response_init(&r->resp[0], &scene->demand.azimuth, axes);
@@ -249,46 +250,32 @@ scn_sim *sim_results_fed_by(const scn_results *r) { return r->fed_by; }
 
 const char *sim_results_error(const scn_results *r) { return r->error; }
 
-/* Keep one sample for the plots, thinning the kept points when they reach the cap. */
-static int keep_for_plots(scn_results *r, const scn_sensors *s)
+/* Keep one sample's values v for the plots (render/keep.h). Returns 0, or -1 without memory. */
+static int keep_for_plots(scn_results *r, const double *v)
 {
-    if (r->skipped + 1 < r->stride && r->n > 0) {
-        r->skipped++;
-        return 0;
-    }
-    r->skipped = 0;
-    if (!r->col[0]) {
+    if (!r->keep.block) {
         /* one block, not a block per column: each column's 128 KiB was an mmap of its own,
          * and their munmaps at close (TLB flushes on every core, once the PNG threads run)
          * cost ~5 ms */
-        double *block = malloc((size_t)sim_sample_count * PLOT_POINTS_MAX * sizeof(double));
-        if (!block) return -1;
-        for (int c = 0; c < sim_sample_count; c++) r->col[c] = block + (size_t)c * PLOT_POINTS_MAX;
+        if (rnd_keep_init(&r->keep, sim_sample_count, scn_sensor_index("t"), PLOT_POINTS_MAX)) return -1;
+        for (int c = 0; c < sim_sample_count; c++) r->col[c] = rnd_keep_column(&r->keep, c);
     }
-    if (r->n == PLOT_POINTS_MAX) {
-        for (int c = 0; c < sim_sample_count; c++)
-            for (size_t i = 0; i < PLOT_POINTS_MAX / 2; i++) r->col[c][i] = r->col[c][2 * i];
-        r->n = PLOT_POINTS_MAX / 2;
-        r->stride *= 2;
-    }
-    for (int c = 0; c < sim_sample_count; c++) r->col[c][r->n] = sim_sample_value(s, c);
-    r->n++;
+    rnd_keep_add(&r->keep, v);
     return 0;
 }
 
 int sim_results_sample(scn_results *r, const scn_sensors *s)
 {
     if (r->failed) return -1;
-    if (r->ts) {
-        double v[64];
+    double v[64];
+    if (r->ts || r->outs.plots)
         for (int c = 0; c < sim_sample_count; c++) v[c] = sim_sample_value(s, c);
-        if (rnd_csv_row(r->ts, v) < 0) {
-            char path[1100];
-            snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
-            return fail(r, path, strerror(errno ? errno : EIO));
-        }
+    if (r->ts && rnd_csv_row(r->ts, v) < 0) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/timeseries.csv", r->dir);
+        return fail(r, path, strerror(errno ? errno : EIO));
     }
-    if (r->outs.plots && keep_for_plots(r, s) < 0) r->outs.plots = 0; /* out of memory: no plots */
+    if (r->outs.plots && keep_for_plots(r, v) < 0) r->outs.plots = 0; /* out of memory: no plots */
     if (r->frames) {
         rnd_frame_state f = rnd_frame_state_default();
         f.t = s->t;
@@ -461,11 +448,11 @@ int scn_results_close(scn_results *r, scn_sim *sim, int run_status, const char *
     scn_error plot_err;
     int plot_rc = SCN_OK;
     scn_error_clear(&plot_err);
-    if (r->outs.plots && r->n >= 2) { /* plots of what was computed, also after a failure */
+    if (r->outs.plots && r->keep.n >= 2) { /* plots of what was computed, also after a failure */
         char perr[600];
-        if (sim_results_plots(r->canvas, r->dir, r->scene_name, r->col, r->n, perr, sizeof perr))
+        if (sim_results_plots(r->canvas, r->dir, r->scene_name, r->col, r->keep.n, perr, sizeof perr))
             plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "plots: %s", perr);
-        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->n, r->mission, perr, sizeof perr) && !plot_rc)
+        if (r->mission && sim_mission_figures(r->dir, r->scene_name, r->col, r->keep.n, r->mission, perr, sizeof perr) && !plot_rc)
             plot_rc = scn_error_set(&plot_err, SCN_ERR_IO, NULL, 0, NULL, "mission figures: %s", perr);
     }
     if (plot_rc && !rc) {

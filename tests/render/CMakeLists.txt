@@ -14,6 +14,7 @@ scansim_add_test(NAME render_not_clipped SOURCES render_not_clipped.c LIBS scans
   TIMEOUT 60)
 # The plots' per-pixel-column envelope keeps every column's extremes (issue 15).
 scansim_add_test(NAME render_envelope SOURCES render_envelope.c LIBS scansim_render TIMEOUT 60)
+scansim_add_test(NAME render_keep SOURCES render_keep.c LIBS scansim_render TIMEOUT 60)
 # timeseries.csv formatted and written on the CSV writer's thread: the same bytes, a failed
 # write reported with the rows before it kept (issue 15); ThreadSanitizer runs it (label tsan)
 scansim_add_test(NAME render_csv_background SOURCES render_csv_background.c LIBS scansim_render
