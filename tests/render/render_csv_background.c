@@ -19,6 +19,7 @@
 #include <sys/resource.h>
 
 #include "render/csv.h"
+#include "render_test_util.h"
 
 enum { NCOLS = 7, NROWS = 5000 };
 
@@ -41,19 +42,11 @@ static void row_values(int r, double v[NCOLS])
     if (r % 103 == 0) v[5] = -0.0, v[6] = 4.9e-324;
 }
 
+/* The whole file, NUL-terminated (free it); fails the test if it cannot be read. */
 static char *read_file(const char *path, size_t *len)
 {
-    FILE *f = fopen(path, "rb");
-    assert_non_null(f);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
+    char *buf = (char *)slurp(path, len);
     assert_non_null(buf);
-    assert_int_equal(fread(buf, 1, (size_t)n, f), (size_t)n);
-    fclose(f);
-    buf[n] = 0;
-    *len = (size_t)n;
     return buf;
 }
 

@@ -42,7 +42,7 @@ static inline const unsigned char *pixel(const rgb_image *img, int x, int y)
     return img->px + 3 * ((size_t)y * img->w + x);
 }
 
-/* The whole content of a file (malloc'd), or NULL; *n its length. */
+/* The whole content of a file (malloc'd, with a NUL after it), or NULL; *n its length. */
 static inline unsigned char *slurp(const char *path, size_t *n)
 {
     FILE *f = fopen(path, "rb");
@@ -50,8 +50,9 @@ static inline unsigned char *slurp(const char *path, size_t *n)
     fseek(f, 0, SEEK_END);
     long len = ftell(f);
     fseek(f, 0, SEEK_SET);
-    unsigned char *b = malloc(len > 0 ? (size_t)len : 1);
-    *n = b ? fread(b, 1, (size_t)len, f) : 0;
+    unsigned char *b = malloc(len > 0 ? (size_t)len + 1 : 1);
+    *n = b ? fread(b, 1, len > 0 ? (size_t)len : 0, f) : 0;
+    if (b) b[*n] = 0;
     fclose(f);
     return b;
 }
