@@ -25,19 +25,28 @@ target_link_libraries(scansim_render PUBLIC PkgConfig::YAML Threads::Threads ${M
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
 
 include(GNUInstallDirs)
-add_library(scansim_render_draw MODULE ${RND_DRAW_SOURCES} src/draw_entry.c)
+# The module's code apart from its entry, as objects: the module is made of them, and a test that
+# must reach what the module hides links them itself, through their door of test hooks
+# ("render_test/canvas_hook.h": render_canvas_prepare).
+add_library(scansim_render_draw_code OBJECT ${RND_DRAW_SOURCES})
+scansim_door(scansim_render_draw_code NAME render_test HEADERS src/canvas_hook.h)
+set_target_properties(scansim_render_draw_code PROPERTIES C_VISIBILITY_PRESET hidden
+  POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(scansim_render_draw_code PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO PkgConfig::PNG
+  Threads::Threads scansim_units ${MATH_LIBRARY} ${CMAKE_DL_LIBS})
+add_library(scansim_render_draw MODULE src/draw_entry.c)
 set_target_properties(scansim_render_draw PROPERTIES C_VISIBILITY_PRESET hidden PREFIX "lib"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/scansim)
-target_link_libraries(scansim_render_draw PRIVATE PkgConfig::PLPLOT PkgConfig::CAIRO PkgConfig::PNG
-  Threads::Threads scansim_units ${MATH_LIBRARY} ${CMAKE_DL_LIBS})
+target_link_libraries(scansim_render_draw PRIVATE scansim_render_draw_code)
 if(NOT SCANSIM_TSAN AND NOT SCANSIM_FUZZ AND NOT SCANSIM_SANITIZE)
   # every symbol resolved in the module's own libraries (a sanitizer's runtime is the program's)
   target_link_options(scansim_render_draw PRIVATE -Wl,--no-undefined)
 endif()
-target_include_directories(scansim_render_draw PRIVATE ${CMAKE_BINARY_DIR}/doors/scansim_render)
+target_include_directories(scansim_render_draw_code PUBLIC ${CMAKE_BINARY_DIR}/doors/scansim_render)
 # where PLplot looks for its drivers unless PLPLOT_DRV_DIR says otherwise (src/plplot_device.h)
 pkg_get_variable(PLPLOT_DRV_DIR plplot drvdir)
-target_compile_definitions(scansim_render_draw PRIVATE SCANSIM_PLPLOT_DRV_DIR="${PLPLOT_DRV_DIR}")
+target_compile_definitions(scansim_render_draw_code PUBLIC SCANSIM_PLPLOT_DRV_DIR="${PLPLOT_DRV_DIR}")
+scansim_warnings(scansim_render_draw_code)
 scansim_warnings(scansim_render_draw)
 add_dependencies(scansim_render scansim_render_draw) # whatever links render can draw
 install(TARGETS scansim_render_draw LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/scansim)
@@ -60,5 +69,5 @@ file(RELATIVE_PATH SCANSIM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTA
 file(RELATIVE_PATH SCANSIM_LIBEXEC_TO_LIB ${CMAKE_INSTALL_FULL_LIBEXECDIR}/scansim ${CMAKE_INSTALL_FULL_LIBDIR})
 target_compile_definitions(scansim_render PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
   SCANSIM_LIBEXEC_TO_LIB="${SCANSIM_LIBEXEC_TO_LIB}" SCANSIM_DRAW_MODULE_NAME="libscansim_render_draw.so")
-target_compile_definitions(scansim_render_draw PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
+target_compile_definitions(scansim_render_draw_code PRIVATE SCANSIM_BIN_TO_LIB="${SCANSIM_BIN_TO_LIB}"
   SCANSIM_GL_MODULE_NAME="libscansim_render_gl.so")

@@ -5,6 +5,7 @@
  * rasterising, most of a figure's drawing, then runs beside PLplot's next figure. */
 #define _DEFAULT_SOURCE /* madvise, MAP_ANONYMOUS */
 #include "canvas_internal.h"
+#include "canvas_hook.h"
 
 #include <pthread.h>
 #include <stdint.h>
@@ -87,6 +88,13 @@ static int page_reserve(rnd_canvas_page *p, size_t need);
 static void pixels_free(rnd_canvas_page *p);
 static void page_wait(rnd_canvas *c, rnd_canvas_page *p);
 
+void (*rnd_canvas_hook)(enum rnd_canvas_point point, int page); /* tests only */
+
+static void hook(enum rnd_canvas_point point, int page)
+{
+    if (rnd_canvas_hook) rnd_canvas_hook(point, page);
+}
+
 /* A page's preparation: wanted and not started, being made, made, or taken back by the
  * drawing thread before the preparing thread came to it (it is then made when drawn). */
 enum prep_state { PREP_NONE, PREP_PENDING, PREP_BUSY, PREP_DONE, PREP_TAKEN };
@@ -107,7 +115,9 @@ static void page_claim(rnd_canvas *c, int i)
 {
     if (!c->preparing) return;
     pthread_mutex_lock(&c->prep_mu);
-    if (c->prep_state[i] == PREP_PENDING) c->prep_state[i] = PREP_TAKEN;
+    int s = c->prep_state[i];
+    if (s == PREP_PENDING) c->prep_state[i] = PREP_TAKEN;
+    hook(s == PREP_PENDING ? RND_CLAIM_TAKEN : s == PREP_BUSY ? RND_CLAIM_WAIT : RND_CLAIM_READY, i);
     while (c->prep_state[i] == PREP_BUSY) pthread_cond_wait(&c->prep_done, &c->prep_mu);
     pthread_mutex_unlock(&c->prep_mu);
 }
@@ -119,11 +129,16 @@ static void *prepare_main(void *arg)
     rnd_canvas *c = arg;
     for (int n = 0; n < CANVAS_PAGES; n++) {
         int i = c->prep_order[n];
+        hook(RND_PREP_BEGIN, i);
         pthread_mutex_lock(&c->prep_mu);
-        int mine = c->prep_state[i] == PREP_PENDING;
-        if (mine) c->prep_state[i] = PREP_BUSY;
+        int s = c->prep_state[i];
+        if (s == PREP_PENDING) c->prep_state[i] = PREP_BUSY;
         pthread_mutex_unlock(&c->prep_mu);
-        if (!mine) continue;
+        if (s != PREP_PENDING) {
+            if (s == PREP_TAKEN) hook(RND_PREP_SKIPPED, i);
+            continue;
+        }
+        hook(RND_PREP_BUSY, i);
         rnd_canvas_page *p = &c->pages[i];
         if (page_reserve(p, c->prep_need[i]) == 0) {
             memset(p->pixels, 0xff, p->size);
@@ -133,6 +148,7 @@ static void *prepare_main(void *arg)
         c->prep_state[i] = PREP_DONE;
         pthread_cond_broadcast(&c->prep_done);
         pthread_mutex_unlock(&c->prep_mu);
+        hook(RND_PREP_DONE, i);
     }
     return NULL;
 }

@@ -21,9 +21,11 @@ scansim_add_test(NAME render_csv_background SOURCES render_csv_background.c LIBS
   TIMEOUT 60)
 set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
 # The plots' pages made ready on the canvas's thread during a run give the same pixels (issue
-# 15); ThreadSanitizer runs it (label tsan)
-scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c LIBS scansim_render
-  PkgConfig::PNG TIMEOUT 60)
+# 15), in each order of that thread and the figures, forced through the canvas's test hook
+# (render_test/canvas_hook.h), which is why it links the drawing code itself, not the module;
+# ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c
+  LIBS scansim_render_draw_code PkgConfig::PNG TIMEOUT 60) # a hold never let go shows as a timeout
 set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
 # The drawing module preloaded while a canvas is made and prepared, as a run does it: no
 # deadlock joining the preload, the same pixels (issue 15); ThreadSanitizer runs it (label tsan)
