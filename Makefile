@@ -42,7 +42,7 @@ test-tsan: deps
 	CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCANSIM_TSAN=ON \
 	  -DSCANSIM_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build build-tsan -j $(JOBS) --target api_threads api_results render_csv_background render_canvas_prepare \
-	  render_preload
+	  render_preload render_module_retry
 	cd build-tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/tsan.supp" \
 	  ctest --output-on-failure --no-tests=error -L tsan
 

@@ -25,11 +25,13 @@ target_link_libraries(scansim_render PUBLIC PkgConfig::YAML Threads::Threads ${M
 target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.resolved.yaml
 
 include(GNUInstallDirs)
+# render/'s insides that tests reach, as "render_test/<name>.h": the canvas's test hook
+# (render_canvas_prepare) and the module loader (render_module_retry).
+add_library(scansim_render_test_door INTERFACE)
+scansim_door(scansim_render_test_door NAME render_test HEADERS src/canvas_hook.h src/module_open.h)
 # The module's code apart from its entry, as objects: the module is made of them, and a test that
-# must reach what the module hides links them itself, through their door of test hooks
-# ("render_test/canvas_hook.h": render_canvas_prepare).
+# must reach what the module hides (the canvas's test hook) links them itself.
 add_library(scansim_render_draw_code OBJECT ${RND_DRAW_SOURCES})
-scansim_door(scansim_render_draw_code NAME render_test HEADERS src/canvas_hook.h)
 set_target_properties(scansim_render_draw_code PROPERTIES C_VISIBILITY_PRESET hidden
   POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(scansim_render_draw_code PUBLIC PkgConfig::PLPLOT PkgConfig::CAIRO PkgConfig::PNG

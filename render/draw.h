@@ -11,8 +11,10 @@ extern "C" {
 #endif
 
 /* Start loading the drawing module on a thread (once per process; later calls, and calls
- * once it is loaded, do nothing). The first drawing function called waits for it. PLplot is
- * used by that thread until it ends: call this before any plot, not while one is drawn. */
+ * once it is loaded, do nothing, unless the loading failed for a reason that may pass, such
+ * as too many open files: then it starts again). The first drawing function called waits for
+ * it. PLplot is used by that thread until it ends: call this before any plot, not while one is
+ * drawn. */
 void rnd_draw_preload(void);
 
 /* Wait for a preload started by rnd_draw_preload (nothing if none is under way): for a
@@ -21,7 +23,9 @@ void rnd_draw_preload_wait(void);
 
 /* Load the drawing module if it is not loaded yet (waiting for a preload under way). Returns 0,
  * or -1 with the reason in err (may be NULL): where it was looked for, or why the one found
- * could not be used. For a caller that must tell a missing module from another failure. */
+ * could not be used. For a caller that must tell a missing module from another failure. A
+ * failure is kept for the process only when it lasts (no module, another build's, a library
+ * or symbol it needs absent); any other is tried again at the next call or drawing function. */
 int rnd_draw_available(char *err, size_t errlen);
 
 #ifdef __cplusplus

@@ -3,7 +3,7 @@
  * that it can hold one thread at a point until the other has come to another and force each
  * ordering. Programs leave it NULL. Private to render/: hidden in the module, it is reached by a
  * test that links the drawing code itself (scansim_render_draw_code, render/CMakeLists.txt),
- * whose door makes this header "render_test/canvas_hook.h". */
+ * as "render_test/canvas_hook.h" (scansim_render_test_door). */
 #ifndef SCANSIM_RENDER_CANVAS_HOOK_H
 #define SCANSIM_RENDER_CANVAS_HOOK_H
 

@@ -24,7 +24,10 @@ static const char where_am_i = 0;
 
 /* The module's state: NOTHING, LOADING on the preload thread, or DONE (api set, or why_not).
  * While LOADING, loaded says that the preload thread has opened the module (api or why_not
- * set) and is warming PLplot up: what does not draw may use the module from then on. */
+ * set) and is warming PLplot up: what does not draw may use the module from then on. A failure
+ * is kept (DONE) only if it lasts (rnd_module_open): one that may pass, such as too many open
+ * files, is tried again at the next use, so that a long-lived process is not left without
+ * plots by a moment's shortage. */
 enum { NOTHING, LOADING, DONE };
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_cond_t loaded_cv = PTHREAD_COND_INITIALIZER; /* loaded or finished is set */
@@ -41,6 +44,7 @@ static int warmed;
 static pthread_t loader;
 static const rnd_draw_api *api;
 static char why_not[2200];
+static int lasting; /* why_not stands; else the loading is tried again (load_again_locked) */
 
 static int is_this_build(const void *table)
 {
@@ -57,13 +61,15 @@ static void load(void)
     if (rnd_module_own_dir(&where_am_i, dir, sizeof dir)) {
         snprintf(why_not, sizeof why_not, "the drawing module %s: cannot tell where this program or "
                  "library is installed (no /proc/self/exe?)", SCANSIM_DRAW_MODULE_NAME);
+        lasting = 1;
         return;
     }
     static const char bin_to_lib[] = "/" SCANSIM_BIN_TO_LIB; /* one literal, joined on purpose */
     static const char libexec_to_lib[] = "/" SCANSIM_LIBEXEC_TO_LIB;
     const char *const rel[] = {"", bin_to_lib, "/../lib", libexec_to_lib, "/../../lib"};
     api = rnd_module_open(dir, rel, sizeof rel / sizeof rel[0], SCANSIM_DRAW_MODULE_NAME,
-                          RND_DRAW_MODULE_ENTRY, is_this_build, "drawing module", why, sizeof why);
+                          RND_DRAW_MODULE_ENTRY, is_this_build, "drawing module", why, sizeof why,
+                          &lasting);
     if (!api) snprintf(why_not, sizeof why_not, "the drawing module %s: %s", SCANSIM_DRAW_MODULE_NAME, why);
 }
 
@@ -90,9 +96,19 @@ static void *preload_main(void *unused)
     return NULL;
 }
 
+/* With lock held: a failure that may pass is forgotten, so that the module is loaded again.
+ * Only when DONE, with the preload thread (if any) joined: its flags start again. */
+static void load_again_locked(void)
+{
+    if (state != DONE || api || lasting) return;
+    state = NOTHING;
+    loaded = finished = warmed = 0;
+}
+
 void rnd_draw_preload(void)
 {
     pthread_mutex_lock(&lock);
+    load_again_locked();
     if (state == NOTHING && pthread_create(&loader, NULL, preload_main, NULL) == 0) state = LOADING;
     pthread_mutex_unlock(&lock);
 }
@@ -129,13 +145,14 @@ static const rnd_draw_api *module_table(int whole, char *err, size_t errlen)
         join_locked();
     else
         while (state == LOADING && !loaded) pthread_cond_wait(&loaded_cv, &lock);
+    load_again_locked();
     if (state == NOTHING) {
         load();
         state = DONE;
     }
     const rnd_draw_api *a = api;
+    if (!a && err) snprintf(err, errlen, "%s", why_not); /* under lock: a loading may rewrite it */
     pthread_mutex_unlock(&lock);
-    if (!a && err) snprintf(err, errlen, "%s", why_not);
     return a;
 }
 

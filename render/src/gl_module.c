@@ -33,7 +33,8 @@ const rnd_gl_api *rnd_gl_module_load(char *err, size_t errlen)
     static const char bin_to_lib[] = "/" SCANSIM_BIN_TO_LIB; /* one literal, joined on purpose */
     const char *const rel[] = {"/..", "", bin_to_lib, "/../lib"};
     const rnd_gl_api *api = rnd_module_open(dir, rel, sizeof rel / sizeof rel[0], SCANSIM_GL_MODULE_NAME,
-                                            RND_GL_MODULE_ENTRY, is_this_build, "drawer", why, sizeof why);
+                                            RND_GL_MODULE_ENTRY, is_this_build, "drawer", why, sizeof why,
+                                            NULL); /* nothing kept: tried at each frame writer's opening */
     if (!api && err) snprintf(err, errlen, "the frame drawer %s: %s", SCANSIM_GL_MODULE_NAME, why);
     return api;
 }

@@ -17,11 +17,15 @@ int rnd_module_own_dir(const void *addr, char *dir, size_t len);
  * entry returns a table that accept() takes (the module of this build). Returns the table, or
  * NULL with the reason in why: for the first candidate that exists, why it could not be used
  * (the loader's message, e.g. a library the module needs is missing, or "not the <what> of
- * this build"); when none exists, "not found; looked for" and every path tried. A module
+ * this build"); when none exists, "not found; looked for" and every path tried. *lasting (lasting
+ * may be NULL) says whether the answer stands for the life of the process unless files change:
+ * 1 when every candidate is absent, lacks the entry, is of another build, or needs a file or
+ * symbol that is absent; 0 when one failed for a reason that may pass (too many open files, out
+ * of memory), so that the caller tries again at the next use. A module
  * opened is never unloaded (RTLD_NODELETE): PLplot, pango, fontconfig and Mesa behind the
  * modules keep state for the life of the process. */
 const void *rnd_module_open(const char *dir, const char *const *rel, size_t nrel, const char *name,
                             const char *entry, int (*accept)(const void *table), const char *what,
-                            char *why, size_t whylen);
+                            char *why, size_t whylen, int *lasting);
 
 #endif

@@ -25,10 +25,16 @@ set_tests_properties(render_csv_background PROPERTIES LABELS tsan)
 # (render_test/canvas_hook.h), which is why it links the drawing code itself, not the module;
 # ThreadSanitizer runs it (label tsan)
 scansim_add_test(NAME render_canvas_prepare SOURCES render_canvas_prepare.c
-  LIBS scansim_render_draw_code PkgConfig::PNG TIMEOUT 60) # a hold never let go shows as a timeout
+  LIBS scansim_render_draw_code scansim_render_test_door PkgConfig::PNG TIMEOUT 60) # a hold never let go shows as a timeout
 set_tests_properties(render_canvas_prepare PROPERTIES LABELS tsan)
 # The drawing module preloaded while a canvas is made and prepared, as a run does it: no
 # deadlock joining the preload, the same pixels (issue 15); ThreadSanitizer runs it (label tsan)
 scansim_add_test(NAME render_preload SOURCES render_preload.c LIBS scansim_render PkgConfig::PNG
   TIMEOUT 60) # a deadlock shows as a timeout
 set_tests_properties(render_preload PROPERTIES LABELS tsan)
+# A failed loading of the drawing module kept only when it lasts: too many open files is tried
+# again, directly and by a preload started again (the loader's door, render_test/module_open.h);
+# ThreadSanitizer runs it (label tsan)
+scansim_add_test(NAME render_module_retry SOURCES render_module_retry.c
+  LIBS scansim_render scansim_render_test_door TIMEOUT 60)
+set_tests_properties(render_module_retry PROPERTIES LABELS tsan)
