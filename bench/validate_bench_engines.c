@@ -1,7 +1,8 @@
 /* The two engines side by side (issue 10, item 7): for each scene, the Simbody engine (CVODE)
  * and the bond-graph engine (IDA) at the scene's own tolerances, no output files: wall time
  * (median of 5 runs), integrator steps, model evaluations (CVODE right-hand sides and IDA
- * residuals, Jacobian ones included), real-time factor, and the ratio of the wall times.
+ * residuals, Jacobian ones included), Jacobians formed, real-time factor, and the ratio of the
+ * wall times.
  * Usage: validate_bench_engines [SCENE.yaml ...] (default: maneuver-hold and servo-step). */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -48,8 +49,8 @@ int main(int argc, char **argv)
                               SCANSIM_SOURCE_DIR "/scenes/servo-step.yaml"};
     const char **scenes = argc > 1 ? (const char **)argv + 1 : defaults;
     int n = argc > 1 ? argc - 1 : 2, rc = 0;
-    printf("%-22s %-10s %10s %8s %8s %10s %8s\n", "scene", "engine", "wall (s)", "steps", "evals",
-           "x realtime", "ratio");
+    printf("%-22s %-10s %10s %8s %8s %6s %10s %8s\n", "scene", "engine", "wall (s)", "steps",
+           "evals", "jacs", "x realtime", "ratio");
     for (int i = 0; i < n; i++) {
         const char *name = strrchr(scenes[i], '/') ? strrchr(scenes[i], '/') + 1 : scenes[i];
         double wall[2] = {0, 0}, until = 0;
@@ -61,8 +62,8 @@ int main(int argc, char **argv)
                 rc = 1;
                 continue;
             }
-            printf("%-22s %-10s %10.4f %8ld %8ld %10.1f", name, eng[k], wall[k], st[k].steps,
-                   st[k].rhs_evals, wall[k] > 0 ? until / wall[k] : 0.0);
+            printf("%-22s %-10s %10.4f %8ld %8ld %6ld %10.1f", name, eng[k], wall[k], st[k].steps,
+                   st[k].rhs_evals, st[k].jac_evals, wall[k] > 0 ? until / wall[k] : 0.0);
             if (k == 1 && wall[0] > 0) printf(" %7.2fx", wall[1] / wall[0]);
             printf("\n");
         }

@@ -288,8 +288,14 @@ enum {
     BG_JAC_COLORED = 0, /* difference quotients over groups of structurally independent
                          * unknowns (the pattern from the sorted equations): one residual per
                          * group instead of one per unknown */
-    BG_JAC_DENSE_DQ = 1 /* IDA's own dense difference quotient (one residual per unknown) */
+    BG_JAC_DENSE_DQ = 1, /* IDA's own dense difference quotient (one residual per unknown) */
+    BG_JAC_KEPT = 2      /* dense difference quotients of dF/dy and dF/dy' apart, kept and
+                          * recombined for each new cj; formed again after BG_KEPT_MAX_AGE
+                          * steps, a Newton failure or a restart (bondgraph/src/jac_kept.c) */
 };
+
+/* The age in IDA steps at which BG_JAC_KEPT forms its parts again. */
+#define BG_KEPT_MAX_AGE 51
 
 /* Options of bg_simulate(); zero fields take the defaults shown. */
 typedef struct bg_sim_options {
@@ -299,6 +305,8 @@ typedef struct bg_sim_options {
     double atol;     /* 0: 1e-10 */
     double max_step; /* 0: no limit */
     int jacobian;    /* BG_JAC_*: 0 (BG_JAC_COLORED) the default */
+    int kept_max_age; /* BG_JAC_KEPT: steps before the parts are formed again; 0:
+                       * BG_KEPT_MAX_AGE */
 } bg_sim_options;
 
 /* Number of output columns written per sample: outputs, then total stored energy (J) and
@@ -350,8 +358,24 @@ double bg_sim_time(const bg_sim *s);
 long bg_sim_residual_evals(const bg_sim *s);
 
 /* Residual evaluations per Jacobian: the number of column groups with BG_JAC_COLORED, the
- * number of unknowns with IDA's dense difference quotient (0 for NULL or no unknowns). */
+ * number of unknowns with IDA's dense difference quotient, that plus the columns whose dF/dy'
+ * is not trivial with BG_JAC_KEPT (0 for NULL or no unknowns). */
 int bg_sim_jacobian_groups(const bg_sim *s);
+
+/* IDA's counters over all resets (bg_sim_counters). */
+typedef struct bg_sim_counts {
+    long steps;          /* integration steps */
+    long residuals;      /* residual evaluations, as bg_sim_residual_evals */
+    long jacobians;      /* Jacobians formed (each one residual per unknown or group) */
+    long jac_reused;     /* Jacobian requests answered with the kept matrix (BG_JAC_KEEP) */
+    long lin_setups;     /* LU factorisations */
+    long err_test_fails; /* local error test failures */
+    long conv_fails;     /* Newton convergence failures */
+    long restarts;       /* bg_sim_reset and restarts after the model's events */
+} bg_sim_counts;
+
+/* Fill *c with the counters so far. Returns 0 or BG_ERR_ARGUMENT. */
+int bg_sim_counters(const bg_sim *s, bg_sim_counts *c);
 
 /* IDA steps taken so far, over all resets (0 for a model without unknowns or NULL). */
 long bg_sim_steps(const bg_sim *s);

@@ -221,6 +221,9 @@ int bg_build_equations(bg_model *m, char *err, size_t errlen);
  * equations (slot itself included). Returns nonzero when the dependency passes through the
  * time derivative of a storage element in derivative causality (after equations). */
 int bg_reach(const bg_model *m, int slot, char *reach);
+/* Marks in need_eq[0..neqs-1] the equations that the values of the nx expressions x read,
+ * directly or through other equations (after equations). Returns 0 or BG_ERR_NOMEM. */
+int bg_needed_equations(const bg_model *m, bg_expr *const *x, int nx, char *need_eq);
 /* ZCP enumeration (after equations). */
 int bg_find_zcps(bg_model *m, char *err, size_t errlen);
 /* Free analysis results. */
@@ -229,6 +232,9 @@ void bg_clear_analysis(bg_model *m);
 /* Evaluate all equations at (t, y, yp); values in m->vals. Returns 0 or the first failing
  * callback's code. */
 int bg_eval(bg_model *m, double t, const double *y, const double *yp);
+/* bg_eval of only the equations with need_eq[i] != 0 (bg_needed_equations; NULL: all): the
+ * slots those compute are as bg_eval leaves them, the others keep older values. */
+int bg_eval_needed(bg_model *m, double t, const double *y, const double *yp, const char *need_eq);
 /* Value of expression x over the last bg_eval (callbacks included). */
 double bg_eval_expr(bg_model *m, const bg_expr *x, double t);
 /* Residual after bg_eval. */
@@ -260,6 +266,37 @@ int bg_jac_groups(const bg_jac *J);
  * arrays inside J; y and yp are restored. Returns 0 or the failing residual's status. */
 int bg_jac_fill(bg_jac *J, bg_model *m, double t, double cj, double h, double *y, double *yp,
                 const double *r, const double *ewt, double *A);
+
+/* The kept Jacobian (jac_kept.c, BG_JAC_KEPT): dF/dy and dF/dy' formed apart by difference
+ * quotients and recombined as dF/dy + cj dF/dy' for each new cj IDA asks for. */
+typedef struct bg_kept bg_kept;
+/* The residual at (t, y, y') into r (all n unknowns, external states included): 0, > 0
+ * recoverable, < 0 not. */
+typedef int (*bg_kept_res_fn)(void *user, double t, const double *y, const double *yp, double *r);
+/* The parts' storage for the analysed model (its external states included); NULL when out of
+ * memory. Starts without parts (bg_kept_fresh says 1). */
+bg_kept *bg_kept_create(const bg_model *m);
+/* Frees K (may be NULL). */
+void bg_kept_free(bg_kept *K);
+/* Forget the parts (a restart: the discrete variables or the unknowns jumped). */
+void bg_kept_invalidate(bg_kept *K);
+/* Residual evaluations per formation: one per unknown plus one per column whose dF/dy' is
+ * not trivial. */
+int bg_kept_columns(const bg_kept *K);
+/* Nonzero when IDA's request for a matrix at cj must be answered with parts formed afresh:
+ * none kept, they are max_age steps old or more (step: IDA's steps since its last restart),
+ * Newton failed to converge since they were formed (conv_fails: IDA's count), or cj is within
+ * IDA's own factor of the last matrix's, so the request is not for a new cj but IDA's first
+ * after a restart or Newton's after a failure with the matrix it had. */
+int bg_kept_fresh(const bg_kept *K, double cj, long step, long conv_fails, long max_age);
+/* Form both parts at (t, y, y') with residual r there; h is IDA's step and ewt its error
+ * weights (for the increments), step and conv_fails as for bg_kept_fresh. y and yp are
+ * restored. Returns 0 or the failing residual's status (the parts are then not valid). */
+int bg_kept_form(bg_kept *K, bg_kept_res_fn res, void *user, double t, double cj, double h,
+                 double *y, double *yp, const double *r, const double *ewt, long step,
+                 long conv_fails);
+/* A = dF/dy + cj dF/dy' (column-major, leading dimension n) from the parts. */
+void bg_kept_combine(bg_kept *K, double cj, double *A);
 
 /* Initial conditions of storage in derivative causality (initial.c). */
 typedef struct bg_ic bg_ic;

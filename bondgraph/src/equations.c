@@ -1090,6 +1090,31 @@ int bg_reach(const bg_model *m, int slot, char *reach)
     return through_derivative;
 }
 
+int bg_needed_equations(const bg_model *m, bg_expr *const *x, int nx, char *need_eq)
+{
+    int in[MAXIN];
+    char *need = calloc((size_t)m->nvars + 1, 1);
+    if (!need) return BG_ERR_NOMEM;
+    for (int k = 0; k < nx; k++)
+        for (int r = 0; r < bg_expr_nrefs(x[k]); r++)
+            if (bg_expr_ref(x[k], r, NULL) != BG_REF_CB && bg_expr_slot(x[k], r) >= 0)
+                need[bg_expr_slot(x[k], r)] = 1;
+    for (int i = m->neqs - 1; i >= 0; i--) { /* sorted: an equation's inputs come before it */
+        const bg_eq *q = &m->eqs[i];
+        need_eq[i] = need[q->target];
+        if (!need_eq[i]) continue;
+        int n = eq_inputs(m, q, in, MAXIN);
+        if (n >= MAXIN) { /* perhaps more inputs than listed: every equation, to be safe */
+            memset(need_eq, 1, (size_t)m->neqs);
+            break;
+        }
+        for (int j = 0; j < n; j++)
+            if (in[j] >= 0) need[in[j]] = 1;
+    }
+    free(need);
+    return 0;
+}
+
 /* Step 5: which slots have a known time derivative (a derivative-causality storage driven by
  * one without is a second derivative: refused), and which break variables are differential
  * (their derivative reaches an EQ_DERIV equation). */

@@ -18,6 +18,11 @@ static bg_dual cb_eval(void *ctx, int index, double t)
 
 int bg_eval(bg_model *m, double t, const double *y, const double *yp)
 {
+    return bg_eval_needed(m, t, y, yp, NULL);
+}
+
+int bg_eval_needed(bg_model *m, double t, const double *y, const double *yp, const char *need_eq)
+{
     bg_dual *v = m->vals;
     m->cb_failed = 0;
     m->t_now = t;
@@ -30,6 +35,7 @@ int bg_eval(bg_model *m, double t, const double *y, const double *yp)
     for (int k = 0; k < m->ndiscs; k++)
         v[m->discs[k].slot] = (bg_dual){m->discs[k].value, 0};
     for (int i = 0; i < m->neqs; i++) {
+        if (need_eq && !need_eq[i]) continue;
         const bg_eq *q = &m->eqs[i];
         const int *s = m->srcs + q->src0;
         bg_dual r;

@@ -30,6 +30,10 @@ struct bg_sim {
     SUNMatrix A;
     SUNLinearSolver LS;
     bg_jac *jac;      /* grouped difference quotients (NULL: IDA's dense DQ) */
+    bg_kept *kept;    /* BG_JAC_KEPT's parts (NULL: not that method) */
+    long kept_max_age; /* steps before they are formed again */
+    long jac_reused;  /* IDA's matrix requests answered from the kept parts */
+    char *when_eqs;   /* the equations the events' conditions read (NULL: every one) */
     N_Vector ewt;     /* work: IDA's error weights for the Jacobian increments */
     int nroots;       /* the user's root functions (bg_sim_set_roots) */
     bg_root_fn root_fn;
@@ -38,9 +42,8 @@ struct bg_sim {
     int *roots_found; /* model events then the user's functions, after a root */
     long events;      /* model events applied */
     double *outbuf;   /* output columns for the root functions (no allocation in a step) */
-    long steps_before; /* IDA steps before the last reset (IDAReInit zeroes IDA's count) */
-    long res_before;   /* residual evaluations before the last reset */
-    long jac_res;      /* residual evaluations made by the grouped Jacobian */
+    bg_sim_counts before; /* IDA's counters before the last reset (IDAReInit zeroes them) */
+    long jac_res;      /* residual evaluations made by the grouped or kept Jacobian */
     int stop_events;   /* bg_sim_stop_at_events */
 };
 
@@ -54,11 +57,9 @@ static void quiet(int code, const char *module, const char *function, char *msg,
     (void)user;
 }
 
-static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *user)
+static int residual_arrays(void *user, double t, const double *y, const double *dy, double *r)
 {
     bg_model *m = ((bg_sim *)user)->m;
-    const double *y = N_VGetArrayPointer(yy), *dy = N_VGetArrayPointer(yp);
-    double *r = N_VGetArrayPointer(rr);
     int rc = bg_eval(m, t, y, dy);
     bg_residual_from_vals(m, dy, y, r);
     int nm = m->nstates + m->nbreaks, n = nm + m->next;
@@ -70,6 +71,41 @@ static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *use
     if (rc) return rc > 0 ? 1 : -1;
     for (int i = 0; i < n; i++)
         if (!isfinite(r[i])) return 1; /* recoverable: IDA retries with a smaller step */
+    return 0;
+}
+
+static int residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *user)
+{
+    return residual_arrays(user, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp),
+                           N_VGetArrayPointer(rr));
+}
+
+/* IDA's Jacobian with BG_JAC_KEPT: recombined from the kept parts for a new cj, formed afresh
+ * when bg_kept_fresh says so (jac_kept.c). */
+static int jacobian_kept(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr,
+                         SUNMatrix J, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+{
+    (void)t1;
+    (void)t2;
+    (void)t3;
+    bg_sim *s = user;
+    long nst = 0, nnf = 0;
+    IDAGetNumSteps(s->mem, &nst);
+    IDAGetNumNonlinSolvConvFails(s->mem, &nnf);
+    if (!bg_kept_fresh(s->kept, cj, nst, nnf, s->kept_max_age)) {
+        bg_kept_combine(s->kept, cj, SUNDenseMatrix_Data(J));
+        s->jac_reused++;
+        return 0;
+    }
+    double h = 0;
+    IDAGetCurrentStep(s->mem, &h);
+    IDAGetErrWeights(s->mem, s->ewt);
+    s->jac_res += bg_kept_columns(s->kept);
+    int rc = bg_kept_form(s->kept, residual_arrays, s, t, cj, h, N_VGetArrayPointer(yy),
+                          N_VGetArrayPointer(yp), N_VGetArrayPointer(rr),
+                          N_VGetArrayPointer(s->ewt), nst, nnf);
+    if (rc) return rc > 0 ? 1 : -1;
+    bg_kept_combine(s->kept, cj, SUNDenseMatrix_Data(J));
     return 0;
 }
 
@@ -97,7 +133,11 @@ static int roots(realtype t, N_Vector yy, N_Vector yp, realtype *g, void *user)
 {
     bg_sim *s = user;
     bg_model *m = s->m;
-    if (bg_eval(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp)) < 0) return -1;
+    /* IDA evaluates these at every step: without user functions (which read every output
+     * column) only the equations the conditions need */
+    if (bg_eval_needed(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp),
+                       s->nroots ? NULL : s->when_eqs) < 0)
+        return -1;
     for (int k = 0; k < m->nevents; k++)
         g[k] = bg_eval_expr(m, m->events[k].when, t);
     if (!s->nroots) return 0;
@@ -165,6 +205,8 @@ void bg_sim_destroy(bg_sim *s)
     if (!s) return;
     IDAFree(&s->mem);
     bg_jac_free(s->jac);
+    bg_kept_free(s->kept);
+    free(s->when_eqs);
     N_VDestroy(s->ewt);
     free(s->roots_found);
     free(s->user_dir);
@@ -268,9 +310,21 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         }
         return s;
     }
+    if (m->nevents && m->neqs) { /* out of memory here only costs speed: every equation */
+        bg_expr **when = malloc(sizeof *when * (size_t)m->nevents);
+        s->when_eqs = when ? malloc((size_t)m->neqs) : NULL;
+        for (int k = 0; when && k < m->nevents; k++) when[k] = m->events[k].when;
+        if (s->when_eqs && bg_needed_equations(m, when, m->nevents, s->when_eqs)) {
+            free(s->when_eqs);
+            s->when_eqs = NULL;
+        }
+        free(when);
+    }
     int n = s->n;
     if (SUNContext_Create(NULL, &s->ctx)) {
         bg_fail(err, errlen, BG_ERR_SOLVER, m, 0, NULL, "SUNContext_Create failed");
+        free(s->when_eqs);
+        free(s->outbuf);
         free(s);
         return NULL;
     }
@@ -292,7 +346,12 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
             s->jac = NULL;
         }
     }
-    if (!s->y || !s->yp || !s->id || !s->ewt || !s->A || !s->mem) {
+    if (opt->jacobian == BG_JAC_KEPT) {
+        s->kept = bg_kept_create(m);
+        s->kept_max_age = opt->kept_max_age > 0 ? opt->kept_max_age : BG_KEPT_MAX_AGE;
+    }
+    if (!s->y || !s->yp || !s->id || !s->ewt || !s->A || !s->mem ||
+        (opt->jacobian == BG_JAC_KEPT && !s->kept)) {
         bg_fail(err, errlen, BG_ERR_NOMEM, m, 0, NULL, "cannot allocate the IDA solver");
         bg_ic_free(ic);
         bg_sim_destroy(s);
@@ -336,6 +395,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
     if (!s->LS || IDAInit(s->mem, residual, 0.0, s->y, s->yp) ||
         IDASStolerances(s->mem, rtol, atol) || IDASetUserData(s->mem, s) ||
         IDASetLinearSolver(s->mem, s->LS, s->A) || (s->jac && IDASetJacFn(s->mem, jacobian)) ||
+        (s->kept && IDASetJacFn(s->mem, jacobian_kept)) ||
         IDASetId(s->mem, s->id) ||
         IDASetMaxNumSteps(s->mem, 100000) || IDASetErrHandlerFn(s->mem, quiet, NULL) ||
         (opt->max_step > 0 && IDASetMaxStep(s->mem, opt->max_step)) ||
@@ -434,15 +494,43 @@ int bg_sim_reset(bg_sim *s, char *err, size_t errlen)
     return restart(s, err, errlen);
 }
 
+/* IDA's own counters since the last IDAReInit, added to c. */
+static void add_ida_counts(const bg_sim *s, bg_sim_counts *c)
+{
+    long v[7] = {0};
+    if (!s->mem) return;
+    IDAGetNumSteps(s->mem, &v[0]);
+    IDAGetNumResEvals(s->mem, &v[1]);
+    IDAGetNumLinResEvals(s->mem, &v[2]);
+    IDAGetNumJacEvals(s->mem, &v[3]);
+    IDAGetNumLinSolvSetups(s->mem, &v[4]);
+    IDAGetNumErrTestFails(s->mem, &v[5]);
+    IDAGetNumNonlinSolvConvFails(s->mem, &v[6]);
+    c->steps += v[0];
+    c->residuals += v[1] + v[2];
+    c->jacobians += v[3];
+    c->lin_setups += v[4];
+    c->err_test_fails += v[5];
+    c->conv_fails += v[6];
+}
+
+int bg_sim_counters(const bg_sim *s, bg_sim_counts *c)
+{
+    if (!s || !c) return BG_ERR_ARGUMENT;
+    *c = s->before;
+    add_ida_counts(s, c);
+    c->residuals += s->jac_res;
+    c->jacobians -= s->jac_reused; /* IDA counts every matrix it asked for */
+    c->jac_reused = s->jac_reused;
+    return 0;
+}
+
 static int restart(bg_sim *s, char *err, size_t errlen)
 {
     if (s->n == 0) return 0;
-    long n = 0, nre = 0, nrl = 0;
-    IDAGetNumSteps(s->mem, &n);
-    IDAGetNumResEvals(s->mem, &nre);
-    IDAGetNumLinResEvals(s->mem, &nrl);
-    s->steps_before += n;
-    s->res_before += nre + nrl;
+    add_ida_counts(s, &s->before);
+    s->before.restarts++;
+    bg_kept_invalidate(s->kept); /* the discrete variables or the unknowns jumped */
     if (IDAReInit(s->mem, s->t, s->y, s->yp))
         return bg_fail(err, errlen, BG_ERR_SOLVER, s->m, 0, NULL, "IDAReInit failed");
     return calc_ic(s, 1e-6 * fmax(1.0, fabs(s->t)), err, errlen);
@@ -523,19 +611,14 @@ double bg_sim_discrete(const bg_sim *s, const char *name)
 
 long bg_sim_residual_evals(const bg_sim *s)
 {
-    if (!s) return 0;
-    long nre = 0, nrl = 0;
-    if (s->mem) {
-        IDAGetNumResEvals(s->mem, &nre);
-        IDAGetNumLinResEvals(s->mem, &nrl);
-    }
-    return s->res_before + nre + nrl + s->jac_res;
+    bg_sim_counts c;
+    return bg_sim_counters(s, &c) ? 0 : c.residuals;
 }
 
 int bg_sim_jacobian_groups(const bg_sim *s)
 {
     if (!s) return 0;
-    return s->jac ? bg_jac_groups(s->jac) : s->n;
+    return s->jac ? bg_jac_groups(s->jac) : s->kept ? bg_kept_columns(s->kept) : s->n;
 }
 
 double bg_sim_time(const bg_sim *s)
@@ -545,9 +628,8 @@ double bg_sim_time(const bg_sim *s)
 
 long bg_sim_steps(const bg_sim *s)
 {
-    long n = 0;
-    if (s && s->mem) IDAGetNumSteps(s->mem, &n);
-    return s ? s->steps_before + n : 0;
+    bg_sim_counts c;
+    return bg_sim_counters(s, &c) ? 0 : c.steps;
 }
 
 int bg_sim_state(const bg_sim *s, double *y, double *yp)

@@ -51,7 +51,7 @@ typedef struct bge_engine {
     double c_t, *c_y;
     sim_controls c;
     double *ybuf, *outbuf;
-    long steps_seen, res_seen;
+    bg_sim_counts seen; /* the solver's counters already harvested */
 } bge_engine;
 
 /* Load e->model_path with the scene's parameters by the graph's names; fills e->m and the

@@ -223,7 +223,10 @@ static int bge_start(bge_engine *e, scn_error *err)
     e->c_valid = 0;
     e->starting = 1;
     bg_sim_options opt = {.t_end = 0, .dt_out = 1.0 / sim->scene.output.rate, .rtol = so->rtol,
-                          .atol = so->atol, .max_step = so->max_step, .jacobian = BG_JAC_DENSE_DQ};
+                          .atol = so->atol, .max_step = so->max_step,
+                          /* solver.jacobian: difference is IDA's own, formed at each request */
+                          .jacobian = so->jacobian == SCENE_JACOBIAN_DIFFERENCE ? BG_JAC_DENSE_DQ
+                                                                               : BG_JAC_KEPT};
     e->s = bg_sim_create(e->m, &opt, msg, sizeof msg);
     if (!e->s) return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     bg_sim_stop_at_events(e->s, 1);
@@ -238,7 +241,7 @@ static int bge_start(bge_engine *e, scn_error *err)
         bg_sim_set_roots(e->s, e->nroots - SIM_NROOTS, dir, bge_roots, e, msg, sizeof msg))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     for (int a = 0; a < 2; a++) e->graph_mode[a] = (int)lround(bg_sim_discrete(e->s, a ? "el_mode" : "az_mode"));
-    e->steps_seen = e->res_seen = 0;
+    memset(&e->seen, 0, sizeof e->seen);
     e->starting = 0;
     return SCN_OK;
 }
@@ -403,11 +406,15 @@ static int bge_energy(void *self, scn_energy *out)
 static void bge_harvest(void *self, scn_stats *acc)
 {
     bge_engine *e = self;
-    long st = bg_sim_steps(e->s), re = bg_sim_residual_evals(e->s);
-    acc->steps += st - e->steps_seen;
-    acc->rhs_evals += re - e->res_seen;
-    e->steps_seen = st;
-    e->res_seen = re;
+    bg_sim_counts c, *o = &e->seen;
+    if (bg_sim_counters(e->s, &c)) return;
+    acc->steps += c.steps - o->steps;
+    acc->rhs_evals += c.residuals - o->residuals;
+    acc->jac_evals += c.jacobians - o->jacobians;
+    acc->lin_setups += c.lin_setups - o->lin_setups;
+    acc->err_test_fails += c.err_test_fails - o->err_test_fails;
+    acc->nonlin_conv_fails += c.conv_fails - o->conv_fails;
+    *o = c;
 }
 
 static srv_mode bge_wanted_mode(void *self, int a)

@@ -3,6 +3,9 @@
 scansim_add_test(NAME validate_tumble SOURCES validate_tumble.c LIBS scansim_capi)
 target_include_directories(validate_tumble PRIVATE ${PROJECT_SOURCE_DIR}) # tests/test_rotations.h
 scansim_add_test(NAME validate_bondgraph_limits SOURCES validate_bondgraph_limits.c LIBS scansim_capi)
+# the bond-graph engine's kept Jacobian against its difference quotients and a tighter reference
+scansim_add_test(NAME validate_bg_kept_jacobian SOURCES validate_bg_kept_jacobian.c LIBS scansim_capi)
+target_compile_definitions(validate_bg_kept_jacobian PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # scansim validate end to end: each scene on both engines, exit 0 only when every signal group
 # is within its tolerance and the events agree within 1 ms.
 foreach(s servo-step maneuver-hold)
