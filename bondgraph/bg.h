@@ -346,6 +346,17 @@ int bg_sim_advance(bg_sim *s, double t_out, char *err, size_t errlen);
 /* All output columns (bg_model_output_count of them) at the current time. Returns 0 or < 0. */
 int bg_sim_outputs(bg_sim *s, double *out);
 
+/* Select the output columns bg_sim_outputs_selected gives: cols[0..n-1] in
+ * bg_model_output_count's numbering. It then evaluates only the equations those columns read
+ * (every one if E_stored or P_dissipated is among them). Returns 0 or < 0 (BG_ERR_ARGUMENT: a
+ * column out of range; BG_ERR_NOMEM). */
+int bg_sim_select_outputs(bg_sim *s, const int *cols, int n);
+
+/* The selected output columns at the current time into out (bg_model_output_count entries;
+ * the others are left as they are, unless E_stored or P_dissipated is selected: then every
+ * column, as without a selection, as bg_sim_outputs). Returns 0 or < 0. */
+int bg_sim_outputs_selected(bg_sim *s, double *out);
+
 /* Restart the integrator at the current time with new consistent initial values, after a
  * C callback changed discontinuously (a mode switch). Returns 0 or < 0. */
 int bg_sim_reset(bg_sim *s, char *err, size_t errlen);

@@ -14,9 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "bondgraph/src/linsol.h"
 #include "numerics/num_nvector.h"
 
 struct bg_sim {
@@ -34,6 +34,8 @@ struct bg_sim {
     long kept_max_age; /* steps before they are formed again */
     long jac_reused;  /* IDA's matrix requests answered from the kept parts */
     char *when_eqs;   /* the equations the events' conditions read (NULL: every one) */
+    char *sel_cols;   /* bg_sim_select_outputs: the selected output columns (NULL: none) */
+    char *sel_eqs;    /* the equations they read (NULL: every one) */
     N_Vector ewt;     /* work: IDA's error weights for the Jacobian increments */
     int nroots;       /* the user's root functions (bg_sim_set_roots) */
     bg_root_fn root_fn;
@@ -207,6 +209,8 @@ void bg_sim_destroy(bg_sim *s)
     bg_jac_free(s->jac);
     bg_kept_free(s->kept);
     free(s->when_eqs);
+    free(s->sel_cols);
+    free(s->sel_eqs);
     N_VDestroy(s->ewt);
     free(s->roots_found);
     free(s->user_dir);
@@ -391,7 +395,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         bg_sim_destroy(s);
         return NULL;
     }
-    s->LS = SUNLinSol_Dense(s->y, s->A, s->ctx);
+    s->LS = bg_linsol_dense(n, s->ctx); /* SUNLinSol_Dense's loops, compiled (linsol.c) */
     if (!s->LS || IDAInit(s->mem, residual, 0.0, s->y, s->yp) ||
         IDASStolerances(s->mem, rtol, atol) || IDASetUserData(s->mem, s) ||
         IDASetLinearSolver(s->mem, s->LS, s->A) || (s->jac && IDASetJacFn(s->mem, jacobian)) ||
@@ -485,6 +489,57 @@ int bg_sim_outputs(bg_sim *s, double *out)
     const double *YP = s->n ? N_VGetArrayPointer(s->yp) : NULL;
     if (bg_eval(s->m, s->t, Y, YP) < 0) return BG_ERR_CALLBACK;
     bg_outputs_from_vals(s->m, s->t, out);
+    return 0;
+}
+
+int bg_sim_select_outputs(bg_sim *s, const int *cols, int n)
+{
+    if (!s || n < 0 || (n > 0 && !cols)) return BG_ERR_ARGUMENT;
+    const bg_model *m = s->m;
+    const int ncol = m->noutputs + 2;
+    char *sel = calloc((size_t)ncol, 1), *eqs = malloc((size_t)m->neqs + 1);
+    bg_expr **x = malloc(sizeof *x * ((size_t)n + 1));
+    int rc = sel && eqs && x ? 0 : BG_ERR_NOMEM, nx = 0, all = 0;
+    for (int k = 0; k < n && !rc; k++) {
+        const int c = cols[k];
+        if (c < 0 || c >= ncol) {
+            rc = BG_ERR_ARGUMENT;
+        } else if (c >= m->noutputs) { /* energy, dissipation: every element's variables */
+            sel[c] = 1;
+            all = 1;
+        } else if (!sel[c]) {
+            sel[c] = 1;
+            x[nx++] = m->outputs[c].x;
+        }
+    }
+    if (!rc && !all) rc = bg_needed_equations(m, x, nx, eqs);
+    free(x);
+    if (rc) {
+        free(sel);
+        free(eqs);
+        return rc;
+    }
+    if (all) {
+        free(eqs);
+        eqs = NULL;
+    }
+    free(s->sel_cols);
+    free(s->sel_eqs);
+    s->sel_cols = sel;
+    s->sel_eqs = eqs;
+    return 0;
+}
+
+int bg_sim_outputs_selected(bg_sim *s, double *out)
+{
+    if (!s || !out) return BG_ERR_ARGUMENT;
+    if (!s->sel_cols || !s->sel_eqs) return bg_sim_outputs(s, out);
+    bg_model *m = s->m;
+    const double *Y = s->n ? N_VGetArrayPointer(s->y) : NULL;
+    const double *YP = s->n ? N_VGetArrayPointer(s->yp) : NULL;
+    if (bg_eval_needed(m, s->t, Y, YP, s->sel_eqs) < 0) return BG_ERR_CALLBACK;
+    for (int o = 0; o < m->noutputs; o++)
+        if (s->sel_cols[o]) out[o] = bg_eval_expr(m, m->outputs[o].x, s->t);
     return 0;
 }
 

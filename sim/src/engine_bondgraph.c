@@ -230,6 +230,13 @@ static int bge_start(bge_engine *e, scn_error *err)
     e->s = bg_sim_create(e->m, &opt, msg, sizeof msg);
     if (!e->s) return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     bg_sim_stop_at_events(e->s, 1);
+    /* the samples, the mode decisions and switches read these columns only: at each output
+     * sample the graph's other equations are not evaluated (the energy takes them all) */
+    int cols[BGE_NCOL], nc = 0;
+    for (int k = 0; k < BGE_NCOL; k++)
+        if (k != BGE_COL_E_STORED && k != BGE_COL_P_DISS) cols[nc++] = e->col[k];
+    if (bg_sim_select_outputs(e->s, cols, nc))
+        return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, NULL, "out of memory");
     int rc = bge_rest_servos(e, err);
     if (rc) return rc;
     e->starting = !!e->sim->mission; /* the restart before the first step is the real start */
@@ -346,10 +353,11 @@ static void bge_physical_now(void *self, double *phys, double *xc)
     memcpy(xc, e->ybuf + e->n_model, (size_t)e->nxc * sizeof *xc);
 }
 
-/* The output columns and the controls at the present time. */
-static int bge_now(bge_engine *e, const sim_controls **c, double *phys)
+/* The output columns (every one with all, else those of bge_locate but the energy's) and the
+ * controls at the present time. */
+static int bge_now(bge_engine *e, const sim_controls **c, double *phys, int all)
 {
-    if (bg_sim_outputs(e->s, e->outbuf)) return SCN_ERR_SOLVER;
+    if ((all ? bg_sim_outputs : bg_sim_outputs_selected)(e->s, e->outbuf)) return SCN_ERR_SOLVER;
     bg_sim_state(e->s, e->ybuf, NULL);
     *c = bge_controls_at(e, bg_sim_time(e->s), e->ybuf);
     bge_physical(e, e->ybuf, phys);
@@ -367,7 +375,7 @@ static int bge_sample(void *self, double t, scn_sensors *o)
     }
     const sim_controls *c;
     double phys[PLANT_NY];
-    if (bge_now(e, &c, phys)) return SCN_ERR_SOLVER;
+    if (bge_now(e, &c, phys, 0)) return SCN_ERR_SOLVER;
     sim_controls_sensors(e->sim, t, phys, c, o);
     const double *v = e->outbuf;
     o->alpha_tach = v[e->col[BGE_COL_ALPHA_TACH]];
@@ -395,7 +403,7 @@ static int bge_energy(void *self, scn_energy *out)
     const sim_controls *c;
     double phys[PLANT_NY];
     memset(out, 0, sizeof *out);
-    if (bge_now(e, &c, phys)) return SCN_ERR_SOLVER;
+    if (bge_now(e, &c, phys, 1)) return SCN_ERR_SOLVER;
     out->servo_stored = bge_servo_stored(e);
     out->kinetic = e->outbuf[e->col[BGE_COL_E_STORED]] - out->servo_stored;
     out->potential = bge_potential(e, phys);
@@ -423,7 +431,7 @@ static srv_mode bge_wanted_mode(void *self, int a)
     const srv_mode m = e->sim->disc.mode[a];
     const sim_controls *c;
     double phys[PLANT_NY];
-    if (m == SRV_MODE_EXTERNAL || bge_now(e, &c, phys)) return m;
+    if (m == SRV_MODE_EXTERNAL || bge_now(e, &c, phys, 0)) return m;
     const srv_params *p = a ? &e->sim->scene.servo.elevation : &e->sim->scene.servo.azimuth;
     const double rd = fabs(e->outbuf[e->col[a ? BGE_COL_EL_RATE_D : BGE_COL_AZ_RATE_D]]);
     const double lim = e->outbuf[e->col[a ? BGE_COL_EL_LIM : BGE_COL_AZ_LIM]];
@@ -440,7 +448,7 @@ static int bge_switch_mode(void *self, int a, srv_mode want)
     if (e->graph_mode[a] != (int)want) { /* the graph's own event did not do it: do it here */
         const sim_controls *c;
         double phys[PLANT_NY];
-        if (bge_now(e, &c, phys)) return 0;
+        if (bge_now(e, &c, phys, 0)) return 0;
         const double *v = e->outbuf;
         const double u = v[e->col[a ? BGE_COL_U_EL : BGE_COL_U_AZ]];
         const char *ax = a ? "el" : "az";

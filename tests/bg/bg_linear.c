@@ -1,7 +1,9 @@
 #define _DEFAULT_SOURCE /* M_PI */
 /* Linear circuits and drives against their closed-form solutions: the series RLC step
  * response and a DC motor with load (GY), both x' = A x + b with 2 states, solved exactly as
- * x(t) = x_ss + exp(A t) (x0 - x_ss) with the closed-form 2x2 matrix exponential. */
+ * x(t) = x_ss + exp(A t) (x0 - x_ss) with the closed-form 2x2 matrix exponential. The DC motor
+ * also with the kept Jacobian (BG_JAC_KEPT) against the same closed form, and its selected
+ * output columns (bg_sim_select_outputs) against every column. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -151,12 +153,63 @@ static void dc_motor_with_load(void **state)
     bg_model_destroy(m);
 }
 
+/* The DC motor stepped with the kept Jacobian: the closed form as above, fewer Jacobians than
+ * IDA's own needs; then the selected columns equal bg_sim_outputs' and the others are left. */
+static void dc_motor_kept_jacobian_and_selected_outputs(void **state)
+{
+    (void)state;
+    const double V = 24, Ra = 1.2, La = 2.0e-3, K = 0.12, J = 6.0e-5 + 4.0e-4, b = 2.0e-5,
+                 TL = 0.05;
+    const double A[2][2] = {{-Ra / La, -K / J}, {K / La, -b / J}}, bb[2] = {V, -TL}, x0[2] = {0, 0};
+    bg_model *m = bgt_load("dc_motor");
+    assert_non_null(m);
+    char err[512];
+    long jacobians[2] = {0, 0};
+    for (int k = 0; k < 2; k++) {
+        bg_sim_options o = {.t_end = 0.2, .rtol = 1e-10, .atol = 1e-12,
+                            .jacobian = k ? BG_JAC_DENSE_DQ : BG_JAC_KEPT};
+        bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
+        assert_non_null(s);
+        double ei = 0, imax = 0, out[5];
+        for (int i = 1; i <= 200; i++) {
+            assert_int_equal(bg_sim_advance(s, 1e-3 * i, err, sizeof err), 0);
+            assert_int_equal(bg_sim_outputs(s, out), 0);
+            double x[2];
+            affine2(A, bb, x0, bg_sim_time(s), x);
+            ei = fmax(ei, fabs(out[0] - x[0] / La));
+            imax = fmax(imax, fabs(x[0] / La));
+        }
+        assert_true(ei / imax < 1e-7);
+        bg_sim_counts c;
+        assert_int_equal(bg_sim_counters(s, &c), 0);
+        assert_int_equal(c.steps, bg_sim_steps(s));
+        assert_int_equal(c.residuals, bg_sim_residual_evals(s));
+        jacobians[k] = c.jacobians;
+        printf("DC motor, %s Jacobian: max |i - exact| / max|i| = %.2e, %ld steps, %ld "
+               "residuals, %ld Jacobians (%ld requests answered from the kept one)\n",
+               k ? "IDA's" : "kept", ei / imax, c.steps, c.residuals, c.jacobians, c.jac_reused);
+        if (k == 0) { /* selected columns: f(La) and e(bK) of f(La), f(Jr), e(bK), E, P */
+            const int cols[2] = {0, 2}, bad[1] = {5};
+            assert_int_equal(bg_sim_select_outputs(s, bad, 1), BG_ERR_ARGUMENT);
+            assert_int_equal(bg_sim_select_outputs(s, cols, 2), 0);
+            double sel[5] = {-1, -1, -1, -1, -1};
+            assert_int_equal(bg_sim_outputs_selected(s, sel), 0);
+            assert_true(sel[0] == out[0] && sel[2] == out[2]);
+            assert_true(sel[1] == -1 && sel[3] == -1 && sel[4] == -1);
+        }
+        bg_sim_destroy(s);
+    }
+    assert_true(jacobians[0] < jacobians[1]);
+    bg_model_destroy(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(rlc_step_response),
         cmocka_unit_test(rlc_sine_response),
         cmocka_unit_test(dc_motor_with_load),
+        cmocka_unit_test(dc_motor_kept_jacobian_and_selected_outputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
