@@ -10,7 +10,11 @@ function(scansim_add_test)
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(${T_NAME} PRIVATE
     SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SCANSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  add_test(NAME ${T_NAME} COMMAND ${T_NAME} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # Each test in a directory of its own: tests of one folder that write files of the same name
+  # (alone0.png, ...) run at once under ctest -j and would read each other's.
+  set(wd ${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}.d)
+  file(MAKE_DIRECTORY ${wd})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} WORKING_DIRECTORY ${wd})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
