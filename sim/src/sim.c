@@ -177,6 +177,19 @@ static int sync_modes(scn_sim *sim)
     return 0;
 }
 
+/* End the run exactly at the output sample tout, just delivered: the state there and a fresh
+ * start from it, so that a later run_until neither loses a root nor replays samples. Returns
+ * rc, or SCN_ERR_SOLVER if the engine cannot go back to tout. */
+static int stop_at_sample(scn_sim *sim, double tout, double dt, int rc)
+{
+    if (sim->ops->rewind(sim->engine, tout) != 0) return SCN_ERR_SOLVER;
+    sim->t = tout;
+    sim->need_restart = 1;
+    sim->output_index++;
+    sim->next_output = sim->output_index * dt;
+    return rc;
+}
+
 /* Deliver every output sample up to t_reached to the results and the observer. Samples
  * inside the step just taken come from the engine's dense output. */
 static int emit_outputs_until(scn_sim *sim, double t_reached)
@@ -199,16 +212,17 @@ static int emit_outputs_until(scn_sim *sim, double t_reached)
                 sim->in_callback--;
             }
             if (stop) {
-                /* stop exactly at this sample: the state there, and a fresh start from it,
-                 * so a later run_until neither loses a root nor replays samples */
-                if (sim->ops->rewind(sim->engine, tout) != 0) return SCN_ERR_SOLVER;
-                sim->t = tout;
-                sim->need_restart = 1;
-                sim->output_index++;
-                sim->next_output = sim->output_index * dt;
                 snprintf(sim->message, sizeof sim->message, "the observer stopped the run at t = %.9g s", tout);
-                return SCN_ERR_CALLBACK;
+                return stop_at_sample(sim, tout, dt, SCN_ERR_CALLBACK);
             }
+        }
+        /* A smooth run may take one integrator step over millions of samples: a stop request
+         * (a signal) is honoured here too, at the sample just delivered, when the step goes on
+         * beyond it, not only between steps. The request is used up, as in scn_sim_run_until. */
+        if (sim->stop_requested && tout < t_reached - slack) {
+            sim->stop_requested = 0;
+            snprintf(sim->message, sizeof sim->message, "stopped on request at t = %.9g s", tout);
+            return stop_at_sample(sim, tout, dt, SCN_ERR_INTERRUPTED);
         }
         sim->output_index++;
         sim->next_output = sim->output_index * dt;
@@ -266,7 +280,7 @@ int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err)
             break;
         }
         rc = emit_outputs_until(sim, t_reached);
-        if (rc) break; /* an observer stop left the state at its sample time */
+        if (rc) break; /* an observer stop or a stop request left the state at its sample time */
         sim->t = t_reached;
         if (flag == SIM_STEP_ROOT) {
             rc = apply_mode_switches(sim, roots);

@@ -353,6 +353,38 @@ static int stop_requested_inside(fixture *f)
     if (scn_sim_run_until(f->sim, 0.05, NULL) || scn_sim_time(f->sim) != 0.05) return 1;
     return rc;
 }
+/* The same inside one integrator step that spans many output samples (servo-step at rest
+ * before its step at 0.05 s, sampled at 100 kHz): the run ends at the sample the request came
+ * from, not at the end of the step, and the next call delivers the following samples once. */
+typedef struct long_step {
+    scn_sim *sim;
+    double t_request, t_last;
+    int replayed;
+} long_step;
+static int observer_requests_stop_once(const scn_sensors *s, void *ud)
+{
+    long_step *ls = ud;
+    if (s->t <= ls->t_last) ls->replayed = 1;
+    ls->t_last = s->t;
+    if (s->t >= 0.005 && ls->t_request < 0) {
+        ls->t_request = s->t;
+        scn_sim_request_stop(ls->sim);
+    }
+    return 0;
+}
+static int stop_requested_inside_a_long_step(fixture *f)
+{
+    scn_scene_set_text(f->scene, "output.rate", "1e5", NULL);
+    scn_sim_destroy(f->sim);
+    f->sim = scn_sim_create(f->scene, NULL);
+    if (!f->sim) return 1;
+    long_step ls = {.sim = f->sim, .t_request = -1, .t_last = -1};
+    scn_sim_set_observer(f->sim, observer_requests_stop_once, &ls);
+    int rc = scn_sim_run_until(f->sim, 0.04, &f->err);
+    if (ls.t_request < 0 || scn_sim_time(f->sim) != ls.t_request) return 1;
+    if (scn_sim_run_until(f->sim, 0.04, NULL) || scn_sim_time(f->sim) != 0.04 || ls.replayed) return 1;
+    return rc;
+}
 static int stop_requested_before_run(fixture *f)
 {
     scn_sim_request_stop(f->sim);
@@ -487,6 +519,7 @@ static const misuse table[] = {
     {"changes from the listener of set_controller", calls_in_listener_of_set_controller, 0},
     {"observer removed from inside", observer_removed_inside, 0},
     {"stop requested from an observer", stop_requested_inside, SCN_ERR_INTERRUPTED},
+    {"stop requested from an observer inside a long step", stop_requested_inside_a_long_step, SCN_ERR_INTERRUPTED},
     {"stop requested before the run", stop_requested_before_run, SCN_ERR_INTERRUPTED},
 };
 

@@ -307,14 +307,16 @@ SCN_API void scn_sim_destroy(scn_sim *sim);
  * sample's time, and a later call goes on from there as if never stopped; a controller that
  * returns a non-finite command stops the run the same way, naming the axis and the time),
  * SCN_ERR_INTERRUPTED (scn_sim_request_stop: stopped between two steps at the time reached,
- * every output up to it delivered; a later call goes on), SCN_ERR_IO (a results file could
+ * or at the output sample just delivered when one step spans many samples, every output up to
+ * it delivered; a later call goes on), SCN_ERR_IO (a results file could
  * not be written), SCN_ERR_STATE (called from its own callback, or after a failure),
  * SCN_ERR_ARGUMENT (sim NULL, t_end not finite or before the present time);
  * err (may be NULL) says what and when. */
 SCN_API int scn_sim_run_until(scn_sim *sim, double t_end, scn_error *err);
 
-/* Ask a running (or the next) scn_sim_run_until to stop before its next integrator step; it
- * returns SCN_ERR_INTERRUPTED and the request is used up. Async-signal-safe: it only sets a
+/* Ask a running (or the next) scn_sim_run_until to stop before its next integrator step, or
+ * at its next output sample if that comes first (a smooth run's one step may cover millions of
+ * samples); it returns SCN_ERR_INTERRUPTED and the request is used up. Async-signal-safe: it only sets a
  * volatile sig_atomic_t flag, so a SIGINT/SIGTERM handler may call it (apps/cmd_run.c does).
  * Returns 0 or SCN_ERR_ARGUMENT for NULL. */
 SCN_API int scn_sim_request_stop(scn_sim *sim);
