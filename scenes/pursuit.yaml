@@ -1,7 +1,9 @@
 # The paper's scenario (section VI, figure 12): the aircraft flies level at 5 km and 250 m/s
 # north while the scanner searches; a target 45 km ahead, 8 km to the right and 500 m lower
 # flies south at 228 m/s. The radar detects it, the scanner tracks it, the aircraft turns to it
-# and closes to the shooting distance, fires, and breaks away keeping it in the radar field.
+# and closes to the shooting distance, fires, and breaks away keeping it in the radar field
+# while it can: the head-on pass takes it out of the field of regard about a second later, and
+# the aircraft orbits in wide circles while the scanner searches (the ORBIT phase to 110 s).
 scene: pursuit
 description: search, detect, track, pursue, shoot and break away (the paper's figures 13 and 14)
 until: 110
