@@ -378,7 +378,7 @@ typedef struct bg_sim_counts {
     long steps;          /* integration steps */
     long residuals;      /* residual evaluations, as bg_sim_residual_evals */
     long jacobians;      /* Jacobians formed (each one residual per unknown or group) */
-    long jac_reused;     /* Jacobian requests answered with the kept matrix (BG_JAC_KEEP) */
+    long jac_reused;     /* Jacobian requests answered with the kept parts (BG_JAC_KEPT) */
     long lin_setups;     /* LU factorisations */
     long err_test_fails; /* local error test failures */
     long conv_fails;     /* Newton convergence failures */
