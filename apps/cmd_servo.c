@@ -332,8 +332,13 @@ static int cmd_step(int argc, char **argv)
         const double *y = d.cols[velocity ? 5 : 3];
         srv_step_metrics m;
         srv_step_metrics_compute(d.cols[0], y, d.cols[7], d.n, 0.0, 0.0, deg, &m);
-        printf("overshoot_pct=%.4f\nsettling_s=%.4f\nrise_s=%.4f\npeak_current_a=%.4f\n",
-               m.overshoot_pct, m.settling_s, m.rise_s, m.peak_abs);
+        printf("overshoot_pct=%.4f\n", m.overshoot_pct);
+        /* NaN: the response never entered the band for good, or never reached 90 % */
+        if (isnan(m.settling_s)) printf("settling_s=not settled (within 2 %% by t = %g s)\n", t_end);
+        else printf("settling_s=%.4f\n", m.settling_s);
+        if (isnan(m.rise_s)) printf("rise_s=not reached (90 %% by t = %g s)\n", t_end);
+        else printf("rise_s=%.4f\n", m.rise_s);
+        printf("peak_current_a=%.4f\n", m.peak_abs);
         rnd_series s_ang[2] = {{velocity ? "rate demand" : "demand", d.cols[velocity ? 4 : 2]},
                                {velocity ? "rate (tachometer)" : "load angle", y}};
         rnd_series s_u[1] = {{"u", d.cols[6]}};

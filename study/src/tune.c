@@ -96,7 +96,13 @@ static int evaluate_point(tuner *tn, const double *x, double *fig, double *cost,
         *cost = FAILED_COST;
         for (int c = 0; c < t->nconstraints; c++) g[c] = FAILED_VIOLATION;
         *viol = FAILED_VIOLATION;
-        if (!status) snprintf(msg, len, "the cost is not a finite number");
+        if (!status) { /* name the figure: a step that did not settle has settling_s NaN */
+            const char *bad = "";
+            for (int c = 0; c < t->ncost && !bad[0]; c++)
+                if (!isfinite(fig[tn->off[t->cost[c].judge] + t->cost[c].figure])) bad = t->cost[c].text;
+            snprintf(msg, len, "the cost is not a finite number%s%s%s", bad[0] ? " (" : "", bad,
+                     bad[0] ? " is not a number: not settled, not reached or not computed)" : "");
+        }
         return status ? status : SCN_ERR_INTERNAL;
     }
     return 0;

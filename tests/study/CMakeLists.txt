@@ -6,6 +6,8 @@ add_test(NAME sweep_kill_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_k
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill)
 set_tests_properties(sweep_kill_resume PROPERTIES TIMEOUT 60)
 scansim_add_test(NAME tune_closed_form SOURCES tune_closed_form.c LIBS scansim_study TIMEOUT 60)
+# a step that never settles: settling_s NaN fails its constraint
+scansim_add_test(NAME tune_not_settled SOURCES tune_not_settled.c LIBS scansim_study TIMEOUT 60)
 # A real tuning run (65 evaluations of five judges): the slowest test of the module.
 scansim_add_test(NAME tune_real SOURCES tune_real.c LIBS scansim_study TIMEOUT 300)
 if(SCANSIM_HAVE_MPI)
