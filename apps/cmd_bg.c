@@ -55,8 +55,8 @@ static const struct {
      "values by IDACalcIC). Writes DIR/bg.csv (column t, one column per output named as in the\n"
      "file, E_stored in J and P_dissipated in W, one row every D seconds, default T/1000) and\n"
      "DIR/bg.png (the outputs over time). DIR defaults to out/bg; R and A default to 1e-8 and\n"
-     "1e-10. --input holds the C callback cb(NAME) of the file at VALUE (a model's inputs,\n"
-     "e.g. --input theta_d=0.0873 for servo_axis.yaml).\n"},
+     "1e-10 (R in [1e-13, 1), A > 0, D in (0, T]). --input holds the C callback cb(NAME) of\n"
+     "the file at VALUE (a model's inputs, e.g. --input theta_d=0.0873 for servo_axis.yaml).\n"},
 };
 
 /* Prints the help of subcommand sub to stdout and returns 1, or returns 0 if there is none. */
@@ -78,6 +78,10 @@ static int wants_help(int argc, char **argv)
 }
 
 #define MAXSET 64
+
+/* The smallest --rtol: some 500 times double's rounding unit (2.2e-16); IDA's error test
+ * cannot be met below that. */
+#define BG_CLI_RTOL_MIN 1e-13
 
 /* Parameter overrides from --set NAME=VALUE options. */
 typedef struct overrides {
@@ -196,9 +200,12 @@ static int write_output_units(const char *csvpath, const char *const *names, int
     for (int c = 0; c < ncols; c++) {
         const char *nm = names[c];
         cols[c] = (rnd_csv_column){nm, "SI", "an output expression, in the SI unit of what it computes"};
-        size_t len = strlen(nm);
+        /* k(NAME) alone: the name between the parentheses holds no operator or parenthesis
+         * (e(R1) is an effort; e(R1)*f(R1) is an expression) */
+        size_t len = strlen(nm), inner = len > 3 ? len - 3 : 0;
         for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
-            if (!strncmp(nm, kinds[k].prefix, 2) && nm[len - 1] == ')' && !strpbrk(nm + 2, "()+-*/^ "))
+            if (len > 3 && !strncmp(nm, kinds[k].prefix, 2) && nm[len - 1] == ')' &&
+                strcspn(nm + 2, "()+-*/^ ") >= inner)
                 cols[c].unit = kinds[k].unit, cols[c].description = kinds[k].what;
         if (c == 0) cols[c] = (rnd_csv_column){nm, "s", "time"};
         else if (!strcmp(nm, "E_stored")) cols[c] = (rnd_csv_column){nm, "J", "energy stored in the C and I elements"};
@@ -214,6 +221,7 @@ static int simulate(const char *path, int argc, char **argv)
     bg_sim_options opt = {0};
     overrides set = {0}, inputs = {0};
     const char *dir = "out/bg";
+    int given_rtol = 0, given_atol = 0, given_dt = 0;
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
         if (i + 1 >= argc) {
@@ -237,11 +245,11 @@ static int simulate(const char *path, int argc, char **argv)
         if (!strcmp(a, "--until"))
             opt.t_end = v;
         else if (!strcmp(a, "--rtol"))
-            opt.rtol = v;
+            opt.rtol = v, given_rtol = 1;
         else if (!strcmp(a, "--atol"))
-            opt.atol = v;
+            opt.atol = v, given_atol = 1;
         else if (!strcmp(a, "--dt"))
-            opt.dt_out = v;
+            opt.dt_out = v, given_dt = 1;
         else if (!strcmp(a, "--out"))
             dir = argv[i + 1];
         else {
@@ -250,8 +258,23 @@ static int simulate(const char *path, int argc, char **argv)
         }
         i++;
     }
-    if (!(opt.t_end > 0)) {
-        fprintf(stderr, "scansim bg simulate: --until T (s, > 0) is required\n");
+    if (!(opt.t_end > 0 && opt.t_end <= 1e9)) {
+        fprintf(stderr, "scansim bg simulate: --until T (s, 0 < T <= 1e9) is required\n");
+        return 2;
+    }
+    /* what IDA can honour (0 in bg_sim_options means the default: never pass it on) */
+    if (given_rtol && !(opt.rtol >= BG_CLI_RTOL_MIN && opt.rtol < 1)) {
+        fprintf(stderr, "scansim bg simulate: --rtol %g: must be in [%g, 1) (default 1e-8; below %g it is "
+                        "under the arithmetic's rounding)\n", opt.rtol, BG_CLI_RTOL_MIN, BG_CLI_RTOL_MIN);
+        return 2;
+    }
+    if (given_atol && !(opt.atol > 0 && opt.atol < 1e300)) {
+        fprintf(stderr, "scansim bg simulate: --atol %g: must be > 0 (default 1e-10)\n", opt.atol);
+        return 2;
+    }
+    if (given_dt && !(opt.dt_out > 0 && opt.dt_out <= opt.t_end)) {
+        fprintf(stderr, "scansim bg simulate: --dt %g: must be in (0, T] with T = --until %g (default T/1000)\n",
+                opt.dt_out, opt.t_end);
         return 2;
     }
     bg_model *m = load(path, &set, &inputs);
