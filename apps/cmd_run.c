@@ -91,7 +91,10 @@ static void usage(FILE *to)
                 "  --frames         also draw PNG frames into DIR/frames/ (docs/render.md); with\n"
                 "  --fps F, --size WxH, --camera chase|closeup|tactical|split (output.frames_*)\n"
                 "  --out DIR        default: the scene's output.dir\n"
-                "  --until T        simulated end time (s); default: the scene's until\n");
+                "  --until T        simulated end time (s); default: the scene's until\n"
+                "  --engine NAME    simbody (the multibody plant) or bondgraph (the same model as one\n"
+                "                   bond graph, solved by IDA; docs/validation.md); the scene's key\n"
+                "                   engine, default simbody\n");
 }
 
 static int run_scene(int argc, char **argv)

@@ -5,11 +5,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Add made[nmade] as the next set, typed by the user as "opt value". */
+static void made(run_args *a, const char *opt, const char *value)
+{
+    snprintf(a->said[a->nmade], sizeof a->said[0], "%s%s%.100s", opt, value ? " " : "", value ? value : "");
+    a->typed[a->nsets] = a->said[a->nmade];
+    a->sets[a->nsets++] = a->made[a->nmade++];
+}
+
 int run_args_parse(int argc, char **argv, run_args *a)
 {
     memset(a, 0, sizeof *a);
     a->sets = calloc(argc > 0 ? (size_t)argc + 2 : 1, sizeof *a->sets); /* --size makes two */
-    if (!a->sets) return 1;
+    a->typed = calloc(argc > 0 ? (size_t)argc + 2 : 1, sizeof *a->typed);
+    if (!a->sets || !a->typed) {
+        run_args_free(a);
+        return 1;
+    }
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
@@ -19,10 +31,10 @@ int run_args_parse(int argc, char **argv, run_args *a)
         else if (!strncmp(arg, "--set=", 6)) a->sets[a->nsets++] = arg + 6;
         else if (!strcmp(arg, "--frames") && a->nmade < 16) {
             snprintf(a->made[a->nmade], sizeof a->made[0], "output.frames=true");
-            a->sets[a->nsets++] = a->made[a->nmade++];
+            made(a, "--frames", NULL);
         } else if ((!strcmp(arg, "--fps") || !strcmp(arg, "--camera")) && i + 1 < argc && a->nmade < 16) {
             snprintf(a->made[a->nmade], sizeof a->made[0], "output.frames_%s=%.60s", arg + 2, argv[i + 1]);
-            a->sets[a->nsets++] = a->made[a->nmade++];
+            made(a, arg, argv[i + 1]);
             i++;
         } else if (!strcmp(arg, "--size") && i + 1 < argc && a->nmade < 15) {
             unsigned w = 0, h = 0;
@@ -32,9 +44,9 @@ int run_args_parse(int argc, char **argv, run_args *a)
                 return 2;
             }
             snprintf(a->made[a->nmade], sizeof a->made[0], "output.frames_width=%u", w);
-            a->sets[a->nsets++] = a->made[a->nmade++];
+            made(a, arg, argv[i]);
             snprintf(a->made[a->nmade], sizeof a->made[0], "output.frames_height=%u", h);
-            a->sets[a->nsets++] = a->made[a->nmade++];
+            made(a, arg, argv[i]);
         }
         else if (!strcmp(arg, "--out") && i + 1 < argc) a->out = argv[++i];
         else if (!strcmp(arg, "--until") && i + 1 < argc) {
@@ -57,7 +69,7 @@ int run_args_parse(int argc, char **argv, run_args *a)
     }
     if (a->engine && a->nmade < 16) { /* --engine NAME is the scene's key engine: NAME, set last */
         snprintf(a->made[a->nmade], sizeof a->made[0], "engine=%.80s", a->engine);
-        a->sets[a->nsets++] = a->made[a->nmade++];
+        made(a, "--engine", a->engine);
     }
     return 0;
 }
@@ -66,12 +78,15 @@ void run_args_free(run_args *a)
 {
     if (!a) return;
     free(a->sets);
+    free(a->typed);
     a->sets = NULL;
+    a->typed = NULL;
     a->nsets = 0;
 }
 
-/* Apply one "KEY=VALUE" to scene. Returns 0, or 2 (bad usage or value) with a message. */
-static int apply_set(scn_scene *scene, const char *arg)
+/* Apply one "KEY=VALUE" to scene. Returns 0, or 2 (bad usage or value) with a message naming
+ * typed (the option the user gave, e.g. "--engine bondgrph") or, when NULL, --set arg. */
+static int apply_set(scn_scene *scene, const char *arg, const char *typed)
 {
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg) {
@@ -83,7 +98,8 @@ static int apply_set(scn_scene *scene, const char *arg)
     scn_error err;
     char msg[1024];
     if (scn_scene_set_text(scene, key, eq + 1, &err)) {
-        fprintf(stderr, "scansim run: --set %s: %s\n", arg, scn_error_format(&err, msg, sizeof msg));
+        if (typed) fprintf(stderr, "scansim run: %s: %s\n", typed, scn_error_format(&err, msg, sizeof msg));
+        else fprintf(stderr, "scansim run: --set %s: %s\n", arg, scn_error_format(&err, msg, sizeof msg));
         return 2;
     }
     return 0;
@@ -92,7 +108,7 @@ static int apply_set(scn_scene *scene, const char *arg)
 int run_args_apply_sets(const run_args *a, scn_scene *scene)
 {
     for (int i = 0; i < a->nsets; i++) {
-        int rc = apply_set(scene, a->sets[i]);
+        int rc = apply_set(scene, a->sets[i], a->typed ? a->typed[i] : NULL);
         if (rc) return rc;
     }
     return 0;

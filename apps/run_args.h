@@ -12,8 +12,11 @@ typedef struct run_args {
     double until;            /* --until T (s), or 0: the scene's until */
     const char **sets;       /* the --set KEY=VALUE arguments in order (point into argv, or
                                 into made[] for --frames, --fps, --size and --camera) */
+    const char **typed;      /* per set: the option the user typed when it is not --set
+                                ("--engine bondgrph", into said[]), else NULL; messages name it */
     int nsets;
     char made[16][96];       /* the --set texts the frame options become */
+    char said[16][128];      /* and the options they came from */
     int nmade;
     int help;                /* --help or -h was given */
 } run_args;

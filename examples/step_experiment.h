@@ -2,7 +2,12 @@
  * a 5 deg azimuth step at 0.05 s with the aircraft fixed), change any of its keys from the
  * command line, put the user's controller on the azimuth axis through the public API, run it,
  * and print the tracking metrics:
- *   overshoot_pct, settling_s (2 % band), rms_error_urad (after settle_window s), peak_current_a.
+ *   overshoot_pct, settling_s (2 % band), rms_error_urad (after settle_window s), peak_current_a,
+ * with the definitions of `scansim servo step` and summary.json (docs/servo.md, "Step
+ * metrics"): the overshoot is the largest excursion beyond the target in % of the step, 0 when
+ * the response never passes it; the settling time is the last time outside the band, and "not
+ * settled" when the run ends outside it or inside it for less than a tenth of the time since
+ * the step.
  * The step's time and target angle are read from the scene ("demand.azimuth.steps[0].t" and
  * ".angle"), so a changed step is measured as it is.
  *
@@ -25,7 +30,8 @@
 
 typedef struct step_metrics {
     double t_step, start, target, window; /* step time (s), angle before and after (rad), rms from (s) */
-    double peak, peak_current, settle_t, sq;
+    double peak, peak_current, settle_t, sq, t_last;
+    int out_at_end;
     long n;
 } step_metrics;
 
@@ -36,7 +42,9 @@ static int step_metrics_watch(const scn_sensors *s, void *user)
     const double size = fabs(m->target - m->start), sign = m->target >= m->start ? 1.0 : -1.0;
     if (sign * (s->alpha - m->start) > m->peak) m->peak = sign * (s->alpha - m->start);
     if (fabs(s->i_az) > m->peak_current) m->peak_current = fabs(s->i_az);
-    if (fabs(s->alpha - m->target) > 0.02 * size) m->settle_t = s->t - m->t_step;
+    m->t_last = s->t - m->t_step;
+    m->out_at_end = !(fabs(s->alpha - m->target) <= 0.02 * size);
+    if (m->out_at_end) m->settle_t = s->t - m->t_step;
     else if (s->t - m->t_step > m->window) {
         m->sq += (s->alpha - m->target) * (s->alpha - m->target);
         m->n++;
@@ -116,11 +124,15 @@ static int step_experiment_run_scene(scn_scene *scene, const char *name, scn_con
     const double size = fabs(m.target - m.start);
     printf("controller=%s\n", name);
     printf("step=%.4g deg at %.4g s\n", (m.target - m.start) * 180.0 / 3.14159265358979323846, m.t_step);
-    printf("overshoot_pct=%.3f\n", 100.0 * (m.peak - size) / size);
-    printf("settling_s=%.4f\n", m.settle_t);
+    /* peak is the largest move towards the target: beyond the step it overshot, else 0 */
+    const double overshoot = m.peak > size ? 100.0 * (m.peak - size) / size : 0.0;
+    const int settled = m.t_last > 0 && !m.out_at_end && m.t_last - m.settle_t >= 0.1 * m.t_last;
+    printf("overshoot_pct=%.3f\n", overshoot);
+    if (settled) printf("settling_s=%.4f\n", m.settle_t);
+    else printf("settling_s=not settled\n");
     printf("rms_error_urad=%.2f\n", m.n > 0 ? 1e6 * sqrt(m.sq / (double)m.n) : 0.0);
     printf("peak_current_a=%.3f\n", m.peak_current);
-    return m.settle_t < max_settle ? 0 : 1;
+    return settled && m.settle_t < max_settle ? 0 : 1;
 }
 
 #endif

@@ -24,3 +24,12 @@ set_tests_properties(sim_cli_units PROPERTIES TIMEOUT 300)
 # a program found without its drawing module says so, after writing what it could
 add_test(NAME sim_cli_no_draw_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_no_draw_module.sh
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/no_draw_module)
+# What the commands say (servo step's "not settled", run --help's --engine, the option named
+# in a message, the example's overshoot)
+set(_example_pid "")
+if(TARGET example_pid_2khz)
+  set(_example_pid $<TARGET_FILE:example_pid_2khz>)
+endif()
+add_test(NAME sim_cli_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages.sh
+  $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/messages ${_example_pid})
+set_tests_properties(sim_cli_messages PROPERTIES TIMEOUT 120)
