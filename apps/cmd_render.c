@@ -1,7 +1,7 @@
 /* scansim render RUN_DIR [--camera NAME] [--size WxH] [--fps F] [--out DIR] [--video]
  * Draws a saved run's frames again from RUN_DIR/timeseries.csv and events.csv into
  * DIR/frames/frame_000000.png ... (DIR defaults to RUN_DIR); --video assembles DIR/<scene>.mp4
- * with ffmpeg when it is installed. */
+ * with ffmpeg (exit 1 after the frames are written when ffmpeg is missing or fails). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <spawn.h>
@@ -16,19 +16,24 @@
 
 extern char **environ;
 
+/* The frame sizes rnd_frame_options_check accepts (pixels, each of width and height). */
+enum { FRAME_MIN = 16, FRAME_MAX = 8192 };
+
 static void usage(FILE *to)
 {
     fprintf(to, "usage: scansim render RUN_DIR [--camera NAME] [--size WxH] [--fps F] [--out DIR] "
                 "[--video]\n"
                 "  draws the frames of a saved run (RUN_DIR/timeseries.csv, events.csv) again\n"
                 "  --camera NAME  chase (default), closeup, tactical or split\n"
-                "  --size WxH     frame size in pixels (default 960x540)\n"
+                "  --size WxH     frame size in pixels, 16 to 8192 each (default 960x540)\n"
                 "  --fps F        frames per simulated second (default 25)\n"
                 "  --out DIR      write DIR/frames/ (default RUN_DIR)\n"
-                "  --video        also assemble DIR/<scene>.mp4 with ffmpeg, when installed\n");
+                "  --video        also assemble DIR/<scene>.mp4 with ffmpeg (exit 1, the frames kept,\n"
+                "                 when ffmpeg is not installed or fails)\n");
 }
 
-/* Parses "WxH" (positive integers, nothing else). Returns 0 or -1. */
+/* Parses "WxH" (two whole numbers, nothing else). Returns 0, -1 when it is not of that form,
+ * or -2 when a number is not in FRAME_MIN..FRAME_MAX. */
 static int parse_size(const char *s, int *w, int *h)
 {
     char *end;
@@ -37,7 +42,8 @@ static int parse_size(const char *s, int *w, int *h)
     if (end == s || (*end != 'x' && *end != 'X') || errno) return -1;
     const char *p = end + 1;
     long b = strtol(p, &end, 10);
-    if (end == p || *end || errno || a <= 0 || b <= 0 || a > 100000 || b > 100000) return -1;
+    if (end == p || *end || errno) return -1;
+    if (a < FRAME_MIN || b < FRAME_MIN || a > FRAME_MAX || b > FRAME_MAX) return -2;
     *w = (int)a;
     *h = (int)b;
     return 0;
@@ -73,12 +79,12 @@ static int on_path(const char *name)
 
 static int make_video(const char *dir, const char *scene, double fps)
 {
-    if (!on_path("ffmpeg")) {
+    if (!on_path("ffmpeg")) { /* the video asked for is not made: a failure, the frames kept */
         fprintf(stderr,
-                "scansim render: --video: ffmpeg is not installed; the frames are in %s/frames/ "
-                "(install ffmpeg, e.g. apt-get install ffmpeg, to assemble a video)\n",
+                "scansim render: --video: no video made: ffmpeg is not installed (not on PATH); the "
+                "frames are in %s/frames/ (install ffmpeg, e.g. apt-get install ffmpeg, and run again)\n",
                 dir);
-        return 0;
+        return 1;
     }
     char rate[32], input[4200], output[4200];
     snprintf(rate, sizeof rate, "%g", fps);
@@ -132,8 +138,16 @@ int cmd_render(int argc, char **argv)
                         v);
                 return 2;
             }
-            if (!strcmp(a, "--size") && parse_size(v, &o.width, &o.height) < 0) {
+            int sz = !strcmp(a, "--size") ? parse_size(v, &o.width, &o.height) : 0;
+            if (sz == -1) {
                 fprintf(stderr, "scansim render: --size: '%s' is not WxH (e.g. 960x540)\n", v);
+                return 2;
+            }
+            if (sz == -2) {
+                fprintf(stderr,
+                        "scansim render: --size %s: the width and height must be positive, from %d to %d "
+                        "pixels each (e.g. 960x540)\n",
+                        v, FRAME_MIN, FRAME_MAX);
                 return 2;
             }
             if (!strcmp(a, "--fps")) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# scansim render as a user runs it: frames from a hand-written saved run, the video message
-# without ffmpeg, and clear errors (naming the file, line or option) with no frames written for
+# scansim render as a user runs it: frames from a hand-written saved run, the video failure
+# without ffmpeg (exit 1, frames kept), and clear errors (naming the file, line or option) with no frames written for
 # a missing run, a truncated timeseries.csv, a bad size, fps or camera, an unwritable output.
 # Once scansim run draws frames (output.frames), the live frames of a short run must be the
 # replayed frames byte for byte.
@@ -37,14 +37,14 @@ check "no progress bar when stderr is not a terminal" test ! -s err.txt
 check "default --out is RUN_DIR" "$scansim" render run --size 64x36 --fps 5
 check "5 fps over 0.48 s -> frames 0..2" test "$(ls run/frames | wc -l)" -eq 3
 
-# --video without ffmpeg: a clear message, the frames kept, success
-if ! command -v ffmpeg >/dev/null; then
-  "$scansim" render run --size 64x36 --out vid --video >/dev/null 2>vid_err.txt
-  rc=$?
-  check "--video without ffmpeg exits 0" test $rc -eq 0
-  check "--video names ffmpeg" grep -q "ffmpeg is not installed" vid_err.txt
-  check "--video keeps the frames" test -s vid/frames/frame_000000.png
-fi
+# --video without ffmpeg (PATH holds none): a clear message, the frames kept, exit 1 (the video
+# asked for was not made)
+mkdir -p nobin
+PATH="$PWD/nobin" "$scansim" render run --size 64x36 --out vid --video >/dev/null 2>vid_err.txt
+rc=$?
+check "--video without ffmpeg exits 1 (got $rc)" test $rc -eq 1
+check "--video names ffmpeg" grep -q "no video made: ffmpeg is not installed" vid_err.txt
+check "--video keeps the frames" test -s vid/frames/frame_000000.png
 
 # --video with an ffmpeg on PATH: a stand-in that records its arguments and writes the output
 mkdir -p fakebin
@@ -84,7 +84,9 @@ expect_error 1 "nothing/timeseries.csv: No such file" out_missing nothing --out 
 head -c -7 run/timeseries.csv > cut.csv && mkdir -p cut && mv cut.csv cut/timeseries.csv
 expect_error 1 "cut/timeseries.csv:14: the last line has no end" out_cut cut --out out_cut
 expect_error 2 "size: '10x' is not WxH" out_size run --size 10x --out out_size
-expect_error 2 "size: 8x8 is out of range" out_size run --size 8x8 --out out_size
+expect_error 2 "size 8x8: the width and height must be positive, from 16 to 8192 pixels each" out_size run --size 8x8 --out out_size
+expect_error 2 "size 0x0: the width and height must be positive, from 16 to 8192" out_size run --size 0x0 --out out_size
+expect_error 2 "size -5x40: the width and height must be positive" out_size run --size -5x40 --out out_size
 expect_error 2 "fps: 0 is out of range" out_fps run --fps 0 --out out_fps
 expect_error 2 "fps: 'abc' is not a number" out_fps run --fps abc --out out_fps
 expect_error 2 "unknown camera 'top'" out_cam run --camera top --out out_cam
