@@ -391,6 +391,8 @@ double scn_sim_output_interval(const scn_sim *sim) { return sim ? 1.0 / sim->sce
 
 const char *scn_sim_engine(const scn_sim *sim) { return sim ? sim->ops->name : ""; }
 
+const char *scn_sim_last_refusal(const scn_sim *sim) { return sim ? sim->refusal : ""; }
+
 int scn_sim_sensors(scn_sim *sim, scn_sensors *out)
 {
     if (!sim || !out) return SCN_ERR_ARGUMENT;
@@ -445,9 +447,19 @@ int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle)
 int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn, double rate_hz,
                            void *user_data)
 {
-    if (!sim || (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) ||
-        (fn && !(rate_hz > 0 && isfinite(rate_hz))))
+    if (!sim) return SCN_ERR_ARGUMENT;
+    if (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) {
+        snprintf(sim->refusal, sizeof sim->refusal, "scn_sim_set_controller: axis %d is not SCN_AXIS_AZIMUTH (0) or "
+                 "SCN_AXIS_ELEVATION (1)", (int)axis);
         return SCN_ERR_ARGUMENT;
+    }
+    /* every sample is an integrator stop: above SCN_CONTROLLER_RATE_MAX_HZ the run would be
+     * all restarts, and the sample grid would come near the time resolution of a long run */
+    if (fn && !(rate_hz > 0 && rate_hz <= SCN_CONTROLLER_RATE_MAX_HZ)) {
+        snprintf(sim->refusal, sizeof sim->refusal, "scn_sim_set_controller: rate_hz %g is out of range: it must be "
+                 "in (0, %g] Hz", rate_hz, SCN_CONTROLLER_RATE_MAX_HZ);
+        return SCN_ERR_ARGUMENT;
+    }
     if (sim->in_callback) return SCN_ERR_STATE;
     sim_controller *c = &sim->ctrl[axis];
     if (fn) {

@@ -79,6 +79,8 @@ struct scn_sim {
     scn_stats stats;
     double energy0;           /* initial mechanical + servo stored energy */
     char message[512];
+    char refusal[256];        /* why the last call without an error record was refused
+                                 (scn_sim_last_refusal); "" if none */
 };
 
 /* Report an event to the results and the event listener (sim.c). Returns 0, SCN_ERR_IO or

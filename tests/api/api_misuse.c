@@ -138,6 +138,22 @@ static int controller_axis_7(fixture *f) { return scn_sim_set_controller(f->sim,
 static int controller_rate_zero(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, 0, NULL); }
 static int controller_rate_nan(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, NAN, NULL); }
 static int controller_rate_inf(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, INFINITY, NULL); }
+/* 1 GHz: refused, and scn_sim_last_refusal names the argument and the range */
+static int controller_rate_1ghz(fixture *f)
+{
+    int rc = scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, 1e9, NULL);
+    const char *why = scn_sim_last_refusal(f->sim);
+    if (!strstr(why, "rate_hz 1e+09") || !strstr(why, "(0, 100000] Hz")) return 1;
+    return rc;
+}
+static int controller_rate_max(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, SCN_CONTROLLER_RATE_MAX_HZ, NULL); }
+static int controller_axis_7_says(fixture *f)
+{
+    int rc = scn_sim_set_controller(f->sim, (scn_axis)7, ctrl_zero, 100, NULL);
+    return strstr(scn_sim_last_refusal(f->sim), "axis 7") ? rc : 1;
+}
+static int last_refusal_null(fixture *f) { (void)f; return scn_sim_last_refusal(NULL)[0] ? 1 : 0; }
+static int last_refusal_none(fixture *f) { return scn_sim_last_refusal(f->sim)[0] ? 1 : 0; }
 static int controller_remove_none(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_ELEVATION, NULL, 0, NULL); }
 static int observer_null(fixture *f) { (void)f; return scn_sim_set_observer(NULL, NULL, NULL); }
 static int listener_null(fixture *f) { (void)f; return scn_sim_set_event_listener(NULL, NULL, NULL); }
@@ -453,6 +469,11 @@ static const misuse table[] = {
     {"scn_sim_set_controller(rate 0)", controller_rate_zero, SCN_ERR_ARGUMENT},
     {"scn_sim_set_controller(rate NaN)", controller_rate_nan, SCN_ERR_ARGUMENT},
     {"scn_sim_set_controller(rate Inf)", controller_rate_inf, SCN_ERR_ARGUMENT},
+    {"scn_sim_set_controller(rate 1e9)", controller_rate_1ghz, SCN_ERR_ARGUMENT},
+    {"scn_sim_set_controller(rate SCN_CONTROLLER_RATE_MAX_HZ)", controller_rate_max, 0},
+    {"scn_sim_set_controller(axis 7), its refusal", controller_axis_7_says, SCN_ERR_ARGUMENT},
+    {"scn_sim_last_refusal(NULL)", last_refusal_null, 0},
+    {"scn_sim_last_refusal(nothing refused)", last_refusal_none, 0},
     {"scn_sim_set_controller(remove none)", controller_remove_none, 0},
     {"scn_sim_set_observer(NULL)", observer_null, SCN_ERR_ARGUMENT},
     {"scn_sim_set_event_listener(NULL)", listener_null, SCN_ERR_ARGUMENT},

@@ -339,11 +339,17 @@ SCN_API int scn_sim_stats(const scn_sim *sim, scn_stats *out);
  * step. Returns 0, SCN_ERR_ARGUMENT, or SCN_ERR_CALLBACK if the event listener said stop. */
 SCN_API int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle);
 
+/* The fastest user controller (Hz): 25 times the current loop's crossover (4 kHz, the model's
+ * fastest dynamics); every sample is an integrator stop, so faster would only be restarts. */
+#define SCN_CONTROLLER_RATE_MAX_HZ 1.0e5
+
 /* Replace the built-in velocity/position control of one axis by fn, sampled at rate_hz
- * (> 0) from now on, first sample now; its output is held between samples (zero-order hold)
- * and reaches the current amplifier unchanged. fn NULL restores the built-in control without
- * a jump in the command. Returns 0, SCN_ERR_ARGUMENT, or SCN_ERR_CALLBACK if the event
- * listener said stop. */
+ * (0 < rate_hz <= SCN_CONTROLLER_RATE_MAX_HZ) from now on, first sample now; its output is held
+ * between samples (zero-order hold) and reaches the current amplifier unchanged. fn NULL
+ * restores the built-in control without a jump in the command (rate_hz is then ignored).
+ * Returns 0, SCN_ERR_ARGUMENT (sim NULL, an unknown axis, rate_hz out of range:
+ * scn_sim_last_refusal says which and the range), SCN_ERR_STATE (from a callback), or
+ * SCN_ERR_CALLBACK if the event listener said stop. */
 SCN_API int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn,
                                    double rate_hz, void *user_data);
 
@@ -358,6 +364,12 @@ SCN_API double scn_sim_output_interval(const scn_sim *sim);
 
 /* The name of the engine that runs the simulation ("simbody"); "" for NULL. */
 SCN_API const char *scn_sim_engine(const scn_sim *sim);
+
+/* Why the last call on sim that takes no error record returned SCN_ERR_ARGUMENT, in one
+ * sentence naming the argument and its range ("scn_sim_set_controller: rate_hz 1e+09 is out
+ * of range: it must be in (0, 100000] Hz"); "" if none was refused, and for NULL. The text
+ * stays until the next refusal. */
+SCN_API const char *scn_sim_last_refusal(const scn_sim *sim);
 
 /* Back to the initial state of the scene at t = 0, as just after scn_sim_create: demands,
  * modes, events and statistics restart; user controllers are removed; observer, event
