@@ -1,6 +1,7 @@
 /* The comparison shared by validate and compare (cmd_compare_core.h). */
 #include "cmd_compare_core.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,7 +27,40 @@ int cmd_cmp_default_groups(cmd_cmp_group *g)
     group(&g[3], "joint_rates", "rad/s", "alpha_dot", "epsilon_dot", NULL);
     group(&g[4], "currents", "A", "i_az", "i_el", NULL);
     group(&g[5], "energy", "J", "E_kinetic", "E_potential", "E_servo");
+    for (int k = 0; k < 6; k++) g[k].floor = cmd_cmp_floor_of_unit(g[k].unit);
     return 6;
+}
+
+double cmd_cmp_floor_of_unit(const char *unit)
+{
+    /* 1 mm, 1 urad (0.2 arcsec), 10 urad/s, 0.1 mA, 0.1 mV, 1 mJ, 1 mW, 1 mN m, 1 us ... */
+    static const struct { const char *unit; double floor; } t[] = {
+        {"m", 1e-3},    {"km", 1e-6},  {"m/s", 1e-3}, {"m/s^2", 1e-3}, {"rad", 1e-6},
+        {"rad/s", 1e-5}, {"rad/s^2", 1e-4}, {"deg", 1e-4}, {"deg/s", 1e-3}, {"A", 1e-4},
+        {"V", 1e-4},    {"J", 1e-3},   {"W", 1e-3},   {"N m", 1e-3},  {"N", 1e-3},
+        {"s", 1e-6},    {"1", 1e-9}};
+    for (size_t k = 0; unit && k < sizeof t / sizeof t[0]; k++)
+        if (!strcmp(unit, t[k].unit)) return t[k].floor;
+    return 0;
+}
+
+int cmd_cmp_sidecar_unit(const char *csv_path, const char *name, char *unit, size_t len)
+{
+    char path[1200], line[1024];
+    rnd_csv_units_path(csv_path, path, sizeof path);
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    int found = -1;
+    size_t n = strlen(name);
+    while (found && fgets(line, sizeof line, f)) /* column,unit,"description" */
+        if (!strncmp(line, name, n) && line[n] == ',') {
+            const char *u = line + n + 1;
+            size_t ul = strcspn(u, ",\r\n");
+            snprintf(unit, len, "%.*s", (int)ul, u);
+            found = 0;
+        }
+    fclose(f);
+    return found;
 }
 
 int cmd_cmp_column_groups(const char *list, cmd_cmp_group *g)
@@ -87,6 +121,7 @@ static double at_time(const rnd_table *t, int tc, int c, double x, size_t *hint)
 typedef struct series3 {
     double *t, *a, *b, *d;
     size_t n;
+    double a_end, b0, b_end; /* a's last time, b's first and last */
 } series3;
 
 static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b,
@@ -105,6 +140,9 @@ static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b
     s->b = malloc(n * sizeof *s->b);
     s->d = malloc(n * sizeof *s->d);
     if (!s->t || !s->a || !s->b || !s->d) return -1;
+    s->a_end = rnd_table_at(ta, n - 1, tca);
+    s->b0 = tb->nrows ? rnd_table_at(tb, 0, tcb) : NAN;
+    s->b_end = tb->nrows ? rnd_table_at(tb, tb->nrows - 1, tcb) : NAN;
     size_t hint = 0;
     for (size_t i = 0; i < n; i++) {
         s->t[i] = rnd_table_at(ta, i, tca);
@@ -178,8 +216,24 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
     return rnd_plot_axes(path, 1000, 720, ax, 2, err, errlen);
 }
 
+/* Whether t lies within [b0, b_end] (the interpolation's slack). */
+static int in_span(const series3 *s, double t)
+{
+    const double slack = 1e-9 * fmax(1.0, fabs(t));
+    return t >= s->b0 - slack && t <= s->b_end + slack;
+}
+
+static double tolerance_of(const cmd_cmp_tol *tol, const cmd_cmp_group *g, double scale, double *floor)
+{
+    *floor = NAN;
+    if (tol->kind == CMD_CMP_TOL_SOLVER) return cmd_cmp_tolerance(tol->rtol, tol->atol, scale);
+    if (tol->kind != CMD_CMP_TOL_RELATIVE) return NAN;
+    *floor = tol->atol >= 0 ? tol->atol : g->floor;
+    return tol->rtol * scale + *floor;
+}
+
 int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, const rnd_table *e_b,
-                const cmd_cmp_group *groups, int ngroups, double rtol, double atol,
+                const cmd_cmp_group *groups, int ngroups, const cmd_cmp_tol *tol,
                 const char *plot_dir, const char *label_a, const char *label_b, cmd_cmp_row *rows,
                 char *err, size_t errlen)
 {
@@ -189,7 +243,7 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
         cmd_cmp_row *r = &rows[gi];
         memset(r, 0, sizeof *r);
         r->group = g;
-        r->tol = NAN;
+        r->tol = r->floor = NAN;
         series3 s[CMD_CMP_MAXCOLS];
         int present = 1;
         for (int k = 0; k < g->ncols; k++) {
@@ -202,32 +256,53 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
             present &= rc;
         }
         r->present = present;
-        /* each column against its own tolerance (its own scale); the row shows the column
-         * nearest to (or furthest over) its tolerance */
+        /* each column against its own tolerance (its own scale) over the span both runs
+         * cover; the row shows the column nearest to (or furthest over) its tolerance */
         double worst = -1;
         for (int k = 0; k < g->ncols && present; k++) {
-            double scale = 0, dmax = 0, tmax = 0;
+            double scale = 0, dmax = 0, tmax = NAN, t_from = NAN, t_to = NAN, t_bad = NAN;
+            int common = 0, bad = 0;
             for (size_t i = 0; i < s[k].n; i++) {
+                if (!in_span(&s[k], s[k].t[i])) continue; /* one run ended (or began) first */
+                if (!common++) t_from = s[k].t[i];
+                t_to = s[k].t[i];
+                if (!isfinite(s[k].a[i]) || !isfinite(s[k].b[i])) {
+                    if (!bad++) t_bad = s[k].t[i];
+                    continue;
+                }
                 scale = fmax(scale, fmax(fabs(s[k].a[i]), fabs(s[k].b[i])));
                 double d = fabs(s[k].d[i]);
-                if (d > dmax || (isnan(d) && !isnan(dmax))) {
-                    dmax = d; /* a NaN (one run ended early) is the largest difference */
+                if (d > dmax || isnan(tmax)) {
+                    dmax = d;
                     tmax = s[k].t[i];
                 }
             }
-            double tol = rtol > 0 ? cmd_cmp_tolerance(rtol, atol, scale) : NAN;
-            double ratio = isnan(dmax) ? HUGE_VAL : rtol > 0 ? dmax / tol : dmax;
+            double fl, tl = tolerance_of(tol, g, scale, &fl);
+            /* no common sample, then non-finite values, rank first */
+            double ratio = !common ? HUGE_VAL : bad ? DBL_MAX : !isnan(tl) ? (tl > 0 ? dmax / tl : dmax > 0 ? DBL_MAX / 2 : 0) : dmax;
             if (ratio > worst) {
                 worst = ratio;
+                r->common = common;
+                r->nonfinite = bad;
+                r->t_nonfinite = t_bad;
                 r->max_abs = dmax;
                 r->t_at = tmax;
                 r->scale = scale;
-                r->tol = tol;
+                r->tol = tl;
+                r->floor = fl;
+                r->t_from = t_from;
+                r->t_to = t_to;
+                r->a_start = s[k].n ? s[k].t[0] : NAN;
+                r->b_start = s[k].b0;
+                r->a_end = s[k].a_end;
+                r->b_end = s[k].b_end;
                 snprintf(r->column, sizeof r->column, "%s", g->cols[k]);
             }
         }
-        if (present && rtol > 0) {
-            r->over = !(r->max_abs <= r->tol);
+        if (present && tol->kind != CMD_CMP_TOL_NONE) {
+            const double slack = 1e-9 * fmax(1.0, fabs(r->a_end));
+            int short_span = r->common && (r->t_to < r->a_end - slack || r->t_to < r->b_end - slack);
+            r->over = !r->common || r->nonfinite || !(r->max_abs <= r->tol) || (tol->same_span && short_span);
             over += r->over;
         }
         int rc = present && plot_dir ? plot_group(plot_dir, g, s, g->ncols, label_a, label_b, err, errlen) : 0;
@@ -237,6 +312,26 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
     return over;
 }
 
+/* What a row adds to its figures: no common time, non-finite values, and (span) a shorter
+ * run. */
+static void row_note(const cmd_cmp_row *r, int span, char *buf, size_t len)
+{
+    buf[0] = '\0';
+    if (!r->present) snprintf(buf, len, "not in both runs");
+    else if (!r->common) snprintf(buf, len, "no common time: A spans t = %.6g to %.6g s, B %.6g to %.6g s", r->a_start,
+                                   r->a_end, r->b_start, r->b_end);
+    else {
+        size_t k = 0;
+        if (r->nonfinite)
+            k = (size_t)snprintf(buf, len, "%d non-finite samples from t = %.6g s, left out of max |diff|",
+                                 r->nonfinite, r->t_nonfinite);
+        const double slack = 1e-9 * fmax(1.0, fabs(r->a_end));
+        if (span && k < len && (r->t_to < r->a_end - slack || r->t_to < r->b_end - slack))
+            snprintf(buf + k, len - k, "%scompared to t = %.6g s: %s ends first (A at %.6g s, B at %.6g s)",
+                     k ? "; " : "", r->t_to, r->a_end < r->b_end ? "A" : "B", r->a_end, r->b_end);
+    }
+}
+
 void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
 {
     if (scene) fprintf(out, "%s\n", scene);
@@ -244,17 +339,20 @@ void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
             "at t (s)", "tolerance", "");
     for (int i = 0; i < n; i++) {
         const cmd_cmp_row *r = &rows[i];
-        if (!r->present) {
-            fprintf(out, "  %-13s %-7s %-12s %12s %10s %12s  (not in both runs)\n", r->group->name,
-                    r->group->unit, "-", "-", "-", "-");
+        const char *unit = r->group->unit[0] ? r->group->unit : "-";
+        char note[160];
+        row_note(r, 0, note, sizeof note); /* the span: the caller's heading says it */
+        if (!r->present || !r->common) { /* no difference to show: never a NaN */
+            fprintf(out, "  %-13s %-7s %-12s %12s %10s %12s  %s(%s)\n", r->group->name, unit,
+                    r->present ? r->column : "-", "-", "-", "-", r->over ? "OVER " : "", note);
             continue;
         }
         char tol[32] = "-";
         if (!isnan(r->tol)) snprintf(tol, sizeof tol, "%.3g", r->tol);
-        fprintf(out, "  %-13s %-7s %-12s %12.3e %10.4g %12s  %s\n", r->group->name,
-                r->group->unit[0] ? r->group->unit : "-",
+        fprintf(out, "  %-13s %-7s %-12s %12.3e %10.4g %12s  %s%s%s%s%s\n", r->group->name, unit,
                 r->column[0] ? r->column : r->group->cols[0], r->max_abs, r->t_at, tol,
-                isnan(r->tol) ? "" : r->over ? "OVER" : "ok");
+                isnan(r->tol) ? "" : r->over ? "OVER" : "ok", note[0] && !isnan(r->tol) ? " " : "",
+                note[0] ? "(" : "", note, note[0] ? ")" : "");
     }
 }
 
@@ -270,7 +368,10 @@ int cmd_cmp_csv_header(FILE *csv, const char *path, char *err, size_t errlen)
         {"t", "s", "time of the largest difference"},
         {"scale", "row's unit", "largest |value| of that column in either run"},
         {"tolerance", "row's unit", "allowed difference; empty when none was asked"},
-        {"pass", "1", "1 within the tolerance, 0 over it"}};
+        {"pass", "1", "1 within the tolerance, 0 over it"},
+        {"t_from", "s", "start of the compared span: the times both runs cover"},
+        {"t_to", "s", "end of the compared span (the shorter run's end when one ends first)"},
+        {"note", "-", "why figures are missing or partial: no common time, non-finite values"}};
     enum { NCOLS = sizeof cols / sizeof cols[0] };
     int bad = 0;
     for (int c = 0; c < NCOLS && !bad; c++) bad = fprintf(csv, c ? ",%s" : "%s", cols[c].name) < 0;
@@ -285,14 +386,18 @@ void cmd_cmp_csv_rows(FILE *csv, const char *scene, const cmd_cmp_row *rows, int
 {
     for (int i = 0; i < n; i++) {
         const cmd_cmp_row *r = &rows[i];
-        if (!r->present) {
-            fprintf(csv, "%s,%s,%s,,,,,,\n", scene ? scene : "", r->group->name, r->group->unit);
+        char note[160];
+        row_note(r, 1, note, sizeof note);
+        if (!r->present || !r->common) { /* empty figures, never NaN */
+            fprintf(csv, "%s,%s,%s,%s,,,,,%s,,,\"%s\"\n", scene ? scene : "", r->group->name, r->group->unit,
+                    r->present ? r->column : "", r->present && !isnan(r->tol) ? "0" : "", note);
             continue;
         }
         fprintf(csv, "%s,%s,%s,%s,%.17g,%.17g,%.17g,", scene ? scene : "", r->group->name,
                 r->group->unit, r->column, r->max_abs, r->t_at, r->scale);
-        if (isnan(r->tol)) fprintf(csv, ",\n");
-        else fprintf(csv, "%.17g,%d\n", r->tol, !r->over);
+        if (isnan(r->tol)) fprintf(csv, ",,");
+        else fprintf(csv, "%.17g,%d,", r->tol, !r->over);
+        fprintf(csv, "%.17g,%.17g,\"%s\"\n", r->t_from, r->t_to, note);
     }
 }
 

@@ -183,8 +183,9 @@ static int validate_scene(const char *path, double rtol_opt, double until, const
     int ng = cmd_cmp_default_groups(groups), over = 0;
     char err[1024] = "";
     if (!rc) {
-        over = cmd_cmp_run(&ta, &ea, &tb, &eb, groups, ng, rtol, atol, sdir, engines[0], engines[1],
-                           rows, err, sizeof err);
+        cmd_cmp_tol tol = {CMD_CMP_TOL_SOLVER, rtol, atol, 1}; /* both engines must reach the end */
+        over = cmd_cmp_run(&ta, &ea, &tb, &eb, groups, ng, &tol, sdir, engines[0], engines[1], rows, err,
+                           sizeof err);
         if (over < 0) {
             fprintf(stderr, "scansim validate: %s\n", err);
             rc = 1;
@@ -202,7 +203,7 @@ static int validate_scene(const char *path, double rtol_opt, double until, const
     double largest = 0;
     int ev = cmd_cmp_events(dir[0], dir[1], 1e-3, stdout, &largest, err, sizeof err);
     if (ev < 0) fprintf(stderr, "scansim validate: %s\n", err);
-    fprintf(csv, "%s,events,s,,%.17g,,,0.001,%d\n", name, largest, ev == 0);
+    fprintf(csv, "%s,events,s,,%.17g,,,0.001,%d,,,\n", name, largest, ev == 0);
     return over > 0 || ev != 0 ? 1 : 0;
 }
 
