@@ -30,6 +30,12 @@
  * (a plot is ~1000 px wide). */
 #define PLOT_POINTS_MAX 16384
 
+/* The least part of the time since a step that the response must spend inside the 2 % band at
+ * the end to count as settled: SRV_SETTLE_TAIL of servo/rig/srv_metrics.h, the definition of
+ * `scansim servo step` and the tune's judges (sim does not link the rig; tests/cli
+ * cli_messages.sh checks that the two agree on a limit cycle). */
+#define SETTLE_TAIL 0.1
+
 /* The response of one axis to one demand step, followed sample by sample. */
 typedef struct step_track {
     double t, from, to;       /* step time (s), angle before and after (rad) */
@@ -37,6 +43,7 @@ typedef struct step_track {
     double over;              /* largest excursion past `to`, towards the move (rad) */
     double t10, t90;          /* first times 10 % and 90 % of the move were reached (NaN: not yet) */
     double last_out;          /* last time outside the 2 % band (s) */
+    double last_seen;         /* the last sample's time inside [t, t_end) (s) */
     int seen;                 /* samples inside [t, t_end) */
 } step_track;
 
@@ -99,6 +106,7 @@ static void response_sample(axis_response *r, double t, double theta, double err
         double move = st->to - st->from;
         if (t < st->t || t >= st->t_end || move == 0) continue;
         st->seen++;
+        st->last_seen = t;
         double progress = (theta - st->from) / move;
         if (isnan(st->t10) && progress >= 0.1) st->t10 = t;
         if (isnan(st->t90) && progress >= 0.9) st->t90 = t;
@@ -359,8 +367,11 @@ static void write_response(FILE *f, const scn_results *r)
         for (int k = 0; k < ar->nsteps; k++) {
             const step_track *st = &ar->steps[k];
             double move = st->to - st->from;
-            /* settled: the last time outside the band is followed by samples inside it */
-            int settled = st->seen > 0 && st->last_out < fmin(st->t_end, r->t_last);
+            /* settled: the last time outside the band is followed by samples inside it, for
+             * at least SETTLE_TAIL of the time since the step (a limit cycle crossing the band
+             * as the run ends has not settled) */
+            int settled = st->seen > 0 && st->last_out < st->last_seen &&
+                          st->last_seen - st->last_out >= SETTLE_TAIL * (st->last_seen - st->t);
             fprintf(f, "%s\n      {\"t_s\": %.6g, \"from_deg\": %.6g, \"to_deg\": %.6g, \"overshoot_pct\": ",
                     k ? "," : "", st->t, st->from * SCN_R2D, st->to * SCN_R2D);
             json_number(f, st->seen && move != 0 ? 100.0 * st->over / fabs(move) : NAN, 1.0);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # What the commands say to a user (a review's findings): `scansim servo step` says "not
-# settled" for a response that limit-cycles (not the end time); `scansim run --help` describes
+# settled" for a response that limit-cycles (not the end time), and summary.json gives null; `scansim run --help` describes
 # --engine, and a wrong engine is reported as the option typed; the controller example's
 # overshoot is never negative (the definition of servo step and summary.json: 0 when the
 # response never passes the target).
@@ -20,6 +20,18 @@ out=$("$scansim" servo step --axis az --deg 1 --t-end 0.5 --out ok 2>err.txt) ||
 settle=$(sed -n 's/^settling_s=\([0-9.]*\)$/\1/p' <<<"$out")
 [ -n "$settle" ] && awk -v s="$settle" 'BEGIN { exit !(s > 0.05 && s < 0.4) }' ||
   fail "the default azimuth step settles in 0.05-0.4 s: $out"
+
+# summary.json the same: the limit cycle of a full run (5 deg step at 0.05 s) ending at 0.35 s,
+# on a 5 ms sample inside the band as the response crosses it, has not settled (null; before:
+# 0.297 s); the default gains settle (0.21 s)
+"$scansim" run "$src/scenes/servo-step.yaml" --set servo.azimuth.K_p=5000 --set output.plots=false \
+  --until 0.35 --out lc >/dev/null 2>err.txt || fail "run lc failed: $(cat err.txt)"
+grep -q '"settling_s": null' lc/summary.json || fail "a limit cycle's summary must say settling_s null: $(grep settling lc/summary.json)"
+"$scansim" run "$src/scenes/servo-step.yaml" --set output.plots=false --out settles >/dev/null 2>err.txt ||
+  fail "run settles failed: $(cat err.txt)"
+grep -q '"azimuth": {.*"settling_s": 0\.2' settles/summary.json ||
+  grep -A3 '"azimuth"' settles/summary.json | grep -q '"settling_s": 0\.2' ||
+  fail "the default step settles in 0.2x s: $(grep settling settles/summary.json)"
 
 # run --help describes every option of its usage line, --engine included
 help=$("$scansim" run --help) || fail "run --help failed"
