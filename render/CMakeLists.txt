@@ -14,7 +14,7 @@ find_package(double-conversion REQUIRED) # shortest round-trip numbers in the CS
 # (render/draw.h, src/draw_module.h): linked into every program, PLplot, cairo, pango, libpng
 # and the X11 libraries behind them cost each scansim command ~1000 page faults and their
 # constructors. The library keeps the rest and forwards the drawing functions (draw_module.c).
-set(RND_DRAW_SOURCES src/plot.c src/figure.c src/canvas.c src/envelope.c src/png.c
+set(RND_DRAW_SOURCES src/plot.c src/figure.c src/figure_text.c src/figure_ticks.c src/canvas.c src/envelope.c src/png.c
   src/frame_state.c src/files.c src/math3.c src/views.c src/gl_module.c src/module_open.c src/hud.c src/frames.c)
 scansim_module(scansim_render SOURCES
   src/envelope.c src/keep.c src/csv.c src/csv_number.cpp src/files.c src/table.c src/run_info.c src/replay.c
@@ -26,9 +26,11 @@ target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.r
 
 include(GNUInstallDirs)
 # render/'s insides that tests reach, as "render_test/<name>.h": the canvas's test hook
-# (render_canvas_prepare) and the module loader (render_module_retry).
+# (render_canvas_prepare), the module loader (render_module_retry) and the figures' tick labels
+# (render_ticks).
 add_library(scansim_render_test_door INTERFACE)
-scansim_door(scansim_render_test_door NAME render_test HEADERS src/canvas_hook.h src/module_open.h)
+scansim_door(scansim_render_test_door NAME render_test HEADERS src/canvas_hook.h src/module_open.h
+  src/figure_ticks.h)
 # The module's code apart from its entry, as objects: the module is made of them, and a test that
 # must reach what the module hides (the canvas's test hook) links them itself.
 add_library(scansim_render_draw_code OBJECT ${RND_DRAW_SOURCES})

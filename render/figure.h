@@ -47,6 +47,10 @@ typedef struct rnd_vline {
     const char *label;
 } rnd_vline;
 
+/* One axes. Its labels and legend entries are shortened with "…" where they cannot fit; the
+ * numbers of a linear axis that need a power of ten (beyond four digits, below 0.01) are
+ * divided by one, a multiple of 3, which is written into the axis label, inside its last
+ * parentheses when it ends with a unit in them ("north (m)" shows "north (×10³ m)"). */
 typedef struct rnd_axes {
     const char *title, *xlabel, *ylabel;
     int equal;              /* nonzero: the same scale on x and y (a map) */

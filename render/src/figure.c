@@ -18,8 +18,16 @@
 #include <unistd.h>
 
 #include "canvas_internal.h"
+#include "figure_text.h"
+#include "figure_ticks.h"
 #include "plplot_device.h"
 #include "render/envelope.h"
+
+/* The scale of the figure's text (plschr), the legend text's start right of the axes (a
+ * fraction of the width), and the room kept free at the image's edges (pixels). */
+#define TEXT_SCALE 0.8
+#define LEGEND_TEXT 0.05
+#define EDGE_PX 8.0
 
 static const int palette[RND_PALETTE_SIZE][3] = {
     {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
@@ -128,10 +136,12 @@ static void draw_curve(const rnd_axes *a, const rnd_curve *c, double offset, con
 }
 
 /* The legend, right of the axes: curves, then bands (one entry per label), then lines; one
- * entry every 26 pixels (height_px: the axes' height). */
-static void draw_legend(const rnd_axes *a, double top, double bottom, double height_px, double right)
+ * entry every 26 pixels (height_px: the axes' height), each text shortened to text_px. */
+static void draw_legend(fig_meter *meter, const rnd_axes *a, double top, double bottom,
+                        double height_px, double right, double text_px)
 {
-    const double l0 = right + 0.015, l1 = right + 0.045, tx = right + 0.05;
+    const double l0 = right + 0.015, l1 = right + 0.045, tx = right + LEGEND_TEXT;
+    char text[400];
     plvpor(0.0, 1.0, bottom, top);
     plwind(0, 1, 0, 1);
     double dy = fmin(0.12, 26.0 / height_px), y = 1.0 - 0.6 * dy;
@@ -156,7 +166,8 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
             plwidth(1.0);
         }
         plcol0(1);
-        plptex(tx, y - 0.012, 1, 0, 0, cv->name);
+        fig_meter_fit(meter, TEXT_SCALE, cv->name, text_px, text, sizeof text);
+        plptex(tx, y, 1, 0, 0, text);
         y -= dy;
     }
     for (int b = 0; b < a->nbands; b++) {
@@ -169,7 +180,8 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         PLFLT bx[4] = {l0, l1, l1, l0}, by[4] = {y - 0.025, y - 0.025, y + 0.025, y + 0.025};
         plfill(4, bx, by);
         plcol0(1);
-        plptex(tx, y - 0.015, 1, 0, 0, label);
+        fig_meter_fit(meter, TEXT_SCALE, label, text_px, text, sizeof text);
+        plptex(tx, y, 1, 0, 0, text);
         y -= dy;
     }
     for (int h = 0; h < a->nhlines; h++) {
@@ -182,9 +194,71 @@ static void draw_legend(const rnd_axes *a, double top, double bottom, double hei
         plstyl(0, NULL, NULL);
         plwidth(1.0);
         plcol0(1);
-        plptex(tx, y - 0.015, 1, 0, 0, a->hlines[h].label ? a->hlines[h].label : "");
+        fig_meter_fit(meter, TEXT_SCALE, a->hlines[h].label ? a->hlines[h].label : "", text_px, text, sizeof text);
+        plptex(tx, y, 1, 0, 0, text);
         y -= dy;
     }
+}
+
+/* The window of axes i (x0, x1, y0, y1) with the axes between left and right (fractions of
+ * the width) and vh pixels high, and the offset its y values are drawn about: a small
+ * variation on a large value (an altitude of 5000 m changing by centimetres) would get
+ * identical tick labels, so it is plotted about a round reference named in the label. */
+static void axes_window(const rnd_axes *axes, int i, double left, double right, int width,
+                        double vh, double w[4], double *offset)
+{
+    const rnd_axes *a = &axes[i];
+    window_of(a, (right - left) * width, vh, w);
+    if (a->shared_x && i > 0) { /* the first axes' x window */
+        double w0[4];
+        window_of(&axes[0], (right - left) * width, vh, w0);
+        w[0] = w0[0], w[1] = w0[1];
+    }
+    *offset = 0.0;
+    double mag = fmax(fabs(w[2]), fabs(w[3]));
+    if (!a->equal && w[3] > w[2] && w[3] - w[2] < 1e-2 * mag) {
+        double unit = pow(10.0, ceil(log10(w[3] - w[2])));
+        *offset = unit * round(0.5 * (w[2] + w[3]) / unit);
+        w[2] -= *offset;
+        w[3] -= *offset;
+    }
+}
+
+/* The numbered ticks of [lo, hi] with interval step, as PLplot places them: k from first. */
+static void tick_range(double lo, double hi, double step, long *first, long *last)
+{
+    *first = (long)ceil(lo / step - 1e-9);
+    *last = (long)floor(hi / step + 1e-9);
+}
+
+/* PLplot's label function for the linear axes (option "o"): the ticks of the current
+ * window's axis, formatted as fig_ticks_for says (no multiplier of PLplot's own). */
+static void tick_label(PLINT axis, PLFLT value, char *label, PLINT length, PLPointer data)
+{
+    (void)data;
+    PLFLT x0, x1, y0, y1;
+    plgvpw(&x0, &x1, &y0, &y1);
+    fig_ticks t = axis == PL_X_AXIS ? fig_ticks_for(x0, x1) : fig_ticks_for(y0, y1);
+    fig_tick_text(&t, value, label, (size_t)length);
+}
+
+/* The y label's distance from the axes in character heights (ch pixels): beyond the widest
+ * y tick label of window w (drawn 0.5 character heights from the axes), 5 at least. */
+static double ylabel_disp(fig_meter *meter, const double w[4], double ch)
+{
+    fig_ticks t = fig_ticks_for(w[2], w[3]);
+    long k0, k1;
+    tick_range(w[2], w[3], t.step, &k0, &k1);
+    double widest = 0;
+    char text[64];
+    size_t longest = 0; /* only the longest labels are measured: the font's digits are alike */
+    for (int pass = 0; pass < 2; pass++)
+        for (long k = k0; k <= k1 && k - k0 < 100; k++) {
+            fig_tick_text(&t, (double)k * t.step, text, sizeof text);
+            if (pass == 0) longest = strlen(text) > longest ? strlen(text) : longest;
+            else if (strlen(text) == longest) widest = fmax(widest, fig_meter_width(meter, TEXT_SCALE, text));
+        }
+    return fmax(5.0, 0.5 + widest / ch + 1.1);
 }
 
 int rnd_plot_axes(const char *png_path, int width, int height, const rnd_axes *axes, int naxes,
@@ -258,46 +332,56 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     plinit();
     pl_cmd(PLESC_DEVINIT, cr);
     pladv(0);
-    plschr(0.0, 0.8);
+    plschr(0.0, TEXT_SCALE);
+    PLFLT spa[4], chr_def, chr_mm;
+    plgspa(&spa[0], &spa[1], &spa[2], &spa[3]);
+    plgchr(&chr_def, &chr_mm);
+    fig_meter meter;
+    (void)fig_meter_open(&meter, chr_def); /* without memory, widths of 0: as before */
+    const double ch = chr_mm * width / (spa[1] - spa[0]); /* the character height in pixels */
     /* margins in pixels: the title above, the x label below, tick labels between axes that
      * do not share x (axes that share it show the numbers on the last only) */
     int shared = naxes > 1 && axes[naxes - 1].shared_x;
-    /* the legend's column is as wide as its longest entry (about 9.5 px a character at this
-     * size, plus the line sample), so no entry runs off the image */
-    size_t longest = 0;
+    /* the legend's column is as wide as its longest entry as drawn, plus the line sample; an
+     * entry too long for the column's widest (the axes keep 43% of the width) is shortened */
+    double longest = 0;
     for (int i = 0; i < naxes; i++) {
         for (int c = 0; c < axes[i].ncurves; c++)
-            if (axes[i].curves[c].name) longest = fmax(longest, strlen(axes[i].curves[c].name));
+            longest = fmax(longest, fig_meter_width(&meter, TEXT_SCALE, axes[i].curves[c].name));
         for (int b = 0; b < axes[i].nbands; b++)
-            if (axes[i].bands[b].label) longest = fmax(longest, strlen(axes[i].bands[b].label));
+            longest = fmax(longest, fig_meter_width(&meter, TEXT_SCALE, axes[i].bands[b].label));
         for (int h = 0; h < axes[i].nhlines; h++)
-            if (axes[i].hlines[h].label) longest = fmax(longest, strlen(axes[i].hlines[h].label));
+            longest = fmax(longest, fig_meter_width(&meter, TEXT_SCALE, axes[i].hlines[h].label));
     }
-    const double right = fmin(0.80, fmax(0.45, 1.0 - (9.5 * (double)longest + 80.0) / width));
-    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height, left = 0.12;
+    /* 2 px more: ink extents are whole pixels */
+    const double right = fmin(0.80, fmax(0.55, 1.0 - (LEGEND_TEXT * width + longest + 2.0 + EDGE_PX) / width));
+    const double legend_px = (1.0 - right - LEGEND_TEXT) * width - EDGE_PX; /* the text's room */
+    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height;
     const double gap = (shared ? 22.0 : 80.0) / height;
     double h = (top - bottom - gap * (naxes - 1)) / naxes;
+    /* the left margin holds the widest y tick label and the y label beside it */
+    double left = 0.12;
+    double *first = malloc((size_t)naxes * 5 * sizeof *first); /* each axes' window and label distance */
+    for (int i = 0; i < naxes; i++) {
+        double w[4], offset;
+        axes_window(axes, i, 0.12, right, width, h * height, w, &offset);
+        double disp = ylabel_disp(&meter, w, ch);
+        if (first) memcpy(first + 5 * i, w, sizeof w), first[5 * i + 4] = disp;
+        left = fmax(left, fmin(0.3, ((disp + 0.8) * ch + EDGE_PX) / width));
+    }
+    plslabelfunc(tick_label, NULL);
     for (int i = 0; i < naxes; i++) {
         const rnd_axes *a = &axes[i];
         double y1 = top - i * (h + gap), y0 = y1 - h;
-        double w[4];
-        window_of(a, (right - left) * width, h * height, w);
-        if (a->shared_x && i > 0) { /* the first axes' x window */
-            double w0[4];
-            window_of(&axes[0], (right - left) * width, h * height, w0);
-            w[0] = w0[0], w[1] = w0[1];
-        }
-        /* a small variation on a large value (an altitude of 5000 m changing by centimetres)
-         * would get identical tick labels: plot it about a round reference named in the label */
-        double offset = 0.0, mag = fmax(fabs(w[2]), fabs(w[3]));
-        char ylabel[200];
-        snprintf(ylabel, sizeof ylabel, "%s", a->ylabel ? a->ylabel : "");
-        if (!a->equal && w[3] > w[2] && w[3] - w[2] < 1e-2 * mag) {
-            double unit = pow(10.0, ceil(log10(w[3] - w[2])));
-            offset = unit * round(0.5 * (w[2] + w[3]) / unit);
-            snprintf(ylabel, sizeof ylabel, "%s, from %.10g", a->ylabel ? a->ylabel : "", offset);
-            w[2] -= offset;
-            w[3] -= offset;
+        double w[4], offset;
+        axes_window(axes, i, left, right, width, h * height, w, &offset);
+        /* the y label: with its multiplier, about its offset, shortened to the panel */
+        fig_ticks yt = fig_ticks_for(w[2], w[3]);
+        char ylabel[400], text[400];
+        fig_label_scaled(a->ylabel, yt.exponent, ylabel, sizeof ylabel);
+        if (offset != 0.0) {
+            size_t used = strlen(ylabel);
+            snprintf(ylabel + used, sizeof ylabel - used, ", from %.10g", offset);
         }
         plvpor(left, right, y0, y1);
         plwind(w[0], w[1], w[2], w[3]);
@@ -310,8 +394,27 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
         }
         plcol0(1);
         int numbers = !(shared && i < naxes - 1);
-        plbox(a->log_x ? (numbers ? "bcnstgl" : "bcstgl") : (numbers ? "bcnstg" : "bcstg"), 0, 0, "bcnstvg", 0, 0);
-        pllab(a->xlabel ? a->xlabel : "", ylabel, a->title ? a->title : "");
+        fig_ticks xt = fig_ticks_for(w[0], w[1]);
+        if (a->log_x) /* PLplot's labels: powers of ten, never scaled */
+            plbox(numbers ? "bcnstgl" : "bcstgl", 0, 0, "bcnstvgo", yt.step, yt.nsub);
+        else
+            plbox(numbers ? "bcnstgo" : "bcstg", xt.step, xt.nsub, "bcnstvgo", yt.step, yt.nsub);
+        /* the x label names the x multiplier where the numbers are */
+        char xlabel[400] = "";
+        if (numbers && a->xlabel) fig_label_scaled(a->xlabel, a->log_x ? 0 : xt.exponent, xlabel, sizeof xlabel);
+        else if (a->xlabel) snprintf(xlabel, sizeof xlabel, "%s", a->xlabel);
+        /* the title and the x label are centred on the axes: each half fits its side */
+        const double centre = 0.5 * (left + right) * width;
+        const double across = 2.0 * fmin(centre, width - centre) - 2 * EDGE_PX;
+        char title[400];
+        fig_meter_fit(&meter, TEXT_SCALE, a->title ? a->title : "", across, title, sizeof title);
+        fig_meter_fit(&meter, TEXT_SCALE, xlabel, across, text, sizeof text);
+        pllab(text, "", title);
+        fig_meter_fit(&meter, TEXT_SCALE, ylabel, h * height + 0.5 * gap * height, text, sizeof text);
+        /* the distance measured for the first layout, unless the window moved with the margin
+         * (an equal-scale map) */
+        double disp = first && !memcmp(first + 5 * i, w, sizeof w) ? first[5 * i + 4] : ylabel_disp(&meter, w, ch);
+        plmtex("l", fmin(disp, left * width / ch - 0.8), 0.5, 0.5, text);
         for (int hl = 0; hl < a->nhlines; hl++) { /* reference lines: black, dashed */
             plcol0(1);
             plwidth(2.0);
@@ -335,14 +438,20 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
             plcol0(1);
             plschr(0.0, 0.65); /* the label level, beside the line, one line lower per marker */
             double right_half = xv > 0.5 * (w[0] + w[1]);
+            /* the label runs towards the far side of the axes, and stops there */
+            double room = (right_half ? xv - w[0] : w[1] - xv) / (w[1] - w[0]) * (right - left) * width - EDGE_PX;
+            fig_meter_fit(&meter, 0.65, a->vlines[v].label ? a->vlines[v].label : "", room, text, sizeof text);
             plptex(xv + (right_half ? -1 : 1) * 0.005 * (w[1] - w[0]), w[3] - 0.08 * (w[3] - w[2]) * (1 + v % 4),
-                   1, 0, right_half ? 1.0 : 0.0, a->vlines[v].label ? a->vlines[v].label : "");
-            plschr(0.0, 0.8);
+                   1, 0, right_half ? 1.0 : 0.0, text);
+            plschr(0.0, TEXT_SCALE);
         }
         const int columns = (int)ceil((right - left) * width);
         for (int c = 0; c < a->ncurves; c++) draw_curve(a, &a->curves[c], offset, w, columns, bx, by);
-        draw_legend(a, y1, y0, h * height, right);
+        draw_legend(&meter, a, y1, y0, h * height, right, legend_px);
     }
+    plslabelfunc(NULL, NULL);
+    fig_meter_close(&meter);
+    free(first);
     plend1();
     free(bx);
     free(by);

@@ -12,6 +12,10 @@ set_tests_properties(render_cli PROPERTIES TIMEOUT 120)
 # Nothing of a plot is cut off at the image's edges (issue 16).
 scansim_add_test(NAME render_not_clipped SOURCES render_not_clipped.c LIBS scansim_render PkgConfig::PNG
   TIMEOUT 60)
+# The figures' own tick labels and the power of ten named in the axis label (figure_ticks.h,
+# through the render_test door; it links the drawing code, where they are).
+scansim_add_test(NAME render_ticks SOURCES render_ticks.c
+  LIBS scansim_render_draw_code scansim_render_test_door TIMEOUT 60)
 # The plots' per-pixel-column envelope keeps every column's extremes (issue 15).
 scansim_add_test(NAME render_envelope SOURCES render_envelope.c LIBS scansim_render TIMEOUT 60)
 scansim_add_test(NAME render_keep SOURCES render_keep.c LIBS scansim_render TIMEOUT 60)

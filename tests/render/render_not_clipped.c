@@ -1,9 +1,12 @@
 /* Every kind of plot the project draws keeps its text and curves inside the image: a label,
  * legend entry or tick number cut off at an edge leaves dark pixels in the image's outer
  * margin, so the test renders each kind with long labels and asserts that a band of 4 pixels
- * along all four edges is background only. (PLplot does not report text extents; this is the
- * check it allows.) A deliberately clipped figure (a label pushed past the edge through a
- * width far too small for it) shows that the check can fail. */
+ * along all four edges is background only (an image with ink at its edge shows that the check
+ * can fail). A y label longer than its panel stays beside its panel; the legend of a long
+ * bond-graph output (bg.png's) stays in the image; and an axis whose numbers need a power of
+ * ten shows it where it can be read: the figure of a track 27 km long in metres is, pixel for
+ * pixel, the figure of the same track in thousands of metres labelled "(x10^3 m)" by hand
+ * (PLplot's own "(x10^4)" went over the title, under the next panel or off the page). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -17,6 +20,7 @@
 
 #include "render/figure.h"
 #include "render/plot.h"
+#include "render_test_util.h"
 
 #define N 400
 
@@ -39,6 +43,34 @@ static long edge_ink(const char *path, int band)
         }
     free(px);
     return ink;
+}
+
+/* Write a grey image (w x h, one byte a pixel) as path. */
+static void write_grey(const char *path, const unsigned char *px, int w, int h)
+{
+    png_image img;
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    img.width = (png_uint_32)w;
+    img.height = (png_uint_32)h;
+    img.format = PNG_FORMAT_GRAY;
+    assert_true(png_image_write_to_file(&img, path, 0, px, 0, NULL));
+}
+
+/* The number of pixels that differ between two RGB PNGs of one size. */
+static long differing_pixels(const char *p, const char *q)
+{
+    rgb_image u, v;
+    assert_int_equal(read_png_rgb(p, &u), 0);
+    assert_int_equal(read_png_rgb(q, &v), 0);
+    assert_int_equal(u.w, v.w);
+    assert_int_equal(u.h, v.h);
+    long n = 0;
+    for (int y = 0; y < u.h; y++)
+        for (int x = 0; x < u.w; x++) n += memcmp(pixel(&u, x, y), pixel(&v, x, y), 3) != 0;
+    free(u.px);
+    free(v.px);
+    return n;
 }
 
 static double t[N], a[N], b[N], big[N], f[N], mag[N], ph[N];
@@ -83,22 +115,98 @@ static void panels_bode_and_maps_stay_inside(void **st)
     rnd_axes timed = {.title = "phases", .xlabel = "t (s)", .ylabel = "azimuth (deg)", .curves = tc,
                       .ncurves = 1, .bands = bands, .nbands = 2};
     assert_int_equal(rnd_plot_axes("bands.png", 1200, 600, &timed, 1, NULL, 0), 0);
-    const char *files[] = {"panels.png", "bode.png", "map.png", "bands.png"};
-    for (int i = 0; i < 4; i++) {
-        long ink = edge_ink(files[i], 4);
-        printf("  %s: %ld dark pixels in the 4 px border\n", files[i], ink);
-        assert_int_equal(ink, 0);
-    }
-    /* the check can fail: a figure far too narrow for its labels */
+    /* a figure far too narrow for its title and labels: they are shortened */
     rnd_figure tight = {.title = "a title much too long for a figure two hundred pixels wide", .width = 200, .height = 300};
-    assert_int_equal(rnd_plot_panels("clipped.png", &tight, t, N, p, 1, NULL, 0), 0);
-    long ink = edge_ink("clipped.png", 4);
-    printf("  clipped.png (deliberately): %ld dark pixels in the border\n", ink);
-    assert_true(ink > 0);
+    assert_int_equal(rnd_plot_panels("tight.png", &tight, t, N, p, 1, NULL, 0), 0);
+    /* bg.png's form: a panel per output named by its expression, a long one among them */
+    const char *expr = "0.5*J*f(Im)^2 + 0.5*La*f(La)^2 + 0.5*(Jm+Jl)*f(Jr)^2";
+    rnd_series o1[] = {{"f(La)", a}}, o2[] = {{expr, a}}, o3[] = {{"P_dissipated", a}};
+    rnd_panel op[] = {{"f(La)", o1, 1}, {expr, o2, 1}, {"P_dissipated", o3, 1}};
+    rnd_figure of = {.title = "dc_motor.yaml", .xlabel = "t (s)"};
+    assert_int_equal(rnd_plot_panels("outputs.png", &of, t, N, op, 3, NULL, 0), 0);
+    const char *files[] = {"panels.png", "bode.png", "map.png", "bands.png", "tight.png", "outputs.png"};
+    long ink[6];
+    for (int i = 0; i < 6; i++) { /* each reported before any fails */
+        ink[i] = edge_ink(files[i], 4);
+        printf("  %s: %ld dark pixels in the 4 px border\n", files[i], ink[i]);
+    }
+    for (int i = 0; i < 6; i++) assert_int_equal(ink[i], 0);
+    /* the check can fail: an image with ink at its edge */
+    unsigned char grey[40 * 30];
+    memset(grey, 255, sizeof grey);
+    grey[15 * 40 + 1] = 0;
+    write_grey("inked.png", grey, 40, 30);
+    assert_true(edge_ink("inked.png", 4) > 0);
+}
+
+/* The y label of a panel, longer than the panel is high, stays beside its own panel: in the
+ * y labels' column (left of the tick numbers) of a bg.png-like figure whose other panels have
+ * no y label, there is ink beside the middle panel and nowhere else. */
+static void long_y_label_stays_beside_its_panel(void **st)
+{
+    (void)st;
+    fill();
+    const char *expr = "0.5*J*f(Im)^2 + 0.5*La*f(La)^2 + 0.5*(Jm+Jl)*f(Jr)^2";
+    rnd_series s1[] = {{"x", a}}, s2[] = {{"y", a}}, s3[] = {{"z", a}};
+    rnd_panel p[] = {{"", s1, 1}, {expr, s2, 1}, {"", s3, 1}};
+    rnd_figure fig = {.title = "outputs", .xlabel = "t (s)"};
+    assert_int_equal(rnd_plot_panels("ylabel.png", &fig, t, N, p, 3, NULL, 0), 0);
+    int w, h;
+    rnd_plot_panels_size(&fig, 3, &w, &h);
+    /* the panels' rows as figure.c lays them out: 50 px above, 75 below, 22 between */
+    const double ph = (h - 50.0 - 75.0 - 2 * 22.0) / 3;
+    const int mid0 = (int)(50.0 + ph + 22.0 - 11.0), mid1 = (int)(50.0 + 2 * ph + 22.0 + 11.0);
+    rgb_image img;
+    assert_int_equal(read_png_rgb("ylabel.png", &img), 0);
+    long inside = 0, outside = 0;
+    for (int y = 0; y < img.h; y++)
+        for (int x = 0; x < 45; x++) { /* the y labels' column: the numbers end 50 px further */
+            const unsigned char *q = pixel(&img, x, y);
+            int dark = q[0] < 200 && q[1] < 200 && q[2] < 200;
+            if (y >= mid0 && y <= mid1) inside += dark;
+            else outside += dark;
+        }
+    free(img.px);
+    printf("  ylabel.png: %ld dark pixels beside the middle panel, %ld beside the others\n", inside, outside);
+    assert_true(inside > 100);
+    assert_int_equal(outside, 0);
+}
+
+/* An axis whose numbers PLplot would divide by a power of ten names it in its label: a track
+ * 27 km north and 12 km east in metres draws the same pixels as the track in thousands of
+ * metres whose labels say "x10^3" already, and a track of 2.7 km stays in plain metres (its
+ * numbers are not the 2.7 km track's in thousands). */
+static void scaled_axes_name_their_power_of_ten(void **st)
+{
+    (void)st;
+    static double east[N], north[N], east_k[N], north_k[N];
+    for (int i = 0; i < N; i++) {
+        double s = i / (N - 1.0);
+        east[i] = 12000.0 * s * s, north[i] = 27000.0 * sin(1.5 * s);
+        east_k[i] = east[i] / 1000.0, north_k[i] = north[i] / 1000.0;
+    }
+    rnd_curve m[] = {{"aircraft", east, north, N, 0, RND_LINE, 0}};
+    rnd_curve k[] = {{"aircraft", east_k, north_k, N, 0, RND_LINE, 0}};
+    rnd_axes am = {.title = "track", .xlabel = "east (m)", .ylabel = "north (m)", .equal = 1, .curves = m, .ncurves = 1};
+    rnd_axes ak = {.title = "track", .xlabel = "east (×10#u3#d m)", .ylabel = "north (×10#u3#d m)", .equal = 1,
+                   .curves = k, .ncurves = 1};
+    assert_int_equal(rnd_plot_axes("track_m.png", 800, 800, &am, 1, NULL, 0), 0);
+    assert_int_equal(rnd_plot_axes("track_k.png", 800, 800, &ak, 1, NULL, 0), 0);
+    long differ = differing_pixels("track_m.png", "track_k.png");
+    printf("  track_m.png and track_k.png: %ld pixels differ\n", differ);
+    assert_int_equal(differ, 0);
+    assert_int_equal(edge_ink("track_m.png", 4), 0);
+    /* 2.7 km: metres, not thousands (the same track a tenth the size in thousands differs) */
+    for (int i = 0; i < N; i++) east[i] /= 10.0, north[i] /= 10.0, east_k[i] /= 10.0, north_k[i] /= 10.0;
+    assert_int_equal(rnd_plot_axes("track_m.png", 800, 800, &am, 1, NULL, 0), 0);
+    assert_int_equal(rnd_plot_axes("track_k.png", 800, 800, &ak, 1, NULL, 0), 0);
+    assert_true(differing_pixels("track_m.png", "track_k.png") > 0);
 }
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(panels_bode_and_maps_stay_inside)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(panels_bode_and_maps_stay_inside),
+                                       cmocka_unit_test(long_y_label_stays_beside_its_panel),
+                                       cmocka_unit_test(scaled_axes_name_their_power_of_ten)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
