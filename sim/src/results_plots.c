@@ -45,9 +45,20 @@ static double spread(const double *v, size_t n)
     return hi > lo ? hi - lo : 0.0;
 }
 
+/* The largest |v| over finite values (0 for none). */
+static double largest(const double *v, size_t n)
+{
+    double m = 0.0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(v[i])) m = fmax(m, fabs(v[i]));
+    return m;
+}
+
 /* scanner.png has 4 or 5 panels (with the pointing error where it is defined), aircraft.png 3,
  * track.png is 800 x 800. */
 enum { SCANNER_PANELS_MAX = 5, AIRCRAFT_PANELS = 3, TRACK_SIZE = 800 };
+/* track.png is drawn in km when a coordinate reaches this many metres */
+#define TRACK_KM 1e4
 
 void sim_results_plots_prepare(rnd_canvas *canvas)
 {
@@ -114,11 +125,16 @@ int sim_results_plots(rnd_canvas *shared, const char *dir, const char *title, do
     if ((rc = rnd_plot_panels(path, &fig, c[C_T], n, aircraft, AIRCRAFT_PANELS, err, errlen))) goto done;
     drawn = 2;
 
-    /* track.png: the north-east track at equal scales; none when the aircraft stays put */
+    /* track.png: the north-east track at equal scales; none when the aircraft stays put. Its
+     * axes name their unit, m or km; the figure writes any other multiplier into the label */
     if (spread(c[C_NORTH], n) + spread(c[C_EAST], n) < 1.0) goto done;
+    /* in km once metres would need five digits (as fig13_xy.png, which is always in km) */
+    const int km = largest(c[C_NORTH], n) >= TRACK_KM || largest(c[C_EAST], n) >= TRACK_KM;
+    for (size_t i = 0; km && i < n; i++) c[C_NORTH][i] /= 1000.0, c[C_EAST][i] /= 1000.0;
     rnd_curve track = {"aircraft", c[C_EAST], c[C_NORTH], n, 0, RND_LINE, 0};
     snprintf(head, sizeof head, "%s: X-Y track", title);
-    rnd_axes map = {.title = head, .xlabel = "east (m)", .ylabel = "north (m)", .equal = 1,
+    rnd_axes map = {.title = head, .xlabel = km ? "east (km)" : "east (m)",
+                    .ylabel = km ? "north (km)" : "north (m)", .equal = 1,
                     .curves = &track, .ncurves = 1};
     snprintf(path, sizeof path, "%s/track.png", dir);
     rc = rnd_plot_axes_on(canvas, path, TRACK_SIZE, TRACK_SIZE, &map, 1, err, errlen);
