@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "render/csv.h"
+#include "scansim/units.h"
 #include "render/figure.h"
 
 static void group(cmd_cmp_group *g, const char *name, const char *unit, const char *c0,
@@ -124,26 +125,20 @@ static void series_free(series3 *s)
     free(s->d);
 }
 
-/* A power of ten that brings the largest |v| of the curves (which) to 1..1000, applied in place
- * (PLplot would otherwise write its own "(x10^n)" over the panel above); 1 when none needed. */
-static double rescale(series3 *s, int ns, int which)
+/* The plots show angles in degrees, as the run's own plots do (the table keeps the file's rad):
+ * the curves of a group in rad or rad/s converted in place, and the unit the plot names. */
+static const char *plot_unit(const cmd_cmp_group *g, series3 *s, int ns)
 {
-    double m = 0;
+    const char *unit = g->unit[0] ? g->unit : "-";
+    const char *deg = !strcmp(unit, "rad") ? "deg" : !strcmp(unit, "rad/s") ? "deg/s" : NULL;
+    if (!deg) return unit;
     for (int k = 0; k < ns; k++)
         for (size_t i = 0; i < s[k].n; i++) {
-            m = fmax(m, which ? fabs(s[k].d[i]) : fmax(fabs(s[k].a[i]), fabs(s[k].b[i])));
+            s[k].a[i] *= SCN_R2D;
+            s[k].b[i] *= SCN_R2D;
+            s[k].d[i] *= SCN_R2D;
         }
-    if (!(m > 0) || (m >= 1e-2 && m < 1e4)) return 1;
-    double f = pow(10.0, 3 * floor(log10(m) / 3));
-    for (int k = 0; k < ns; k++)
-        for (size_t i = 0; i < s[k].n; i++) {
-            if (which) s[k].d[i] /= f;
-            else {
-                s[k].a[i] /= f;
-                s[k].b[i] /= f;
-            }
-        }
-    return f;
+    return deg;
 }
 
 static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int ns,
@@ -165,12 +160,11 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
         nb++;
     }
     if (!nt) return 0;
-    char ytop[160], ybot[256], title[256], path[1200], ft[16] = "", fb[16] = "";
-    const double st = rescale(s, ns, 0), sb = rescale(s, ns, 1);
-    if (st != 1) snprintf(ft, sizeof ft, "%.0e ", st);
-    if (sb != 1) snprintf(fb, sizeof fb, "%.0e ", sb);
-    snprintf(ytop, sizeof ytop, "%s (%s%s)", g->name, ft, g->unit[0] ? g->unit : "-");
-    snprintf(ybot, sizeof ybot, "%s - %s (%s%s)", la, lb, fb, g->unit[0] ? g->unit : "-");
+    char ytop[160], ybot[256], title[256], path[1200];
+    /* a power of ten the values need is the figure's to write into these labels */
+    const char *unit = plot_unit(g, s, ns);
+    snprintf(ytop, sizeof ytop, "%s (%s)", g->name, unit);
+    snprintf(ybot, sizeof ybot, "%s - %s (%s)", la, lb, unit);
     snprintf(title, sizeof title, "%s: %s (solid) and %s (dashed)", g->name, la, lb);
     rnd_axes ax[2] = {{.title = title, .ylabel = ytop, .curves = top, .ncurves = nt},
                       {.xlabel = "t (s)", .ylabel = ybot, .curves = bot, .ncurves = nb, .shared_x = 1}};
