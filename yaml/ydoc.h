@@ -51,7 +51,11 @@ typedef struct ydoc {
  * YDOC_ERR_IO ("cannot open: <reason>", "cannot read: is a directory"), YDOC_ERR_NOMEM or
  * YDOC_ERR_PARSE ("YAML syntax: <libyaml's problem and context>" at its line, or "YAML
  * input: <problem> (byte offset N, value V)" for bytes that are not UTF-8, at the line holding
- * them). An empty document loads (ydoc_root is then NULL). path must outlive d. */
+ * them), or YDOC_ERR_INPUT "key given twice (first at line N): keep one" at the second of two
+ * equal keys of one mapping, named by its dotted path ("solver.rtol", "steps[0].angle_deg"):
+ * YAML requires unique keys, and a loader would otherwise keep one of them silently. After a
+ * failed load d holds no document. An empty document loads (ydoc_root is then NULL). path must
+ * outlive d. */
 int ydoc_load_file(ydoc *d, const char *path, ydoc_sink sink);
 
 /* Parse an open file f (not closed here) into d; name stands for it in errors. Returns as
@@ -77,7 +81,7 @@ const char *ydoc_text(const yaml_node_t *n);
 /* The node a pair or sequence item refers to (NULL if out of range). */
 yaml_node_t *ydoc_node(ydoc *d, yaml_node_item_t item);
 
-/* The value of key in mapping map, the first when the key is repeated; NULL if absent or
+/* The value of key in mapping map (a loaded document has each key once); NULL if absent or
  * when map is NULL or not a mapping. */
 yaml_node_t *ydoc_get(ydoc *d, const yaml_node_t *map, const char *key);
 
@@ -113,12 +117,13 @@ int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const cha
  * YDOC_ERR_INPUT naming path ("expected a number", "expected a finite number, got '...'"). */
 int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out);
 
-/* true/yes/on or false/no/off, any case: 0 with *out 1 or 0, or YDOC_ERR_INPUT "expected
- * true or false" naming path. */
+/* The booleans of YAML 1.2's core schema, true/True/TRUE (*out 1) or false/False/FALSE
+ * (*out 0): 0, or YDOC_ERR_INPUT "expected true or false" naming path (YAML 1.1's yes/no/on/off
+ * and 1/0 included, so that every boolean of every file takes the same words). */
 int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out);
 
 /* The same with the caller's words: one of yes (*out 1) or of no (*out 0), any case; each
- * list NULL-terminated. */
+ * list NULL-terminated. (The study files' own booleans; the scene's are ydoc_bool's.) */
 int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char *const *yes,
                  const char *const *no, int *out);
 

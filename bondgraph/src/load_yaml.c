@@ -238,9 +238,11 @@ static int load_element(loader *L, yaml_node_t *k, yaml_node_t *v)
             continue;
         }
         if (!strcmp(key, "orthogonal")) {
-            if (!text || (strcmp(text, "true") && strcmp(text, "false")))
-                return fail(L, vn, name, "orthogonal: true or false%s", NULL);
-            bg_model_set_orthogonal(L->m, name, !strcmp(text, "true"));
+            char okey[BG_NAME + 16];
+            int orth;
+            snprintf(okey, sizeof okey, "%s.orthogonal", name);
+            if ((rc = ydoc_bool(L->doc, vn, okey, &orth))) return rc; /* the scene's booleans */
+            bg_model_set_orthogonal(L->m, name, orth);
             continue;
         }
         if (vn->type == YAML_SEQUENCE_NODE) { /* a vector, or a matrix as a list of rows */
@@ -370,7 +372,8 @@ static int load_events(loader *L, yaml_node_t *n)
                 else
                     return fail(L, v, "events", "direction: up, down or both%s", NULL);
             } else if (!strcmp(key, "initially")) {
-                initially = val && !strcmp(val, "true");
+                int rc = ydoc_bool(L->doc, v, "events.initially", &initially);
+                if (rc) return rc;
             } else if (!strcmp(key, "set") || !strcmp(key, "reset")) {
                 if (v->type != YAML_MAPPING_NODE)
                     return fail(L, v, "events", "%s: a mapping {name: expression}", key);
@@ -438,8 +441,10 @@ static int load_include(loader *L, yaml_node_t *e, int phase)
             pars = v;
         else if (!strcmp(key, "replace"))
             repl = v;
-        else if (!strcmp(key, "outputs"))
-            outputs = ydoc_text(v) && !strcmp(ydoc_text(v), "true");
+        else if (!strcmp(key, "outputs")) {
+            int rc = ydoc_bool(L->doc, v, "include.outputs", &outputs);
+            if (rc) return rc;
+        }
         else
             return fail(L, v, "include",
                         "unknown field '%s' (file, prefix, parameters, replace, outputs)", key);

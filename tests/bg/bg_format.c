@@ -417,6 +417,32 @@ static void event_errors(void **state)
     expect_error("event_direction", text, w2, 1);
 }
 
+/* A key given twice in one mapping is refused at its second line, naming the first (YAML
+ * requires unique keys; the loader kept one of them silently), and booleans are true/false
+ * only: "yes" was read as false for initially and outputs. */
+static void repeated_keys_and_booleans(void **state)
+{
+    (void)state;
+    const char *w1[] = {"dup_parameter.yaml:2: parameters.V: key given twice (first at line 2)"};
+    expect_error("dup_parameter", "bondgraph: d\nparameters: {V: 24, V: 12}\nelements:\n"
+                 "  U: {type: Se, e: V}\n  R1: {type: R, r: 1}\nbonds: [[U, R1]]\n", w1, 1);
+    const char *w2[] = {"dup_field.yaml:6: elements.U1.e: key given twice (first at line 5)"};
+    expect_error("dup_field", "bondgraph: d\nelements:\n  U1:\n    type: Se\n    e: 1\n    e: 5\n"
+                 "  R1: {type: R, r: 1}\nbonds: [[U1, R1]]\n", w2, 1);
+    /* the same keys once each load */
+    char err[512] = "";
+    bg_model *m = bg_model_load(write_tmp("dup_none", "bondgraph: d\nparameters: {V: 24}\n"
+                                          "elements:\n  U1: {type: Se, e: V}\n  R1: {type: R, r: 1}\n"
+                                          "bonds: [[U1, R1]]\n"), err, sizeof err);
+    if (!m) fail_msg("%s", err);
+    bg_model_destroy(m);
+    const char *w3[] = {"event_initially.yaml:10: events.initially: expected true or false"};
+    expect_error("event_initially", "bondgraph: ev\ndiscrete: {k: 1}\nelements:\n"
+                 "  U: {type: Se, e: \"d(k)\"}\n  J: {type: \"1\"}\n  C1: {type: C, c: 1}\n"
+                 "  R1: {type: R, r: 1}\nbonds: [[U, J], [J, C1], [J, R1]]\nevents:\n"
+                 "  - {when: \"e(C1) - 0.5\", direction: up, initially: yes, set: {k: 0}}\n", w3, 1);
+}
+
 /* Nesting deeper than 256 levels fails with file:line: element (it crashed the recursive
  * descent with 200000 levels); 250 levels still parse and give the right value. */
 static void deep_nesting(void **state)
@@ -550,6 +576,7 @@ int main(void)
         cmocka_unit_test(switched_source_at_a_stop),
         cmocka_unit_test(include_twice_with_prefixes),
         cmocka_unit_test(event_errors),
+        cmocka_unit_test(repeated_keys_and_booleans),
         cmocka_unit_test(deep_nesting),
         cmocka_unit_test(outward_bond_warned),
         cmocka_unit_test(reserved_parameter_names),

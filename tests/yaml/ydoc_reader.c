@@ -94,10 +94,10 @@ static void an_empty_document_loads_without_a_root(void **st)
 static const char *const text = "x: 1.5\n"       /* line 1 */
                                 "y: '2'\n"       /* line 2 */
                                 "z: [1, 2, 3]\n" /* line 3 */
-                                "flag: On\n"     /* line 4 */
+                                "flag: true\n"   /* line 4 */
                                 "name: abc\n"    /* line 5 */
                                 "w: [1, two]\n"  /* line 6 */
-                                "x: 7\n"         /* line 7: x again */
+                                "x2: 7\n"        /* line 7 */
                                 "big: 1e999\n";  /* line 8 */
 
 /* The document of text with its sink, loaded before each test that reads it. */
@@ -127,7 +127,7 @@ static void nodes_and_their_lines(void **st)
     yaml_node_t *root = ydoc_root(d);
     assert_int_equal(ydoc_line(root), 1);
     assert_int_equal(ydoc_line(ydoc_get(d, root, "flag")), 4);
-    assert_string_equal(ydoc_text(ydoc_get(d, root, "x")), "1.5"); /* the first x */
+    assert_string_equal(ydoc_text(ydoc_get(d, root, "x")), "1.5");
     assert_null(ydoc_get(d, root, "missing"));
     assert_null(ydoc_get(d, ydoc_get(d, root, "x"), "x")); /* a scalar has no keys */
     yaml_node_t *z = ydoc_get(d, root, "z");
@@ -180,6 +180,62 @@ static void typed_reads_and_their_errors(void **st)
     assert_null(ydoc_string(d, ydoc_get(d, root, "z"), "z"));
     assert_string_equal(l->message, "expected a string");
     assert_int_equal(l->line, 3);
+}
+
+/* A key given twice in one mapping fails the load at the second, naming the first's line and
+ * the key's dotted path, at any depth; equal keys in different mappings, and one node reached
+ * twice through an alias, are not repeats. */
+static void repeated_keys_fail_the_load(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, "until: 1.2\nuntil: 0.5\n", &l), SINK_STATUS);
+    assert_int_equal(l.calls, 1);
+    assert_int_equal(l.kind, YDOC_ERR_INPUT);
+    assert_int_equal(l.line, 2);
+    assert_string_equal(l.key, "until");
+    assert_string_equal(l.message, "key given twice (first at line 1): keep one");
+    assert_null(ydoc_root(&d)); /* a failed load holds no document */
+    ydoc_free(&d);
+    assert_int_equal(load(&d, "solver:\n  rtol: 1e-6\n  atol: 1e-8\n  rtol: 1e-3\n", &l), SINK_STATUS);
+    assert_int_equal(l.line, 4);
+    assert_string_equal(l.key, "solver.rtol");
+    assert_non_null(strstr(l.message, "first at line 2"));
+    ydoc_free(&d);
+    assert_int_equal(load(&d, "d:\n  steps:\n    - {t: 0, angle_deg: 1}\n"
+                              "    - {t: 0.05, angle_deg: 5, angle_deg: 7}\n", &l), SINK_STATUS);
+    assert_int_equal(l.line, 4);
+    assert_string_equal(l.key, "d.steps[1].angle_deg");
+    ydoc_free(&d);
+    /* not repeats: the same key in sibling mappings, an alias to one mapping used twice */
+    assert_int_equal(load(&d, "a: {k: 1}\nb: {k: 2}\nc: &m {k: 3}\ne: [*m, *m]\n", &l), 0);
+    assert_int_equal(l.calls, 0);
+    ydoc_free(&d);
+}
+
+/* Booleans are YAML 1.2 core's: true/True/TRUE, false/False/FALSE, plain; YAML 1.1's yes/no/
+ * on/off, numbers, other capitalisations and quoted text are not. */
+static void booleans_are_the_core_schemas(void **st)
+{
+    (void)st;
+    ydoc d;
+    last_error l;
+    assert_int_equal(load(&d, "[true, True, TRUE, false, False, FALSE, yes, On, no, 1, tRue, 'true']\n", &l), 0);
+    yaml_node_t *seq = ydoc_root(&d);
+    for (int i = 0; i < 12; i++) {
+        int b = -1;
+        int rc = ydoc_bool(&d, ydoc_seq_item(&d, seq, i), "b", &b);
+        if (i < 6) {
+            assert_int_equal(rc, 0);
+            assert_int_equal(b, i < 3);
+        } else {
+            assert_int_equal(rc, SINK_STATUS);
+            assert_int_equal(b, -1);
+            assert_string_equal(l.message, "expected true or false");
+        }
+    }
+    ydoc_free(&d);
 }
 
 static void plain_number_text(void **st)
@@ -280,6 +336,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(typed_reads_and_their_errors, load_text, free_text),
         cmocka_unit_test(plain_number_text),
         cmocka_unit_test(keys_outside_the_list_are_named),
+        cmocka_unit_test(repeated_keys_fail_the_load),
+        cmocka_unit_test(booleans_are_the_core_schemas),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -69,6 +69,58 @@ static int line_of_offset(FILE *f, long start, const char *text, size_t len, siz
     return line;
 }
 
+/* The check for repeated keys: a walk from the root that knows each node's dotted path. */
+typedef struct dup_walk {
+    ydoc *d;
+    unsigned char *seen; /* one flag per node id: an alias shares its node, so visit it once */
+    size_t nodes;
+} dup_walk;
+
+static int check_unique_keys(dup_walk *w, yaml_node_t *n, const char *path)
+{
+    size_t id = n ? (size_t)(n - w->d->doc.nodes.start) : w->nodes;
+    if (id >= w->nodes || w->seen[id]) return 0;
+    w->seen[id] = 1;
+    char sub[512];
+    if (n->type == YAML_SEQUENCE_NODE) {
+        for (int i = 0; i < ydoc_seq_len(n); i++) {
+            snprintf(sub, sizeof sub, "%s[%d]", path, i);
+            int rc = check_unique_keys(w, ydoc_seq_item(w->d, n, i), sub);
+            if (rc) return rc;
+        }
+        return 0;
+    }
+    if (n->type != YAML_MAPPING_NODE) return 0;
+    for (yaml_node_pair_t *p = n->data.mapping.pairs.start; p < n->data.mapping.pairs.top; p++) {
+        yaml_node_t *kn = ydoc_node(w->d, p->key);
+        const char *k = ydoc_text(kn);
+        snprintf(sub, sizeof sub, "%s%s%s", path, *path ? "." : "", k ? k : "?");
+        /* YAML requires unique keys; the loaders read the first or the last: refuse both */
+        for (yaml_node_pair_t *q = n->data.mapping.pairs.start; k && q < p; q++) {
+            yaml_node_t *qn = ydoc_node(w->d, q->key);
+            if (ydoc_text(qn) && !strcmp(ydoc_text(qn), k))
+                return ydoc_fail(w->d, kn, YDOC_ERR_INPUT, sub,
+                                 "key given twice (first at line %d): keep one", ydoc_line(qn));
+        }
+        int rc = check_unique_keys(w, ydoc_node(w->d, p->value), sub);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
+/* 0, or the sink's status for the first key repeated in a mapping (at its second line). */
+static int unique_keys(ydoc *d)
+{
+    yaml_node_t *root = ydoc_root(d);
+    if (!root) return 0;
+    dup_walk w = {d, NULL, (size_t)(d->doc.nodes.top - d->doc.nodes.start)};
+    w.seen = calloc(w.nodes ? w.nodes : 1, 1);
+    if (!w.seen) return ydoc_fail_line(d, 0, YDOC_ERR_NOMEM, NULL, "out of memory");
+    int rc = check_unique_keys(&w, root, "");
+    free(w.seen);
+    return rc;
+}
+
 /* Parse from an open file (f) or from memory (text, len) into d, set up by start(). */
 static int parse(ydoc *d, FILE *f, const char *text, size_t len)
 {
@@ -96,6 +148,7 @@ static int parse(ydoc *d, FILE *f, const char *text, size_t len)
                             "YAML syntax: %s%s%s", parser.problem ? parser.problem : "error",
                             parser.context ? " " : "", parser.context ? parser.context : "");
     yaml_parser_delete(&parser);
+    if (rc == 0 && (rc = unique_keys(d)) != 0) ydoc_free(d); /* a failed load holds nothing */
     return rc;
 }
 
@@ -243,9 +296,18 @@ int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char 
 
 int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out)
 {
-    static const char *const yes[] = {"true", "yes", "on", NULL}, *const no[] = {"false", "no",
-                                                                                 "off", NULL};
-    return ydoc_bool_in(d, node, path, yes, no, out);
+    /* exact spellings (strcmp): "tRUE" is not a core-schema boolean either */
+    static const char *const words[2][4] = {{"false", "False", "FALSE", NULL},
+                                            {"true", "True", "TRUE", NULL}};
+    const char *s = ydoc_text(node);
+    int plain = s && node->data.scalar.style == YAML_PLAIN_SCALAR_STYLE; /* "true" is a string */
+    for (int value = 0; plain && value < 2; value++)
+        for (int i = 0; words[value][i]; i++)
+            if (!strcmp(s, words[value][i])) {
+                *out = value;
+                return 0;
+            }
+    return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected true or false");
 }
 
 const char *ydoc_string(ydoc *d, const yaml_node_t *node, const char *path)
