@@ -26,6 +26,8 @@ static void check_key_round_trip(scn_scene *s, const uint8_t *data, size_t size)
     for (size_t i = 0; i < size; i++) h = (h ^ data[i]) * 16777619u;
     scn_key_info info;
     if (scn_scene_key_info((int)(h % (unsigned)scn_scene_key_count()), &info)) return;
+    if (strstr(info.key, "[i].")) return; /* a list element's key reads the element default:
+                                            * one element is set as target.segments[0].kind */
     char before[16384], after[16384];
     scn_error err;
     if (scn_scene_get_text(s, info.key, before, sizeof before, &err)) return; /* a section */

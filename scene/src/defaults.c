@@ -120,8 +120,15 @@ msn_pointing_params scene_pointing_params(const scn_scene *s)
 int scene_enum_index(const scene_key *k, const char *name)
 {
     for (int i = 0; k->names && k->names[i]; i++)
-        if (!strcmp(name, k->names[i])) return i;
+        if (!strcmp(name, k->names[i])) return k->values ? k->values[i] : i;
     return -1;
+}
+
+const char *scene_enum_name(const scene_key *k, int v)
+{
+    for (int i = 0; k->names && k->names[i]; i++)
+        if ((k->values ? k->values[i] : i) == v) return k->names[i];
+    return "?";
 }
 
 void scene_enum_list(const scene_key *k, char *buf, size_t len)

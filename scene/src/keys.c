@@ -151,9 +151,36 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
     return rc;
 }
 
+static int get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err);
+
+/* "target.segments[i].kind", a key of the list's elements as the key list names it: the value
+ * an element takes when it omits the key (that of the default scene's first element). */
+static int element_default_text(const char *key, const char *at, char *buf, size_t len,
+                                scn_error *err)
+{
+    char list[160], first[200];
+    snprintf(list, sizeof list, "%.*s", (int)(at - key), key);
+    snprintf(first, sizeof first, "%s[0]%s", list, at + 3);
+    scn_scene *def = malloc(sizeof *def);
+    if (!def) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
+    scene_defaults(def); /* every element of a list holds the element defaults */
+    void *v;
+    int in_deg, comp, rc;
+    const scene_key *k = scene_schema_find(list, def, &v, &in_deg, &comp);
+    if (k && k->kind == SCENE_K_LIST) {
+        *(int *)v = 1;
+        rc = get_text(def, first, buf, len, err);
+    } else
+        rc = unknown(err, key);
+    free(def);
+    return rc;
+}
+
 /* The text of key into buf (scn_scene_get_text without the length check). */
 static int get_text(const scn_scene *s, const char *key, char *buf, size_t len, scn_error *err)
 {
+    const char *element = strstr(key, "[i].");
+    if (element) return element_default_text(key, element, buf, len, err);
     void *v;
     int in_deg, comp;
     const scene_key *k = scene_schema_find(key, (void *)s, &v, &in_deg, &comp);
@@ -162,7 +189,7 @@ static int get_text(const scn_scene *s, const char *key, char *buf, size_t len, 
     double x;
     switch (k->kind) {
     case SCENE_K_STRING: snprintf(buf, len, "%s", (const char *)v); return SCN_OK;
-    case SCENE_K_ENUM: snprintf(buf, len, "%s", k->names[*(int *)v]); return SCN_OK;
+    case SCENE_K_ENUM: snprintf(buf, len, "%s", scene_enum_name(k, *(int *)v)); return SCN_OK;
     case SCENE_K_BOOL: snprintf(buf, len, "%s", *(int *)v ? "true" : "false"); return SCN_OK;
     case SCENE_K_VEC3:
         if (comp < 0) {

@@ -7,8 +7,12 @@
 #include "scene/scene.h"
 #include "schema.h"
 
-/* Index of name among an enum key's names, or -1. */
+/* The value an enum key stores for name (its index among the names, or k->values of it), or
+ * -1 when name is not one of them. */
 int scene_enum_index(const scene_key *k, const char *name);
+
+/* The name of an enum key's stored value v; "?" when no name stores it. */
+const char *scene_enum_name(const scene_key *k, int v);
 
 /* "a, b, c": the names of an enum key, for messages. */
 void scene_enum_list(const scene_key *k, char *buf, size_t len);

@@ -210,7 +210,7 @@ static const scene_key target_keys[] = {
     VECK(msn_target_params, "position", pos0, 0, "m", "position at t = 0 in N"),
     VECK(msn_target_params, "velocity", vel0, 0, "m/s", "velocity at t = 0 in N"),
     {.name = "segments", .kind = SCENE_K_LIST, .offset = offsetof(msn_target_params, n_segments), .unit = "",
-     .doc = "the track after t = 0, segment by segment", .size = MSN_TARGET_MAX_SEGMENTS,
+     .doc = "the track after t = 0, segment by segment (each with the keys segments[i].KEY)", .size = MSN_TARGET_MAX_SEGMENTS,
      .aux = offsetof(msn_target_params, segments), .keys = segment_keys, .elem = sizeof(msn_segment)},
     END};
 
@@ -223,10 +223,12 @@ static const scene_key radar_keys[] = {
     NUM(msn_radar_params, shoot_range, SCENE_F_POS, "m", "range at which PURSUIT fires"),
     END};
 
-/* the phase names in msn_phase order; only search and orbit are a valid start */
-static const char *const phase_names[] = {"search", "track", "pursuit", "shoot", "break_away", "orbit", NULL};
+/* the phases a run may start in (msn_phase_params_check), with their msn_phase values */
+static const char *const start_phases[] = {"search", "orbit", NULL};
+static const int start_phase_values[] = {MSN_PHASE_SEARCH, MSN_PHASE_ORBIT};
 static const scene_key mission_keys[] = {
-    ENUM(msn_phase_params, start, phase_names, "the phase a run starts in: search or orbit"),
+    {.name = "start", .kind = SCENE_K_ENUM, .offset = offsetof(msn_phase_params, start), .unit = "",
+     .doc = "the phase a run starts in", .names = start_phases, .values = start_phase_values},
     NUM(msn_phase_params, track_time, SCENE_F_POS, "s", "time in TRACK before PURSUIT"),
     NUM(msn_phase_params, shot_time, SCENE_F_POS, "s", "time in SHOOT before BREAK_AWAY"),
     END};
@@ -371,6 +373,10 @@ static int walk(const scene_key *table, char *base, const char *prefix, scene_ke
         int rc = k->kind == SCENE_K_SECTION ? walk(k->keys, base + k->offset, path, visit, ud)
                                             : visit(path, k, base + k->offset, ud);
         if (rc) return rc;
+        if (k->kind == SCENE_K_LIST) { /* then the keys of one element: "segments[i].kind" */
+            snprintf(path, sizeof path, "%s%s%s[i]", prefix, prefix[0] ? "." : "", k->name);
+            if ((rc = walk(k->keys, base + k->aux, path, visit, ud))) return rc;
+        }
     }
     return 0;
 }

@@ -34,6 +34,7 @@ typedef struct scene_key {
     const char *unit;              /* SI unit, "1" for none, "" for non-numbers */
     const char *doc;               /* one line: what it means */
     const char *const *names;      /* SCENE_K_ENUM: the value names, NULL-terminated */
+    const int *values;             /* SCENE_K_ENUM: the int each name stores (NULL: its index) */
     size_t size;                   /* SCENE_K_STRING: capacity; SCENE_K_STEPS: max count */
     size_t aux;                    /* SCENE_K_STEPS: offset of the msn_step array */
     const struct scene_key *keys;  /* SCENE_K_SECTION, SCENE_K_LIST: the children */
@@ -54,8 +55,9 @@ const scene_key *scene_schema_find(const char *key, void *s, void **value, int *
 /* Callback of scene_schema_walk: path is the dotted key, value its address in the struct. */
 typedef int (*scene_key_visit)(const char *path, const scene_key *k, void *value, void *ud);
 
-/* Visit every non-section key in table order (steps are visited as one entry). Stops and
- * returns the first nonzero result of visit. */
+/* Visit every non-section key in table order (steps are visited as one entry; a list of
+ * sections as one entry, then the keys of its elements as "target.segments[i].kind", value
+ * the first element's). Stops and returns the first nonzero result of visit. */
 int scene_schema_walk(void *s, scene_key_visit visit, void *ud);
 
 #endif

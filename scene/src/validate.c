@@ -14,6 +14,9 @@
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
+/* fighter roll rates stay below about 300 deg/s: the bound of every aircraft rate here */
+#define AIRCRAFT_RATE_MAX (360.0 * SCN_DEG)
+
 static int fail(scn_error *err, const scene_keylines *kl, const char *key, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
@@ -57,23 +60,97 @@ static void plant_field_to_key(const char *msg, char *out, size_t len)
     }
 }
 
-/* Angles beyond the travel: almost always radians where degrees were meant. */
+/* Angles beyond their range (what: "the travel", "the bank range", ...): almost always radians
+ * where degrees were meant. */
+static int check_angle(scn_error *err, const scene_keylines *kl, const char *key, double angle,
+                       double limit, const char *what)
+{
+    if (fabs(angle) <= limit * (1.0 + 1e-12)) return SCN_OK;
+    return fail(err, kl, key,
+                "%.6g rad (%.1f deg) is beyond %s (+-%.1f deg; angles without _deg are "
+                "in radians: key_deg takes degrees)", angle, angle / SCN_DEG, what, limit / SCN_DEG);
+}
+
 static int check_travel(scn_error *err, const scene_keylines *kl, const char *key, double angle,
                         double travel)
 {
-    if (fabs(angle) <= travel * (1.0 + 1e-12)) return SCN_OK;
-    return fail(err, kl, key,
-                "%.6g rad (%.1f deg) is beyond the travel of +-%.1f deg (angles without _deg are "
-                "in radians: key_deg takes degrees)", angle, angle / SCN_DEG, travel / SCN_DEG);
+    return check_angle(err, kl, key, angle, travel, "the travel");
 }
 
+/* Rates beyond limit (what: "what the aircraft can follow", ...): radians again. */
 static int check_rate(scn_error *err, const scene_keylines *kl, const char *key, double rate,
                       double limit, const char *what)
 {
     if (fabs(rate) <= limit) return SCN_OK;
     return fail(err, kl, key,
-                "%.6g rad/s (%.0f deg/s) is beyond what %s can follow (%.0f deg/s; rates without "
-                "_deg are in rad/s)", rate, rate / SCN_DEG, what, limit / SCN_DEG);
+                "%.6g rad/s (%.0f deg/s) is beyond %s (%.0f deg/s; rates without "
+                "_deg are in rad/s: key_deg takes deg/s)", rate, rate / SCN_DEG, what, limit / SCN_DEG);
+}
+
+/* The aircraft's initial attitude and body rates (docs/model.md section 1: Cardan angles; the
+ * heading error is wrapped to +-pi, so a heading of up to one turn either way means something;
+ * the bank is within +-180 deg; rates within what the aircraft can fly, the roll rate's bound). */
+static int check_initial(const scn_scene *s, const scene_keylines *kl, scn_error *err)
+{
+    const scene_aircraft_initial *in = &s->aircraft.initial;
+    int rc;
+    if ((rc = check_angle(err, kl, "aircraft.initial.theta", in->theta, 80.0 * SCN_DEG,
+                          "the elevation range clear of the Cardan singularity at 90 deg")))
+        return rc;
+    if ((rc = check_angle(err, kl, "aircraft.initial.phi", in->phi, 180.0 * SCN_DEG, "the bank range")))
+        return rc;
+    if ((rc = check_angle(err, kl, "aircraft.initial.psi", in->psi, 360.0 * SCN_DEG,
+                          "one turn of heading")))
+        return rc;
+    for (int i = 0; i < 3; i++) {
+        char key[48];
+        snprintf(key, sizeof key, "aircraft.initial.pqr[%d]", i);
+        if ((rc = check_rate(err, kl, key, in->pqr[i], AIRCRAFT_RATE_MAX, "what the aircraft can follow"))) return rc;
+    }
+    return SCN_OK;
+}
+
+/* The servo's gains and bands where the model gives them a sign or a size (docs/servo.md):
+ * the position loop's K_p and K_v and the velocity loop's K_vv must be > 0 (a negative gain is
+ * positive feedback: the axis runs away; K_v = 0 leaves the virtual rate limit at zero); K_i,
+ * the feedforward gains K_fv, K_gp, K_gv may be zero. The hysteresis of the mode switch must
+ * be below rate_max (beyond it the axis never returns to position control), and the
+ * integrator band e_int within the region where the integrator acts at all, |K_p dth| <
+ * K_v slew_max (beyond it the integrator is frozen while slewing, so a wider band is never
+ * reached; with slew_max = 0, the travel). */
+static int check_servo(const srv_params *p, const char *axis, const scene_keylines *kl, scn_error *err)
+{
+    static const char *const gain[] = {"K_p", "K_v", "K_vv"};
+    const double value[] = {p->K_p, p->K_v, p->K_vv};
+    static const char *const unit[] = {"V/rad", "V s/rad", "V s/rad"};
+    char key[64];
+    for (int i = 0; i < 3; i++)
+        if (!(value[i] > 0)) {
+            snprintf(key, sizeof key, "%s.%s", axis, gain[i]);
+            return fail(err, kl, key, "must be > 0 (%s): a gain of %g is %s", unit[i], value[i],
+                        value[i] < 0 ? "positive feedback, the axis runs away" : "no feedback");
+        }
+    snprintf(key, sizeof key, "%s.hyst", axis);
+    if (!(p->hyst < p->rate_max))
+        return check_rate(err, kl, key, p->hyst, p->rate_max * (1.0 - 1e-12),
+                          "rate_max, which the mode switch's hysteresis must stay below");
+    double band = p->slew_max > 0 ? p->K_v * p->slew_max / p->K_p : p->travel;
+    snprintf(key, sizeof key, "%s.e_int", axis);
+    return check_angle(err, kl, key, p->e_int, band,
+                       p->slew_max > 0 ? "the slew distance K_v slew_max / K_p, where the integrator stops"
+                                       : "the travel");
+}
+
+/* The field of regard is in front of the aircraft: each servo's travel below 90 deg (the
+ * radar's and the pointing's field functions, docs/mission.md, need it). */
+static int check_servo_travel(const srv_params *p, const char *axis, const scene_keylines *kl,
+                              scn_error *err)
+{
+    if (p->travel < SCN_PI / 2) return SCN_OK;
+    char key[64];
+    snprintf(key, sizeof key, "%s.travel", axis);
+    return fail(err, kl, key, "%.6g rad (%.1f deg): must be in (0, 90) deg (the field of regard is "
+                "in front of the aircraft)", p->travel, p->travel / SCN_DEG);
 }
 
 /* Values that parse and pass each module's checks but make no sense for this system
@@ -90,13 +167,16 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
     const double servo_rate_limit = 360.0 * SCN_DEG; /* a mechanical scanner's joints */
     char key[96];
     int rc;
+    if ((rc = check_initial(s, kl, err))) return rc;
+    for (int a = 0; a < 2; a++)
+        if ((rc = check_servo(sp[a], sname[a], kl, err))) return rc;
     for (int a = 0; a < 2; a++) {
         snprintf(key, sizeof key, "%s.rate_max", sname[a]);
-        if ((rc = check_rate(err, kl, key, sp[a]->rate_max, servo_rate_limit, "a scanner joint"))) return rc;
+        if ((rc = check_rate(err, kl, key, sp[a]->rate_max, servo_rate_limit, "what a scanner joint can follow"))) return rc;
         snprintf(key, sizeof key, "%s.slew_max", sname[a]);
-        if ((rc = check_rate(err, kl, key, sp[a]->slew_max, servo_rate_limit, "a scanner joint"))) return rc;
+        if ((rc = check_rate(err, kl, key, sp[a]->slew_max, servo_rate_limit, "what a scanner joint can follow"))) return rc;
         if ((rc = check_travel(err, kl, qkey[a], q0[a], sp[a]->travel))) return rc;
-        if ((rc = check_rate(err, kl, rkey[a], r0[a], sp[a]->rate_max, "the servo (its rate_max)"))) return rc;
+        if ((rc = check_rate(err, kl, rkey[a], r0[a], sp[a]->rate_max, "what the servo can follow (its rate_max)"))) return rc;
         const msn_axis_demand *d = a == 0 ? &s->demand.azimuth : &s->demand.elevation;
         if (s->demand.mode != SCENE_DEMAND_AXES) continue;
         snprintf(key, sizeof key, "%s.angle", dname[a]);
@@ -118,9 +198,8 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
         return fail(err, kl, "aircraft.flight.load_factor",
                     "a level turn at %.3g g needs more than the control force limit n_max = %.3g g",
                     f->load_factor, n_max);
-    /* fighter roll rates stay below about 300 deg/s */
-    if ((rc = check_rate(err, kl, "aircraft.flight.roll_rate_max", f->roll_rate_max, 360.0 * SCN_DEG,
-                         "the aircraft")))
+    if ((rc = check_rate(err, kl, "aircraft.flight.roll_rate_max", f->roll_rate_max, AIRCRAFT_RATE_MAX,
+                         "what the aircraft can follow")))
         return rc;
     return SCN_OK;
 }
@@ -138,6 +217,8 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
     if ((rc = module_check(err, kl, rc, msg, "servo.azimuth"))) return rc;
     rc = srv_params_check(&s->servo.elevation, msg, sizeof msg);
     if ((rc = module_check(err, kl, rc, msg, "servo.elevation"))) return rc;
+    if ((rc = check_servo_travel(&s->servo.azimuth, "servo.azimuth", kl, err))) return rc;
+    if ((rc = check_servo_travel(&s->servo.elevation, "servo.elevation", kl, err))) return rc;
 
     /* the mission's modules, with the travel and rate limits of the servos */
     msn_target *tg = malloc(sizeof *tg);
@@ -168,8 +249,6 @@ int scene_validate(const scn_scene *s, const scene_keylines *kl, scn_error *err)
         return fail(err, kl, "aircraft.flight.turn_end",
                     "must be at least turn_start + %.3f s (the roll-in at this load factor and roll "
                     "rate), or 0 for never", roll_in);
-    if (fabs(s->aircraft.initial.theta) > 80.0 * SCN_DEG)
-        return fail(err, kl, "aircraft.initial.theta", "|theta| must be <= 80 deg (Cardan singularity)");
     const msn_axis_demand *ad[2] = {&s->demand.azimuth, &s->demand.elevation};
     static const char *const axis[2] = {"demand.azimuth", "demand.elevation"};
     for (int a = 0; a < 2; a++)

@@ -35,7 +35,7 @@ static void write_flow(FILE *f, const scene_key *k, const char *base)
         break;
     }
     case SCENE_K_BOOL: fputs(*(const int *)v ? "true" : "false", f); break;
-    case SCENE_K_ENUM: fputs(k->names[*(const int *)v], f); break;
+    case SCENE_K_ENUM: fputs(scene_enum_name(k, *(const int *)v), f); break;
     case SCENE_K_STRING: write_quoted(f, v); break;
     case SCENE_K_STEPS: {
         const msn_step *st = (const msn_step *)(base + k->aux);
@@ -116,7 +116,7 @@ static void write_table(FILE *f, int indent, const scene_key *table, const char 
             break;
         }
         case SCENE_K_BOOL: fprintf(f, " %s\n", *(const int *)v ? "true" : "false"); break;
-        case SCENE_K_ENUM: fprintf(f, " %s\n", k->names[*(const int *)v]); break;
+        case SCENE_K_ENUM: fprintf(f, " %s\n", scene_enum_name(k, *(const int *)v)); break;
         case SCENE_K_STRING:
             fputc(' ', f);
             write_quoted(f, v);
@@ -178,8 +178,10 @@ int scn_scene_write(const scn_scene *s, const char *path, scn_error *err)
     if (!s || !path) return scn_error_set(err, SCN_ERR_ARGUMENT, path, 0, NULL, "NULL argument");
     FILE *f = fopen(path, "w");
     if (!f) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "cannot open for writing");
-    fprintf(f, "# Resolved scene: every value the run used (SI units, radians).\n");
-    fprintf(f, "# Loaded from: %s\n", s->file[0] ? s->file : "(built in code)");
+    /* the same writer serves a run's scene.resolved.yaml and `scansim scene default` */
+    fprintf(f, "# Resolved scene: every value of this scene, defaults included (SI units, "
+               "radians).\n");
+    fprintf(f, "# Loaded from: %s\n", s->file[0] ? s->file : "(no file: the defaults and the values set in code)");
     write_table(f, 0, scene_schema, (const char *)s, "", s, 0);
     int bad = ferror(f);
     if (fclose(f) != 0 || bad) return scn_error_set(err, SCN_ERR_IO, path, 0, NULL, "write failed");

@@ -205,7 +205,9 @@ static void a_change_in_c_runs_like_the_change_in_the_file(void **st)
 }
 
 /* Over every key of the schema: get_text, then set_text of that text leaves the resolved scene
- * byte-identical. Returns the number of keys checked. */
+ * byte-identical. A key of a list's elements ("target.segments[i].kind") reads the element
+ * default and is not a key to set (one element is: target.segments[0].kind). Returns the number
+ * of keys checked, those of list elements included. */
 static int text_round_trip_every_key(scn_scene *s, const char *label)
 {
     write_resolved(s, "rt_before.yaml");
@@ -222,6 +224,11 @@ static int text_round_trip_every_key(scn_scene *s, const char *label)
         scn_error err;
         if (scn_scene_get_text(s, k.key, text, sizeof text, &err))
             fail_msg("%s: get_text %s: %s", label, k.key, scn_error_format(&err, buf, sizeof buf));
+        if (strstr(k.key, "[i].")) {
+            assert_int_equal(scn_scene_set_text(s, k.key, text, &err), SCN_ERR_INPUT);
+            checked++;
+            continue;
+        }
         if (scn_scene_set_text(s, k.key, text, &err))
             fail_msg("%s: set_text %s '%s': %s", label, k.key, text, scn_error_format(&err, buf, sizeof buf));
         if (scn_scene_set_text(s, "derived", derived, &err))
@@ -273,7 +280,7 @@ static void every_key_reads_back_as_text(void **st)
 static void key_info_describes_every_key(void **st)
 {
     (void)st;
-    int n = scn_scene_key_count(), angles = 0, found_kp = 0;
+    int n = scn_scene_key_count(), angles = 0, found_kp = 0, found_segment_kind = 0;
     for (int i = 0; i < n; i++) {
         scn_key_info k;
         assert_int_equal(scn_scene_key_info(i, &k), 0);
@@ -292,8 +299,20 @@ static void key_info_describes_every_key(void **st)
             assert_string_equal(k.kind, "number");
         }
         if (!strcmp(k.key, "scanner.alpha")) assert_true(k.angle);
+        if (!strcmp(k.key, "target.segments[i].kind")) { /* the keys of a list's elements */
+            found_segment_kind = 1;
+            assert_string_equal(k.kind, "name");
+            scn_scene *d = scn_scene_create_default();
+            char text[64];
+            scn_error err;
+            assert_int_equal(scn_scene_get_text(d, k.key, text, sizeof text, &err), 0);
+            assert_string_equal(text, "straight"); /* what an element without kind is */
+            scn_scene_free(d);
+        }
+        if (!strcmp(k.key, "target.segments[i].turn_rate")) assert_true(k.angle);
     }
     assert_true(found_kp);
+    assert_true(found_segment_kind);
     assert_true(angles > 10);
 }
 

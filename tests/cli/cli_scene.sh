@@ -29,6 +29,7 @@ diff <(tail -n +3 "$out/default.yaml") <(tail -n +3 "$out/run/scene.resolved.yam
 args=()
 while read -r key value; do
   case "$value" in \[*|\"*|true|false) continue ;; esac
+  case "$key" in *"[i]."*) continue ;; esac # a list element's key: its default, not a key to set
   [[ $value =~ ^-?[0-9] ]] && args+=(--set "$key=$value")
 done < <(awk 'NR == 1 { c = index($0, "DEFAULT"); next }
               { v = substr($0, c); sub(/ .*/, "", v); print $1, v }' "$out/keys.txt")

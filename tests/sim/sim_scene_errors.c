@@ -117,6 +117,65 @@ static void angle_in_radians_and_degrees(void **st)
                  SCN_ERR_INPUT, 3, "servo.azimuth.travel_deg");
 }
 
+/* A key given twice is refused at the second, naming the first (it was: the last one won). */
+static void repeated_keys(void **st)
+{
+    (void)st;
+    expect_error("dup_until", "scene: x\nuntil: 1.2\nuntil: 0.5\n", SCN_ERR_INPUT, 3, "until");
+    expect_error("dup_rtol", "scene: x\nsolver:\n  rtol: 1e-6\n  atol: 1e-8\n  rtol: 1e-3\n",
+                 SCN_ERR_INPUT, 5, "solver.rtol");
+    expect_error("dup_step_angle",
+                 "demand:\n  azimuth:\n    type: steps\n    steps:\n"
+                 "      - {t: 0.05, angle_deg: 5, angle_deg: 7}\n",
+                 SCN_ERR_INPUT, 5, "demand.azimuth.steps[0].angle_deg");
+    scn_error err;
+    scn_scene *s = scn_scene_load(write_scene("dup_until_msg", "until: 1.2\nuntil: 0.5\n"), &err);
+    assert_null(s);
+    assert_non_null(strstr(err.message, "first at line 1"));
+}
+
+/* Booleans take true or false (YAML 1.2 core), as a 1 was already refused; yes was taken. */
+static void booleans_true_or_false(void **st)
+{
+    (void)st;
+    expect_error("bool_yes", "scene: x\naircraft:\n  fixed: yes\n", SCN_ERR_INPUT, 3, "aircraft.fixed");
+    expect_error("bool_one", "scene: x\naircraft:\n  fixed: 1\n", SCN_ERR_INPUT, 3, "aircraft.fixed");
+    expect_error("bool_off", "scene: x\noutput:\n  plots: off\n", SCN_ERR_INPUT, 3, "output.plots");
+    scn_error err;
+    scn_scene *s = scn_scene_load(write_scene("bool_true", "scene: x\naircraft:\n  fixed: true\n"), &err);
+    assert_non_null(s);
+    scn_scene_free(s);
+}
+
+/* The travel limit of the field of regard names the servo key and its line (it named the
+ * radar's internal copy, radar.az_travel, without a line). */
+static void travel_beyond_the_field_of_regard(void **st)
+{
+    (void)st;
+    expect_error("travel_95", "scene: x\nuntil: 0.1\nservo:\n  azimuth:\n    travel_deg: 95\n",
+                 SCN_ERR_PARAMETER, 5, "servo.azimuth.travel");
+    expect_error("travel_el", "scene: x\nservo:\n  elevation:\n    travel: 1.6\n",
+                 SCN_ERR_PARAMETER, 4, "servo.elevation.travel");
+    scn_error err;
+    scn_scene *s = scn_scene_load(write_scene("travel_85", "scene: x\nservo:\n  azimuth:\n    travel_deg: 85\n"), &err);
+    assert_non_null(s);
+    scn_scene_free(s);
+}
+
+/* mission.start takes the phases a run can start in, and only those */
+static void mission_start_search_or_orbit(void **st)
+{
+    (void)st;
+    expect_error("start_track", "scene: x\nmission:\n  start: track\n", SCN_ERR_INPUT, 3, "mission.start");
+    scn_error err;
+    scn_scene *s = scn_scene_load(write_scene("start_orbit", "scene: x\nmission:\n  start: orbit\n"), &err);
+    assert_non_null(s);
+    char text[32];
+    assert_int_equal(scn_scene_get_text(s, "mission.start", text, sizeof text, &err), 0);
+    assert_string_equal(text, "orbit");
+    scn_scene_free(s);
+}
+
 static void missing_file(void **st)
 {
     (void)st;
@@ -166,6 +225,9 @@ int main(void)
         cmocka_unit_test(zero_inductance),    cmocka_unit_test(yaml_syntax),
         cmocka_unit_test(bad_enum_and_steps), cmocka_unit_test(rollout_before_rollin_ends),
         cmocka_unit_test(angle_in_radians_and_degrees), cmocka_unit_test(missing_file),
+        cmocka_unit_test(repeated_keys),      cmocka_unit_test(booleans_true_or_false),
+        cmocka_unit_test(travel_beyond_the_field_of_regard),
+        cmocka_unit_test(mission_start_search_or_orbit),
         cmocka_unit_test(shipped_scenes_load_and_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

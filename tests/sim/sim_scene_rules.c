@@ -92,6 +92,43 @@ static void rates_beyond_what_can_be_followed(void **st)
             "scene: x\nscanner:\n  alpha_dot_deg: 100\n", 3, "scanner.alpha_dot");
 }
 
+/* The aircraft's initial attitude and body rates in radians by mistake (the aircraft rolled
+ * 14 turns from phi = 90 rad). */
+static void initial_attitude_and_rates(void **st)
+{
+    (void)st;
+    refused("phi_rad", "scene: x\naircraft:\n  initial:\n    phi: 90\n",
+            "scene: x\naircraft:\n  initial:\n    phi_deg: 90\n", 4, "aircraft.initial.phi");
+    refused("psi_rad", "scene: x\naircraft:\n  initial:\n    psi: 1000\n",
+            "scene: x\naircraft:\n  initial:\n    psi_deg: 270\n", 4, "aircraft.initial.psi");
+    refused("theta_rad", "scene: x\naircraft:\n  initial:\n    theta: 10\n",
+            "scene: x\naircraft:\n  initial:\n    theta_deg: 10\n", 4, "aircraft.initial.theta");
+    refused("pqr_rad", "scene: x\naircraft:\n  initial:\n    pqr: [0, 10, 0]\n",
+            "scene: x\naircraft:\n  initial:\n    pqr_deg: [0, 10, 0]\n", 4, "aircraft.initial.pqr[1]");
+    scn_error err;
+    scn_scene *s = load_text("theta_msg", "scene: x\naircraft:\n  initial:\n    theta: 10\n", &err);
+    assert_null(s);
+    assert_non_null(strstr(err.message, "573.0 deg"));
+    assert_non_null(strstr(err.message, "key_deg takes degrees"));
+}
+
+/* The servo's hysteresis and integrator band in radians by mistake, and gains of the wrong
+ * sign (a negative K_p runs the axis away); K_i may be zero. */
+static void servo_bands_and_gains(void **st)
+{
+    (void)st;
+    refused("hyst_rad", "scene: x\nservo:\n  azimuth:\n    hyst: 3\n",
+            "scene: x\nservo:\n  azimuth:\n    hyst_deg: 3\n", 4, "servo.azimuth.hyst");
+    refused("e_int_rad", "scene: x\nservo:\n  azimuth:\n    e_int: 0.5\n",
+            "scene: x\nservo:\n  azimuth:\n    e_int_deg: 0.5\n", 4, "servo.azimuth.e_int");
+    refused("kp_negative", "scene: x\nservo:\n  azimuth:\n    K_p: -110\n",
+            "scene: x\nservo:\n  azimuth:\n    K_p: 110\n", 4, "servo.azimuth.K_p");
+    refused("kv_zero", "scene: x\nservo:\n  elevation:\n    K_v: 0\n",
+            "scene: x\nservo:\n  elevation:\n    K_v: 20\n", 4, "servo.elevation.K_v");
+    refused("kvv_negative", "scene: x\nservo:\n  elevation:\n    K_vv: -24\n",
+            "scene: x\nservo:\n  elevation:\n    K_i: 0\n", 4, "servo.elevation.K_vv");
+}
+
 static void radians_and_degrees_both_given(void **st)
 {
     (void)st;
@@ -166,6 +203,8 @@ int main(void)
         cmocka_unit_test(scan_beyond_travel),
         cmocka_unit_test(load_factor_above_n_max),
         cmocka_unit_test(rates_beyond_what_can_be_followed),
+        cmocka_unit_test(initial_attitude_and_rates),
+        cmocka_unit_test(servo_bands_and_gains),
         cmocka_unit_test(radians_and_degrees_both_given),
         cmocka_unit_test(setters_apply_the_same_rules),
         cmocka_unit_test(derived_gains_follow_their_base),
