@@ -114,11 +114,15 @@ static int check_initial(const scn_scene *s, const scene_keylines *kl, scn_error
  * the position loop's K_p and K_v and the velocity loop's K_vv must be > 0 (a negative gain is
  * positive feedback: the axis runs away; K_v = 0 leaves the virtual rate limit at zero); K_i,
  * the feedforward gains K_fv, K_gp, K_gv may be zero. The hysteresis of the mode switch must
- * be below rate_max (beyond it the axis never returns to position control), and the
- * integrator band e_int within the region where the integrator acts at all, |K_p dth| <
- * K_v slew_max (beyond it the integrator is frozen while slewing, so a wider band is never
- * reached; with slew_max = 0, the travel). */
-static int check_servo(const srv_params *p, const char *axis, const scene_keylines *kl, scn_error *err)
+ * be below rate_max (beyond it the axis never returns to position control). An integrator
+ * band e_int the scene chose (one that differs from the axis's default, dflt) must lie within
+ * the region where the integrator acts at all, |K_p dth| < K_v slew_max (beyond it the
+ * integrator is frozen while slewing, so a wider band is never reached; with slew_max = 0,
+ * the travel): that is where e_int given in radians for degrees shows. The default band is not
+ * checked against the gains: raising K_p (a tuning, a sweep) shrinks the slew distance below
+ * it, which only means the band's outer part is not reached, not that the scene is wrong. */
+static int check_servo(const srv_params *p, const srv_params *dflt, const char *axis,
+                       const scene_keylines *kl, scn_error *err)
 {
     static const char *const gain[] = {"K_p", "K_v", "K_vv"};
     const double value[] = {p->K_p, p->K_v, p->K_vv};
@@ -134,6 +138,7 @@ static int check_servo(const srv_params *p, const char *axis, const scene_keylin
     if (!(p->hyst < p->rate_max))
         return check_rate(err, kl, key, p->hyst, p->rate_max * (1.0 - 1e-12),
                           "rate_max, which the mode switch's hysteresis must stay below");
+    if (p->e_int == dflt->e_int) return SCN_OK;
     double band = p->slew_max > 0 ? p->K_v * p->slew_max / p->K_p : p->travel;
     snprintf(key, sizeof key, "%s.e_int", axis);
     return check_angle(err, kl, key, p->e_int, band,
@@ -168,8 +173,11 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
     char key[96];
     int rc;
     if ((rc = check_initial(s, kl, err))) return rc;
+    srv_params dflt[2];
+    srv_params_default_azimuth(&dflt[0]);
+    srv_params_default_elevation(&dflt[1]);
     for (int a = 0; a < 2; a++)
-        if ((rc = check_servo(sp[a], sname[a], kl, err))) return rc;
+        if ((rc = check_servo(sp[a], &dflt[a], sname[a], kl, err))) return rc;
     for (int a = 0; a < 2; a++) {
         snprintf(key, sizeof key, "%s.rate_max", sname[a]);
         if ((rc = check_rate(err, kl, key, sp[a]->rate_max, servo_rate_limit, "what a scanner joint can follow"))) return rc;

@@ -121,6 +121,10 @@ static void servo_bands_and_gains(void **st)
             "scene: x\nservo:\n  azimuth:\n    hyst_deg: 3\n", 4, "servo.azimuth.hyst");
     refused("e_int_rad", "scene: x\nservo:\n  azimuth:\n    e_int: 0.5\n",
             "scene: x\nservo:\n  azimuth:\n    e_int_deg: 0.5\n", 4, "servo.azimuth.e_int");
+    /* a stiffer position loop alone shrinks the slew distance (0.2 deg at K_p 5000) below the
+     * default band: the default is not held to it (a tuning raises K_p), one the scene sets is */
+    refused("e_int_beyond_slew", "scene: x\nservo:\n  azimuth:\n    K_p: 5000\n    e_int_deg: 0.4\n",
+            "scene: x\nservo:\n  azimuth:\n    K_p: 5000\n", 5, "servo.azimuth.e_int");
     refused("kp_negative", "scene: x\nservo:\n  azimuth:\n    K_p: -110\n",
             "scene: x\nservo:\n  azimuth:\n    K_p: 110\n", 4, "servo.azimuth.K_p");
     refused("kv_zero", "scene: x\nservo:\n  elevation:\n    K_v: 0\n",
