@@ -356,7 +356,11 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     /* 2 px more: ink extents are whole pixels */
     const double right = fmin(0.80, fmax(0.55, 1.0 - (LEGEND_TEXT * width + longest + 2.0 + EDGE_PX) / width));
     const double legend_px = (1.0 - right - LEGEND_TEXT) * width - EDGE_PX; /* the text's room */
-    const double top = 1.0 - 50.0 / height, bottom = 75.0 / height;
+    /* PLplot sizes its characters with the page (ch is 15 px on an 860 px figure, 21 px on a
+     * 1640 px one), and pllab puts the title 2 character heights above the axes and the x label
+     * 3.2 below: the margins hold those distances and the text's own height */
+    const double top = 1.0 - fmax(50.0, 3.0 * ch + EDGE_PX) / height;
+    const double bottom = fmax(75.0, 4.2 * ch + EDGE_PX) / height;
     const double gap = (shared ? 22.0 : 80.0) / height;
     double h = (top - bottom - gap * (naxes - 1)) / naxes;
     /* the left margin holds the widest y tick label and the y label beside it */

@@ -46,6 +46,8 @@ void fig_label_scaled(const char *label, int e, char *out, size_t len)
     snprintf(mult, sizeof mult, "×10#u%d#d", e); /* PLplot's superscript escapes */
     size_t n = strlen(label);
     const char *open = n && label[n - 1] == ')' ? strrchr(label, '(') : NULL;
+    /* a unit stands apart from the name ("north (m)"); "p(L1)" is a name with an argument */
+    if (open && open != label && open[-1] != ' ') open = NULL;
     if (open) /* "(unit)" -> "(x10^e unit)" */
         snprintf(out, len, "%.*s%s %s", (int)(open - label + 1), label, mult, open + 1);
     else if (n)

@@ -25,7 +25,8 @@ fig_ticks fig_ticks_for(double lo, double hi);
 void fig_tick_text(const fig_ticks *t, double v, char *out, size_t len);
 
 /* label with the multiplier of exponent e (PLplot text): inside its last parentheses when it
- * ends with one ("north (m)" -> "north (×10^3 m)"), else appended ("count (×10^3)"); the label
+ * ends with a unit in them after a space ("north (m)" -> "north (×10^3 m)"), else appended
+ * ("count (×10^3)", "p(L1) (×10^-3)": a name's own parentheses are not a unit); the label
  * itself for e == 0. */
 void fig_label_scaled(const char *label, int e, char *out, size_t len);
 

@@ -124,13 +124,20 @@ static void panels_bode_and_maps_stay_inside(void **st)
     rnd_panel op[] = {{"f(La)", o1, 1}, {expr, o2, 1}, {"P_dissipated", o3, 1}};
     rnd_figure of = {.title = "dc_motor.yaml", .xlabel = "t (s)"};
     assert_int_equal(rnd_plot_panels("outputs.png", &of, t, N, op, 3, NULL, 0), 0);
-    const char *files[] = {"panels.png", "bode.png", "map.png", "bands.png", "tight.png", "outputs.png"};
-    long ink[6];
-    for (int i = 0; i < 6; i++) { /* each reported before any fails */
+    /* six panels, as bg.png of rlc.yaml: PLplot's characters grow with the page (21 px at
+     * 1640 px), so fixed margins put the title and the x label over the edges */
+    rnd_panel six[6];
+    for (int i = 0; i < 6; i++) six[i] = (rnd_panel){"f(La)", o1, 1};
+    rnd_figure tall = {.title = "bondgraph/models/rlc.yaml", .xlabel = "t (s)"};
+    assert_int_equal(rnd_plot_panels("six.png", &tall, t, N, six, 6, NULL, 0), 0);
+    const char *files[] = {"panels.png", "bode.png", "map.png", "bands.png", "tight.png", "outputs.png", "six.png"};
+    enum { NFILES = sizeof files / sizeof files[0] };
+    long ink[NFILES];
+    for (int i = 0; i < NFILES; i++) { /* each reported before any fails */
         ink[i] = edge_ink(files[i], 4);
         printf("  %s: %ld dark pixels in the 4 px border\n", files[i], ink[i]);
     }
-    for (int i = 0; i < 6; i++) assert_int_equal(ink[i], 0);
+    for (int i = 0; i < NFILES; i++) assert_int_equal(ink[i], 0);
     /* the check can fail: an image with ink at its edge */
     unsigned char grey[40 * 30];
     memset(grey, 255, sizeof grey);

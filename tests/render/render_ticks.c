@@ -56,6 +56,10 @@ static void multiplier_in_the_label(void **st)
     assert_string_equal(out, "mh - mh2 (×10#u-3#d deg)");
     fig_label_scaled("E_stored", 6, out, sizeof out);
     assert_string_equal(out, "E_stored (×10#u6#d)");
+    fig_label_scaled("p(L1)", -3, out, sizeof out); /* a bond graph's output: no unit in it */
+    assert_string_equal(out, "p(L1) (×10#u-3#d)");
+    fig_label_scaled("(m)", 3, out, sizeof out);
+    assert_string_equal(out, "(×10#u3#d m)");
     fig_label_scaled(NULL, 3, out, sizeof out);
     assert_string_equal(out, "(×10#u3#d)");
     fig_label_scaled("north (m)", 0, out, sizeof out);
