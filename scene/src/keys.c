@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "error_internal.h"
+#include "keylines.h"
 #include "scene/scene.h"
 #include "scene_io.h"
 #include "schema.h"
@@ -18,10 +19,22 @@ static int unknown(scn_error *err, const char *key)
     return scn_error_set(err, SCN_ERR_INPUT, NULL, 0, key, "unknown key (scansim scene keys lists them)");
 }
 
-/* Replace *s by c if c passes scene_validate. */
-static int commit(scn_scene *s, const scn_scene *c, scn_error *err)
+/* Replace *s by c if c passes scene_validate. key was set in its key_deg form if in_deg: the
+ * checks are told (one key line, at line 0), so that a refusal names key_deg and does not
+ * suggest radians. */
+static int commit(scn_scene *s, const scn_scene *c, const char *key, int in_deg, scn_error *err)
 {
-    int rc = scene_validate(c, NULL, err);
+    scene_keylines *kl = NULL;
+    if (in_deg && (kl = calloc(1, sizeof *kl))) {
+        char canon[160]; /* "a.pqr_deg[1]" -> "a.pqr[1]", "a.theta_deg" -> "a.theta" */
+        const char *bracket = strchr(key, '[');
+        size_t n = bracket ? (size_t)(bracket - key) : strlen(key);
+        if (n >= 4 && !strncmp(key + n - 4, "_deg", 4)) n -= 4;
+        snprintf(canon, sizeof canon, "%.*s%s", (int)n, key, bracket ? bracket : "");
+        scene_keylines_add(kl, canon, 0, 1);
+    }
+    int rc = scene_validate(c, kl, err);
+    free(kl);
     if (rc == 0) *s = *c;
     return rc;
 }
@@ -55,7 +68,7 @@ int scn_scene_set(scn_scene *s, const char *key, double value, scn_error *err)
     if (rc == 0) {
         scene_mark_explicit(c, key);
         scene_normalize(c);
-        rc = commit(s, c, err);
+        rc = commit(s, c, key, in_deg, err);
     }
     free(c);
     return rc;
@@ -130,7 +143,7 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
         if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
         snprintf((char *)c + ((char *)v - (char *)s), k->size, "%s", text);
         scene_normalize(c);
-        int rc = commit(s, c, err);
+        int rc = commit(s, c, key, 0, err);
         free(c);
         return rc;
     }
@@ -142,7 +155,7 @@ int scn_scene_set_text(scn_scene *s, const char *key, const char *text, scn_erro
     scn_scene *c = scn_scene_copy(s);
     if (!c) return scn_error_set(err, SCN_ERR_NOMEM, NULL, 0, key, "out of memory");
     int rc = scene_overlay_text(c, "", yaml, err);
-    if (rc == 0) rc = commit(s, c, err);
+    if (rc == 0) rc = commit(s, c, key, in_deg, err);
     if (rc && err) { /* the text was not a file: name the key, not a line of it */
         err->file[0] = '\0';
         err->line = 0;

@@ -122,7 +122,7 @@ static int load_list(loader *L, yaml_node_t *seq, const char *path, const scene_
         char ipath[200];
         snprintf(ipath, sizeof ipath, "%.180s[%d]", path, i);
         yaml_node_t *item = ydoc_seq_item(&L->d, seq, i);
-        scene_keylines_add(&L->kl, ipath, ydoc_line(item));
+        scene_keylines_add(&L->kl, ipath, ydoc_line(item), 0);
         int rc = scene_load_map(L, item, ipath, k->keys, base + k->aux + (size_t)i * k->elem);
         if (rc) return rc;
     }
@@ -240,7 +240,7 @@ static int scene_load_map(loader *L, yaml_node_t *map, const char *path, const s
         char canon[180]; /* the checks of the modules name keys without _deg */
         snprintf(canon, sizeof canon, "%s%s%s", path, path[0] ? "." : "", k->name);
         /* a section is located at its first key, as the checks' messages read best there */
-        scene_keylines_add(&L->kl, canon, ydoc_line(k->kind == SCENE_K_SECTION ? vn : kn));
+        scene_keylines_add(&L->kl, canon, ydoc_line(k->kind == SCENE_K_SECTION ? vn : kn), in_deg);
         scene_mark_explicit(L->s, canon);
     }
     return SCN_OK;

@@ -60,12 +60,28 @@ static void plant_field_to_key(const char *msg, char *out, size_t len)
     }
 }
 
-/* Angles beyond their range (what: "the travel", "the bank range", ...): almost always radians
- * where degrees were meant. */
+/* key's key_deg form ("aircraft.initial.pqr[1]" -> "aircraft.initial.pqr_deg[1]"). */
+static void deg_form(const char *key, char *out, size_t len)
+{
+    const char *bracket = strchr(key, '[');
+    size_t n = bracket ? (size_t)(bracket - key) : strlen(key);
+    snprintf(out, len, "%.*s_deg%s", (int)n, key, bracket ? bracket : "");
+}
+
+/* Angles beyond their range (what: "the travel", "the bank range", ...): given in radians,
+ * almost always radians where degrees were meant, and the message says so; given in degrees
+ * (the key_deg form, which the file's loader or scn_scene_set recorded), simply out of range,
+ * and the message names key_deg. */
 static int check_angle(scn_error *err, const scene_keylines *kl, const char *key, double angle,
                        double limit, const char *what)
 {
     if (fabs(angle) <= limit * (1.0 + 1e-12)) return SCN_OK;
+    if (scene_keylines_in_deg(kl, key)) {
+        char field[96];
+        deg_form(key, field, sizeof field);
+        return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
+                             "%.1f deg is beyond %s (+-%.1f deg)", angle / SCN_DEG, what, limit / SCN_DEG);
+    }
     return fail(err, kl, key,
                 "%.6g rad (%.1f deg) is beyond %s (+-%.1f deg; angles without _deg are "
                 "in radians: key_deg takes degrees)", angle, angle / SCN_DEG, what, limit / SCN_DEG);
@@ -82,6 +98,12 @@ static int check_rate(scn_error *err, const scene_keylines *kl, const char *key,
                       double limit, const char *what)
 {
     if (fabs(rate) <= limit) return SCN_OK;
+    if (scene_keylines_in_deg(kl, key)) {
+        char field[96];
+        deg_form(key, field, sizeof field);
+        return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
+                             "%.0f deg/s is beyond %s (%.0f deg/s)", rate / SCN_DEG, what, limit / SCN_DEG);
+    }
     return fail(err, kl, key,
                 "%.6g rad/s (%.0f deg/s) is beyond %s (%.0f deg/s; rates without "
                 "_deg are in rad/s: key_deg takes deg/s)", rate, rate / SCN_DEG, what, limit / SCN_DEG);
@@ -194,10 +216,16 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
             snprintf(key, sizeof key, "%s.steps[%d].angle", dname[a], i);
             if ((rc = check_travel(err, kl, key, d->steps[i].angle, sp[a]->travel))) return rc;
         }
-        if (d->type == MSN_DEMAND_SCAN) {
+        const double reach = fabs(d->center) + fabs(d->amplitude);
+        if (d->type == MSN_DEMAND_SCAN && reach > sp[a]->travel * (1.0 + 1e-12)) {
+            /* the scan's reach, not the amplitude alone, is what leaves the travel */
             snprintf(key, sizeof key, "%s.amplitude", dname[a]);
-            if ((rc = check_travel(err, kl, key, fabs(d->center) + fabs(d->amplitude), sp[a]->travel)))
-                return rc;
+            if (!scene_keylines_in_deg(kl, key)) return check_travel(err, kl, key, reach, sp[a]->travel);
+            char field[96];
+            deg_form(key, field, sizeof field);
+            return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
+                                 "the scan reaches |center| + amplitude = %.1f deg, beyond the travel "
+                                 "(+-%.1f deg)", reach / SCN_DEG, sp[a]->travel / SCN_DEG);
         }
     }
     const scene_flight *f = &s->aircraft.flight;

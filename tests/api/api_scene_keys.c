@@ -134,7 +134,7 @@ static void errors_name_the_key_and_change_nothing(void **st)
     assert_string_equal(err.field, "servo.elevation.L_a");
     /* a scene rule: |theta| <= 80 deg */
     expect_refused(s, "theta", scn_scene_set(s, "aircraft.initial.theta_deg", 85.0, &err), SCN_ERR_PARAMETER);
-    assert_string_equal(err.field, "aircraft.initial.theta");
+    assert_string_equal(err.field, "aircraft.initial.theta_deg"); /* named as it was set */
     /* NULL arguments */
     assert_int_equal(scn_scene_set(NULL, "until", 1.0, &err), SCN_ERR_ARGUMENT);
     assert_int_equal(scn_scene_set(s, NULL, 1.0, &err), SCN_ERR_ARGUMENT);

@@ -37,7 +37,7 @@ expect_refused --set servo.azimuth.K_q=1 "servo.azimuth.K_q: unknown key"
 expect_refused --set servo.elevation.L_a=0 "servo.elevation.L_a: must be > 0"
 expect_refused --set aircraft.fixed=maybe "aircraft.fixed:"
 expect_refused --set demand.mode=wander "demand.mode: unknown value 'wander'"
-expect_refused --set 'scanner.alpha=0.5' --set 'aircraft.initial.theta_deg=85' "aircraft.initial.theta:"
+expect_refused --set 'scanner.alpha=0.5' --set 'aircraft.initial.theta_deg=85' "aircraft.initial.theta_deg: 85.0 deg is beyond"
 expect_refused --set nothing "--set takes KEY=VALUE"
 # --help: what run does and writes
 "$scansim" run --help > "$out/help" || fail "run --help: exit $?"

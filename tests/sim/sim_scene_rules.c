@@ -70,7 +70,7 @@ static void scan_beyond_travel(void **st)
     refused("scan_wide",
             "scene: x\ndemand:\n  azimuth:\n    type: scan\n    center_deg: 20\n    amplitude_deg: 50\n",
             "scene: x\ndemand:\n  azimuth:\n    type: scan\n    center_deg: 10\n    amplitude_deg: 50\n",
-            6, "demand.azimuth.amplitude");
+            6, "demand.azimuth.amplitude_deg");
 }
 
 static void load_factor_above_n_max(void **st)
@@ -89,7 +89,7 @@ static void rates_beyond_what_can_be_followed(void **st)
     refused("rate_max_rad", "scene: x\nservo:\n  azimuth:\n    rate_max: 120\n",
             "scene: x\nservo:\n  azimuth:\n    rate_max_deg: 120\n", 4, "servo.azimuth.rate_max");
     refused("alpha_dot_fast", "scene: x\nscanner:\n  alpha_dot_deg: 200\n",
-            "scene: x\nscanner:\n  alpha_dot_deg: 100\n", 3, "scanner.alpha_dot");
+            "scene: x\nscanner:\n  alpha_dot_deg: 100\n", 3, "scanner.alpha_dot_deg");
 }
 
 /* The aircraft's initial attitude and body rates in radians by mistake (the aircraft rolled
@@ -124,13 +124,42 @@ static void servo_bands_and_gains(void **st)
     /* a stiffer position loop alone shrinks the slew distance (0.2 deg at K_p 5000) below the
      * default band: the default is not held to it (a tuning raises K_p), one the scene sets is */
     refused("e_int_beyond_slew", "scene: x\nservo:\n  azimuth:\n    K_p: 5000\n    e_int_deg: 0.4\n",
-            "scene: x\nservo:\n  azimuth:\n    K_p: 5000\n", 5, "servo.azimuth.e_int");
+            "scene: x\nservo:\n  azimuth:\n    K_p: 5000\n", 5, "servo.azimuth.e_int_deg");
     refused("kp_negative", "scene: x\nservo:\n  azimuth:\n    K_p: -110\n",
             "scene: x\nservo:\n  azimuth:\n    K_p: 110\n", 4, "servo.azimuth.K_p");
     refused("kv_zero", "scene: x\nservo:\n  elevation:\n    K_v: 0\n",
             "scene: x\nservo:\n  elevation:\n    K_v: 20\n", 4, "servo.elevation.K_v");
     refused("kvv_negative", "scene: x\nservo:\n  elevation:\n    K_vv: -24\n",
             "scene: x\nservo:\n  elevation:\n    K_i: 0\n", 4, "servo.elevation.K_vv");
+}
+
+/* A value given in degrees (key_deg) that is out of range is named as written, and the
+ * message does not suggest radians: from a file (with its line), and from scn_scene_set_text
+ * with a key_deg, a vector's component included. */
+static void degrees_out_of_range_named_as_written(void **st)
+{
+    (void)st;
+    scn_error err;
+    scn_scene *s = load_text("theta_deg", "scene: x\naircraft:\n  initial:\n    theta_deg: 85\n", &err);
+    assert_null(s);
+    assert_int_equal(err.line, 4);
+    assert_string_equal(err.field, "aircraft.initial.theta_deg");
+    assert_non_null(strstr(err.message, "85.0 deg is beyond"));
+    assert_null(strstr(err.message, "radians"));
+    s = load_text("hyst_deg", "scene: x\nservo:\n  azimuth:\n    hyst_deg: 400\n", &err);
+    assert_null(s);
+    assert_string_equal(err.field, "servo.azimuth.hyst_deg");
+    assert_null(strstr(err.message, "rad/s"));
+    s = load_text("plain", "scene: x\n", &err);
+    assert_non_null(s);
+    assert_int_equal(scn_scene_set_text(s, "aircraft.initial.pqr_deg[1]", "400", &err), SCN_ERR_PARAMETER);
+    assert_string_equal(err.field, "aircraft.initial.pqr_deg[1]");
+    assert_null(strstr(err.message, "rad/s"));
+    /* in radians, the hint stays */
+    assert_int_equal(scn_scene_set_text(s, "aircraft.initial.theta", "1.5", &err), SCN_ERR_PARAMETER);
+    assert_string_equal(err.field, "aircraft.initial.theta");
+    assert_non_null(strstr(err.message, "key_deg takes degrees"));
+    scn_scene_free(s);
 }
 
 static void radians_and_degrees_both_given(void **st)
@@ -210,6 +239,7 @@ int main(void)
         cmocka_unit_test(initial_attitude_and_rates),
         cmocka_unit_test(servo_bands_and_gains),
         cmocka_unit_test(radians_and_degrees_both_given),
+        cmocka_unit_test(degrees_out_of_range_named_as_written),
         cmocka_unit_test(setters_apply_the_same_rules),
         cmocka_unit_test(derived_gains_follow_their_base),
     };
