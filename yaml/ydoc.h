@@ -118,14 +118,10 @@ int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const cha
 int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out);
 
 /* The booleans of YAML 1.2's core schema, true/True/TRUE (*out 1) or false/False/FALSE
- * (*out 0): 0, or YDOC_ERR_INPUT "expected true or false" naming path (YAML 1.1's yes/no/on/off
- * and 1/0 included, so that every boolean of every file takes the same words). */
+ * (*out 0), written plain (a quoted "true" is a string): 0, or YDOC_ERR_INPUT "expected true or
+ * false" naming path, also for YAML 1.1's yes/no/on/off and 1/0, so that every boolean of every
+ * file (scene, bond graph, sweep) takes the same words. */
 int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out);
-
-/* The same with the caller's words: one of yes (*out 1) or of no (*out 0), any case; each
- * list NULL-terminated. (The study files' own booleans; the scene's are ydoc_bool's.) */
-int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char *const *yes,
-                 const char *const *no, int *out);
 
 /* The text of a scalar, or NULL after YDOC_ERR_INPUT "expected a string" naming path. */
 const char *ydoc_string(ydoc *d, const yaml_node_t *node, const char *path);

@@ -83,13 +83,6 @@ int std_ystr(ydoc *d, const yaml_node_t *n, const char *key, char *out, size_t l
     return 0;
 }
 
-int std_ybool(ydoc *d, const yaml_node_t *n, const char *key, int *out)
-{
-    static const char *const yes[] = {"true", "yes", "1", NULL}, *const no[] = {"false", "no", "0",
-                                                                                NULL};
-    return ydoc_bool_in(d, n, key, yes, no, out);
-}
-
 void std_yresolve(const ydoc *d, const char *rel, char *out, size_t len)
 {
     /* the folder is the file's up to its last '/'; a bare name, or "./name", is in "." */

@@ -221,7 +221,7 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
             goto fail;
         }
     }
-    if ((v = ydoc_get(d, root, "keep_runs")) && std_ybool(d, v, "keep_runs", &sw->keep_runs)) goto fail;
+    if ((v = ydoc_get(d, root, "keep_runs")) && ydoc_bool(d, v, "keep_runs", &sw->keep_runs)) goto fail;
     if (parse_design(d, root, sw)) goto fail;
     yaml_node_t *ps = ydoc_get(d, root, "parameters");
     if (ydoc_seq_len(ps) < 1) {

@@ -59,8 +59,39 @@ static void test_errors(void **state)
     expect("design: {type: grid\n", "errors.yaml:", "YAML");
 }
 
+/* keep_runs takes the scene's booleans (YAML 1.2 core: true/True/TRUE, false/False/FALSE,
+ * written plain); YAML 1.1's yes/no and 1/0, other cases and a quoted "true" are refused with
+ * the scene's message, so that every file of the project reads one boolean the same way. */
+static void test_keep_runs_booleans(void **state)
+{
+    (void)state;
+    static const char *const head = "design: {type: grid}\nparameters:\n"
+                                    "  - {key: servo.azimuth.K_p, values: [1]}\n";
+    static const struct {
+        const char *word;
+        int value;
+    } good[] = {{"true", 1}, {"True", 1}, {"TRUE", 1}, {"false", 0}, {"FALSE", 0}};
+    char b[1024], err[2048];
+    for (size_t i = 0; i < sizeof good / sizeof good[0]; i++) {
+        snprintf(b, sizeof b, "%s%skeep_runs: %s\n", head, good_tail, good[i].word);
+        assert_int_equal(write_sweep("errors.yaml", b), 0);
+        err[0] = 0;
+        std_sweep *sw = std_sweep_load("errors.yaml", err, sizeof err);
+        if (!sw) print_message("%s: %s\n", good[i].word, err);
+        assert_non_null(sw);
+        assert_int_equal(sw->keep_runs, good[i].value);
+        std_sweep_free(sw);
+    }
+    static const char *const bad[] = {"yes", "no", "1", "0", "on", "tRUE", "\"true\""};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        snprintf(b, sizeof b, "%s%skeep_runs: %s\n", head, good_tail, bad[i]);
+        expect(b, "errors.yaml:7: keep_runs", "expected true or false");
+    }
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_errors)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_errors),
+                                       cmocka_unit_test(test_keep_runs_booleans)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -169,13 +169,11 @@ static void typed_reads_and_their_errors(void **st)
     assert_int_equal(b, 1);
     assert_int_equal(ydoc_bool(d, ydoc_get(d, root, "name"), "name", &b), SINK_STATUS);
     assert_string_equal(l->message, "expected true or false");
-    static const char *const one[] = {"1", NULL}, *const zero[] = {"0", NULL};
-    assert_int_equal(
-        ydoc_bool_in(d, ydoc_seq_item(d, ydoc_get(d, root, "z"), 0), "z[0]", one, zero, &b), 0);
-    assert_int_equal(b, 1);
-    assert_int_equal(ydoc_bool_in(d, ydoc_get(d, root, "flag"), "flag", one, zero, &b),
+    /* YAML 1.1's 1 is a number in the core schema, not a boolean */
+    assert_int_equal(ydoc_bool(d, ydoc_seq_item(d, ydoc_get(d, root, "z"), 0), "z[0]", &b),
                      SINK_STATUS);
-    assert_int_equal(l->line, 4);
+    assert_string_equal(l->key, "z[0]");
+    assert_int_equal(l->line, 3);
     assert_string_equal(ydoc_string(d, ydoc_get(d, root, "name"), "name"), "abc");
     assert_null(ydoc_string(d, ydoc_get(d, root, "z"), "z"));
     assert_string_equal(l->message, "expected a string");

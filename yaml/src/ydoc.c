@@ -1,5 +1,5 @@
 /* libyaml document reader with errors handed to the caller's sink (yaml/ydoc.h). */
-#define _POSIX_C_SOURCE 200809L /* fileno, fstat, strcasecmp */
+#define _POSIX_C_SOURCE 200809L /* fileno, fstat */
 #include "yaml/ydoc.h"
 
 #include <errno.h>
@@ -7,7 +7,6 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <sys/stat.h>
 
 /* Longer than any caller's record holds: each sink truncates to its own size, as before. */
@@ -279,19 +278,6 @@ int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out)
     if (ydoc_parse_number(s, out))
         return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a finite number, got '%s'", s);
     return 0;
-}
-
-int ydoc_bool_in(ydoc *d, const yaml_node_t *node, const char *path, const char *const *yes,
-                 const char *const *no, int *out)
-{
-    const char *s = ydoc_text(node);
-    for (int value = 1; s && value >= 0; value--)
-        for (const char *const *w = value ? yes : no; *w; w++)
-            if (!strcasecmp(s, *w)) {
-                *out = value;
-                return 0;
-            }
-    return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected true or false");
 }
 
 int ydoc_bool(ydoc *d, const yaml_node_t *node, const char *path, int *out)
