@@ -180,11 +180,12 @@ static int observe(void *user, double t, const double *out, int n)
 }
 
 
-/* bg.units.csv: a bond graph has no physical domains, so an output's unit is the SI unit of
- * what it refers to in the bond's domain (an effort is V, N or N m ...), named by its kind;
- * an expression's is that of the expression. */
-static int write_output_units(const char *csvpath, const char *const *names, int ncols, char *err,
-                              size_t errlen)
+/* The unit of output column c (0 is t; then bg_model_output_count's numbering shifted by one)
+ * as bg.units.csv and bg.png give it. A bond graph has no physical domains, so an output's
+ * unit is the SI unit of what it refers to in the bond's domain (an effort is V, N or N m ...),
+ * named by its kind; an expression's is that of the expression. The kind is read from the
+ * output's expression, so that a named output ({i: "f(J_e)"}) has its reference's. */
+static rnd_csv_column column_unit(const bg_model *m, const char *const *names, int c)
 {
     static const struct { char prefix[3]; const char *unit, *what; } kinds[] = {
         {"e(", "SI effort", "effort (V, N, N m, Pa by the bond's domain)"},
@@ -192,25 +193,34 @@ static int write_output_units(const char *csvpath, const char *const *names, int
         {"q(", "SI displacement", "displacement of a C element (C, m, rad, m^3)"},
         {"p(", "SI momentum", "momentum of an I element (V s, N s, N m s, Pa s)"},
         {"s(", "SI", "output of a signal block, in the unit of its expression"}};
+    const char *nm = names[c];
+    if (c == 0) return (rnd_csv_column){nm, "s", "time"};
+    if (!strcmp(nm, "E_stored")) return (rnd_csv_column){nm, "J", "energy stored in the C and I elements"};
+    if (!strcmp(nm, "P_dissipated")) return (rnd_csv_column){nm, "W", "power dissipated in the R elements"};
+    rnd_csv_column col = {nm, "SI", "an output expression, in the SI unit of what it computes"};
+    const char *x = bg_model_output_text(m, c - 1);
+    if (!x) x = nm;
+    /* k(NAME) alone: the name between the parentheses holds no operator or parenthesis
+     * (e(R1) is an effort; e(R1)*f(R1) is an expression) */
+    size_t len = strlen(x), inner = len > 3 ? len - 3 : 0;
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+        if (len > 3 && !strncmp(x, kinds[k].prefix, 2) && x[len - 1] == ')' &&
+            strcspn(x + 2, "()+-*/^ ") >= inner)
+            col.unit = kinds[k].unit, col.description = kinds[k].what;
+    return col;
+}
+
+/* bg.units.csv beside csvpath: column_unit of each of the ncols columns. */
+static int write_output_units(const char *csvpath, const bg_model *m, const char *const *names,
+                              int ncols, char *err, size_t errlen)
+{
     rnd_csv_column *cols = malloc(sizeof *cols * (size_t)ncols);
     if (!cols) {
         snprintf(err, errlen, "%s: out of memory", csvpath);
         return -1;
     }
-    for (int c = 0; c < ncols; c++) {
-        const char *nm = names[c];
-        cols[c] = (rnd_csv_column){nm, "SI", "an output expression, in the SI unit of what it computes"};
-        /* k(NAME) alone: the name between the parentheses holds no operator or parenthesis
-         * (e(R1) is an effort; e(R1)*f(R1) is an expression) */
-        size_t len = strlen(nm), inner = len > 3 ? len - 3 : 0;
-        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
-            if (len > 3 && !strncmp(nm, kinds[k].prefix, 2) && nm[len - 1] == ')' &&
-                strcspn(nm + 2, "()+-*/^ ") >= inner)
-                cols[c].unit = kinds[k].unit, cols[c].description = kinds[k].what;
-        if (c == 0) cols[c] = (rnd_csv_column){nm, "s", "time"};
-        else if (!strcmp(nm, "E_stored")) cols[c] = (rnd_csv_column){nm, "J", "energy stored in the C and I elements"};
-        else if (!strcmp(nm, "P_dissipated")) cols[c] = (rnd_csv_column){nm, "W", "power dissipated in the R elements"};
-    }
+    for (int c = 0; c < ncols; c++)
+        cols[c] = column_unit(m, names, c);
     int rc = rnd_csv_write_units(csvpath, cols, ncols, err, errlen);
     free(cols);
     return rc;
@@ -296,7 +306,7 @@ static int simulate(const char *path, int argc, char **argv)
     for (int k = 0; k < n; k++)
         names[k + 1] = bg_model_output_name(m, k);
     if (!(r.csv = rnd_csv_open(csvpath, names, n + 1, err, sizeof err)) ||
-        write_output_units(csvpath, names, n + 1, err, sizeof err)) {
+        write_output_units(csvpath, m, names, n + 1, err, sizeof err)) {
         fprintf(stderr, "scansim bg simulate: %s\n", err);
         rc = 1;
         goto done;
@@ -312,15 +322,25 @@ static int simulate(const char *path, int argc, char **argv)
         double *t = malloc(sizeof(double) * r.n), *cols = malloc(sizeof(double) * r.n * (size_t)n);
         rnd_series *ser = malloc(sizeof(rnd_series) * (size_t)n);
         rnd_panel *pan = malloc(sizeof(rnd_panel) * (size_t)n);
-        if (t && cols && ser && pan) {
+        char(*ylabel)[160] = malloc(sizeof *ylabel * (size_t)n);
+        if (t && cols && ser && pan && ylabel) {
             for (size_t i = 0; i < r.n; i++) {
                 t[i] = r.data[i * (size_t)(n + 1)];
                 for (int k = 0; k < n; k++)
                     cols[(size_t)k * r.n + i] = r.data[i * (size_t)(n + 1) + 1 + k];
             }
             for (int k = 0; k < n; k++) {
-                ser[k] = (rnd_series){names[k + 1], cols + (size_t)k * r.n};
-                pan[k] = (rnd_panel){names[k + 1], &ser[k], 1};
+                /* The y label is the column and its unit as "t (s)" below: J, W, or "SI"
+                 * for bg.units.csv's "SI effort", "SI flow" ... (the file has no domains, so
+                 * the unit is the SI one of the bond's; "(SI displacement)" would not fit a
+                 * panel). The kind is in the reference, e(R1); a named output's curve is
+                 * called by its expression, so that i (SI) shows f(J_e) in the legend. */
+                const char *unit = column_unit(m, names, k + 1).unit;
+                const char *text = bg_model_output_text(m, k);
+                snprintf(ylabel[k], sizeof ylabel[k], "%s (%s)", names[k + 1],
+                         strncmp(unit, "SI", 2) ? unit : "SI");
+                ser[k] = (rnd_series){text ? text : names[k + 1], cols + (size_t)k * r.n};
+                pan[k] = (rnd_panel){ylabel[k], &ser[k], 1};
             }
             rnd_figure fig = {0};
             fig.title = path;
@@ -334,6 +354,7 @@ static int simulate(const char *path, int argc, char **argv)
         free(cols);
         free(ser);
         free(pan);
+        free(ylabel);
     }
     if (!rc)
         printf("%s: %zu samples, %ld IDA steps -> %s, %s\n", path, r.n, steps, csvpath, pngpath);

@@ -316,6 +316,11 @@ int bg_model_output_count(const bg_model *m);
 /* Name of output column k ("e(R1)", ..., "E_stored", "P_dissipated"); NULL if out of range. */
 const char *bg_model_output_name(const bg_model *m, int k);
 
+/* The expression of output column k as written in the file ("f(J_e)" for {i: "f(J_e)"}, what
+ * tells an output's kind when a name hides it); NULL for E_stored, P_dissipated and out of
+ * range. */
+const char *bg_model_output_text(const bg_model *m, int k);
+
 /* Observer: called at t = 0 and every dt_out with all output columns. Returns 0 to go on,
  * < 0 to stop (bg_simulate then returns BG_ERR_CALLBACK). */
 typedef int (*bg_observer)(void *user, double t, const double *outputs, int n);

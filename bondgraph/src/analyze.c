@@ -98,6 +98,12 @@ const char *bg_model_output_name(const bg_model *m, int k)
     return m->colnames[k];
 }
 
+const char *bg_model_output_text(const bg_model *m, int k)
+{
+    if (!m || k < 0 || k >= m->noutputs) return NULL;
+    return bg_expr_text(m->outputs[k].x);
+}
+
 int bg_model_residual(bg_model *m, double t, const double *y, const double *yp, double *res)
 {
     if (!m || !m->analyzed || (!y && m->nstates + m->nbreaks) || !res) return BG_ERR_ARGUMENT;

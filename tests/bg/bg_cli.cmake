@@ -30,7 +30,7 @@ foreach(pair "e(R1),SI effort" "f(L1),SI flow" "q(C1),SI displacement" "p(L1),SI
   expect("bg.units.csv has no row '${pair}': ${units}" found EQUAL 1)
 endforeach()
 file(READ ${SRC}/bondgraph/models/rlc.yaml rlc)
-string(REPLACE "outputs: [e(R1), f(L1), q(C1), p(L1)]" "outputs: [e(R1), \"e(R1)*f(R1)\", \"(e(R1))\"]" rlc_expr "${rlc}")
+string(REPLACE "outputs: [e(R1), f(L1), q(C1), p(L1)]" "outputs: [e(R1), \"e(R1)*f(R1)\", \"(e(R1))\", {i: \"f(L1)\"}]" rlc_expr "${rlc}")
 expect("rlc.yaml's outputs line changed" NOT rlc_expr STREQUAL rlc)
 file(WRITE ${OUT}/rlc_expr.yaml "${rlc_expr}")
 run(${SCANSIM} bg simulate ${OUT}/rlc_expr.yaml --until 0.01 --out ${OUT}/expr)
@@ -39,10 +39,13 @@ file(STRINGS ${OUT}/expr/bg.units.csv units)
 list(GET units 2 u1) # after the header and t
 list(GET units 3 u2)
 list(GET units 4 u3)
+list(GET units 5 u4)
 string(FIND "${u1}" "e(R1),SI effort," a1)
 string(FIND "${u2}" "e(R1)*f(R1),SI," a2)
 string(FIND "${u3}" "(e(R1)),SI," a3)
-expect("units of e(R1), e(R1)*f(R1), (e(R1)): ${units}" a1 EQUAL 0 AND a2 EQUAL 0 AND a3 EQUAL 0)
+string(FIND "${u4}" "i,SI flow," a4) # a named output has its expression's kind
+expect("units of e(R1), e(R1)*f(R1), (e(R1)), i = f(L1): ${units}"
+       a1 EQUAL 0 AND a2 EQUAL 0 AND a3 EQUAL 0 AND a4 EQUAL 0)
 
 # tolerances IDA cannot honour are refused, naming the option and the range
 foreach(bad "--rtol;0" "--rtol;1e-20" "--rtol;2" "--atol;0" "--atol;-1" "--dt;0" "--dt;1")

@@ -75,6 +75,10 @@ static void oscillator(void **st)
     assert_int_equal(c.ix, 0);
     assert_int_equal(bg_model_state_index(m, "x", 1), -1);
     assert_int_equal(bg_model_state_index(m, "nothing", 0), -1);
+    /* a named output keeps its expression, which tells its kind (bg.units.csv, bg.png) */
+    assert_string_equal(bg_model_output_name(m, 0), "x_out");
+    assert_string_equal(bg_model_output_text(m, 0), "s(x)");
+    assert_null(bg_model_output_text(m, 1)); /* E_stored */
     c.iz = 1; /* the external states come after the graph's */
     bg_sim_options opt = {.t_end = 2.0, .rtol = 1e-10, .atol = 1e-12};
     bg_sim *s = bg_sim_create(m, &opt, err, sizeof err);

@@ -143,6 +143,10 @@ static void issue_example_with_unconnected_elements(void **state)
     assert_int_equal(bg_model_output_count(m), 6);
     assert_string_equal(bg_model_output_name(m, 0), "e(R1)");
     assert_string_equal(bg_model_output_name(m, 3), "p(L1)");
+    assert_string_equal(bg_model_output_text(m, 3), "p(L1)");
+    assert_null(bg_model_output_text(m, 4)); /* E_stored and P_dissipated have no expression */
+    assert_null(bg_model_output_text(m, 5));
+    assert_null(bg_model_output_text(m, 6));
     bgt_run r;
     assert_int_equal(bgt_simulate(m, &r, 0.02, 1e-4, 0, 0), 0);
     for (size_t i = 0; i < r.n; i++) /* f(L1) = p(L1) / L exactly */
@@ -365,6 +369,7 @@ static void include_twice_with_prefixes(void **state)
     assert_non_null(m);
     assert_int_equal(bg_model_analyze(m, err, sizeof err), 0);
     assert_string_equal(bg_model_output_name(m, 0), "b_e(C1)"); /* b_'s own, under its prefix */
+    assert_string_equal(bg_model_output_text(m, 0), "e(C1)");     /* as written in rc_cell.yaml */
     assert_string_equal(bg_model_output_name(m, 1), "e(a_C1)");
     bgt_run r;
     assert_int_equal(bgt_simulate(m, &r, 1.0, 0.01, 1e-10, 1e-12), 0);
