@@ -362,6 +362,30 @@ static int cmd_step(int argc, char **argv)
     return code;
 }
 
+/* bode's note: a position loop with integral action is conditionally stable (docs/servo.md),
+ * and a saturating element lowers its gain with the swing: for a signal limited at a swinging
+ * by A >> a, by the describing function 4 a / (pi A), 20 dB at A = 12.7 a. The +-u_max command
+ * and the virtual rate limit (K_p dth clamped at K_v slew_max) see such swings in a 1 deg step
+ * once K_p is in the thousands: az K_p 4000, 5000, 8000, 20000 give lower margins 1.2, 3.2, 7.3,
+ * 15.4 dB and all limit-cycle in `servo step --deg 1` (el 4000, 8000: 2.5, 8.5 dB, the same);
+ * the shipped gains' 49.8 dB (az) and 58.1 dB (el) would need swings of 300-800 times the limit.
+ * Below this margin the linearised loop's phase and upper gain margins do not tell that a step
+ * settles. */
+#define BODE_LOW_GM_NOTE_DB 20.0
+
+/* The note on stderr (stdout stays key=value) when m's lower gain margin is below the spec. */
+static void note_low_gain_margin(const srv_margins *m, const char *axis)
+{
+    if (!(m->gain_margin_low_db < BODE_LOW_GM_NOTE_DB)) return; /* INFINITY: no such crossing */
+    fprintf(stderr,
+            "scansim servo bode: note: gain_margin_low_db=%.1f is below %.0f dB: the loop is "
+            "conditionally stable (%.1f dB less gain puts it on the edge), and saturation (the "
+            "+-u_max command, the virtual rate limit) lowers the gain of a large motion, so a step "
+            "can limit-cycle although the linearised margins look good; check with "
+            "scansim servo step --axis %s and the same --set (docs/servo.md)\n",
+            m->gain_margin_low_db, BODE_LOW_GM_NOTE_DB, m->gain_margin_low_db, axis);
+}
+
 static int cmd_bode(int argc, char **argv)
 {
     servo_opts o = {.deg = NAN, .t_end = NAN};
@@ -428,6 +452,7 @@ static int cmd_bode(int argc, char **argv)
            m.gain_margin_db, m.bandwidth_hz);
     printf("crossover_hz=%.4f\ngain_margin_low_db=%.3f\nclosed_loop_peak_db=%.3f\n",
            m.f_crossover_hz, m.gain_margin_low_db, m.T_peak_db);
+    note_low_gain_margin(&m, axis);
     /* both phases continuous, as L's already is (the sweep unwraps it): T's unwrapped too,
      * from its value in (-180, 180] at the lowest frequency */
     for (int k = 1; k < N; k++) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # What the commands say to a user (a review's findings): `scansim servo step` says "not
-# settled" for a response that limit-cycles (not the end time), and summary.json gives null; `scansim run --help` describes
+# settled" for a response that limit-cycles (not the end time), and summary.json gives null;
+# `servo bode` notes a conditionally stable loop with a small lower gain margin; `scansim run --help` describes
 # --engine, and a wrong engine is reported as the option typed; the controller example's
 # overshoot is never negative (the definition of servo step and summary.json: 0 when the
 # response never passes the target).
@@ -20,6 +21,22 @@ out=$("$scansim" servo step --axis az --deg 1 --t-end 0.5 --out ok 2>err.txt) ||
 settle=$(sed -n 's/^settling_s=\([0-9.]*\)$/\1/p' <<<"$out")
 [ -n "$settle" ] && awk -v s="$settle" 'BEGIN { exit !(s > 0.05 && s < 0.4) }' ||
   fail "the default azimuth step settles in 0.05-0.4 s: $out"
+
+# servo bode on that loop: PM 99.9 deg and GM inf, but the lower gain margin is 3.2 dB, so it
+# notes (stderr) that the loop is conditionally stable and points to servo step; stdout keeps
+# its key=value lines. The shipped gains (lower margins 49.8 / 58.1 dB) get no note.
+out=$("$scansim" servo bode --axis az --loop position --set servo.azimuth.K_p=5000 --out bode_lc 2>err.txt) ||
+  fail "servo bode failed: $(cat err.txt)"
+grep -q "^gain_margin_low_db=3\.1" <<<"$out" || fail "K_p = 5000: lower gain margin about 3.2 dB: $out"
+grep -q "note: gain_margin_low_db=3\.2 is below 20 dB: the loop is conditionally stable" err.txt &&
+  grep -q "limit-cycle" err.txt && grep -q "scansim servo step --axis az" err.txt ||
+  fail "K_p = 5000: bode must note the conditional stability and point to servo step: $(cat err.txt)"
+grep -q "note" <<<"$out" && fail "the note goes to stderr, not among the key=value lines: $out"
+for axis in az el; do
+  "$scansim" servo bode --axis $axis --loop position --out bode_$axis >/dev/null 2>err.txt ||
+    fail "servo bode $axis failed: $(cat err.txt)"
+  [ -s err.txt ] && fail "the shipped $axis gains need no note: $(cat err.txt)"
+done
 
 # summary.json the same: the limit cycle of a full run (5 deg step at 0.05 s) ending at 0.35 s,
 # on a 5 ms sample inside the band as the response crosses it, has not settled (null; before:
