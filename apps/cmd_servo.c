@@ -368,9 +368,9 @@ static int cmd_step(int argc, char **argv)
  * and the virtual rate limit (K_p dth clamped at K_v slew_max) see such swings in a 1 deg step
  * once K_p is in the thousands: az K_p 4000, 5000, 8000, 20000 give lower margins 1.2, 3.2, 7.3,
  * 15.4 dB and all limit-cycle in `servo step --deg 1` (el 4000, 8000: 2.5, 8.5 dB, the same);
- * the shipped gains' 49.8 dB (az) and 58.1 dB (el) would need swings of 300-800 times the limit.
- * Below this margin the linearised loop's phase and upper gain margins do not tell that a step
- * settles. */
+ * the shipped gains' 49.8 dB (az) and 58.1 dB (el) would need swings of 390 and 1020 times
+ * the limit. Below this margin the linearised loop's phase and upper gain margins do not tell
+ * that a step settles. */
 #define BODE_LOW_GM_NOTE_DB 20.0
 
 /* The note on stderr (stdout stays key=value) when m's lower gain margin is below the spec. */
