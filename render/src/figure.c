@@ -28,6 +28,7 @@
 #define TEXT_SCALE 0.8
 #define LEGEND_TEXT 0.05
 #define EDGE_PX 8.0
+#define CHAR_PX_MAX 15.0 /* the characters' height (px) at most: see rnd_plot_axes_on */
 
 static const int palette[RND_PALETTE_SIZE][3] = {
     {31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
@@ -336,9 +337,18 @@ int rnd_plot_axes_on(rnd_canvas *canvas, const char *png_path, int width, int he
     PLFLT spa[4], chr_def, chr_mm;
     plgspa(&spa[0], &spa[1], &spa[2], &spa[3]);
     plgchr(&chr_def, &chr_mm);
+    /* PLplot sizes its characters with the page: on a tall figure of many panels (bg.png of
+     * seven outputs, 1900 px) they grew to 22 px while each panel stayed ~230 px high, and the
+     * labels were cut to fit. Above CHAR_PX_MAX (the size on an 860 px figure) they are held
+     * there, so a figure's text is the same size whatever its number of panels. */
+    const double px_per_mm = width / (spa[1] - spa[0]);
+    if (chr_mm * px_per_mm > CHAR_PX_MAX) {
+        plschr(chr_def * CHAR_PX_MAX / (chr_mm * px_per_mm), TEXT_SCALE);
+        plgchr(&chr_def, &chr_mm);
+    }
     fig_meter meter;
     (void)fig_meter_open(&meter, chr_def); /* without memory, widths of 0: as before */
-    const double ch = chr_mm * width / (spa[1] - spa[0]); /* the character height in pixels */
+    const double ch = chr_mm * px_per_mm; /* the character height in pixels */
     /* margins in pixels: the title above, the x label below, tick labels between axes that
      * do not share x (axes that share it show the numbers on the last only) */
     int shared = naxes > 1 && axes[naxes - 1].shared_x;

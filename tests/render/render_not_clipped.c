@@ -179,6 +179,44 @@ static void long_y_label_stays_beside_its_panel(void **st)
     assert_int_equal(outside, 0);
 }
 
+/* The height of the title's ink (the first run of rows with dark pixels from the top). */
+static int title_height(const char *path)
+{
+    rgb_image img;
+    assert_int_equal(read_png_rgb(path, &img), 0);
+    int first = -1, last = -1;
+    for (int y = 0; y < img.h && (first < 0 || last == y - 1); y++) {
+        int dark = 0;
+        for (int x = 0; x < img.w && !dark; x++) {
+            const unsigned char *q = pixel(&img, x, y);
+            dark = q[0] < 200 && q[1] < 200 && q[2] < 200;
+        }
+        if (dark && first < 0) first = y;
+        if (dark) last = y;
+    }
+    free(img.px);
+    return first < 0 ? 0 : last - first + 1;
+}
+
+/* Text keeps its size whatever the number of panels: PLplot's characters grow with the page,
+ * and a seven-panel bg.png (1900 px) had 22 px text that cut its y labels; they are held at
+ * the size of a three-panel figure's. */
+static void text_size_does_not_grow_with_the_panels(void **st)
+{
+    (void)st;
+    fill();
+    rnd_series s1[] = {{"P_dissipated", a}};
+    rnd_panel p[7];
+    for (int i = 0; i < 7; i++) p[i] = (rnd_panel){"P_dissipated (W)", s1, 1};
+    rnd_figure fig = {.title = "Hdg title", .xlabel = "t (s)"};
+    assert_int_equal(rnd_plot_panels("three.png", &fig, t, N, p, 3, NULL, 0), 0);
+    assert_int_equal(rnd_plot_panels("seven.png", &fig, t, N, p, 7, NULL, 0), 0);
+    int h3 = title_height("three.png"), h7 = title_height("seven.png");
+    printf("  title ink: %d px high with three panels, %d px with seven\n", h3, h7);
+    assert_true(h3 > 5);
+    assert_true(abs(h7 - h3) <= 1);
+}
+
 /* An axis whose numbers PLplot would divide by a power of ten names it in its label: a track
  * 27 km north and 12 km east in metres draws the same pixels as the track in thousands of
  * metres whose labels say "x10^3" already, and a track of 2.7 km stays in plain metres (its
@@ -214,6 +252,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(panels_bode_and_maps_stay_inside),
                                        cmocka_unit_test(long_y_label_stays_beside_its_panel),
+                                       cmocka_unit_test(text_size_does_not_grow_with_the_panels),
                                        cmocka_unit_test(scaled_axes_name_their_power_of_ten)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
