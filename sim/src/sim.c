@@ -428,6 +428,17 @@ int scn_sim_stats(const scn_sim *sim, scn_stats *out)
 
 int scn_sim_state_size(const scn_sim *sim) { return sim ? sim->ops->state_size(sim->engine) : 0; }
 
+/* Refuse a call that takes no error record: why, for scn_sim_last_refusal. */
+static int refuse(scn_sim *sim, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int refuse(scn_sim *sim, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(sim->refusal, sizeof sim->refusal, fmt, ap);
+    va_end(ap);
+    return SCN_ERR_ARGUMENT;
+}
+
 int scn_sim_get_state(const scn_sim *sim, double *y, int n)
 {
     if (!sim || !y || n < scn_sim_state_size(sim)) return SCN_ERR_ARGUMENT;
@@ -437,10 +448,14 @@ int scn_sim_get_state(const scn_sim *sim, double *y, int n)
 
 int scn_sim_set_state(scn_sim *sim, const double *y, int n)
 {
-    if (!sim || !y || n != scn_sim_state_size(sim)) return SCN_ERR_ARGUMENT;
+    if (!sim) return SCN_ERR_ARGUMENT;
+    sim->refusal[0] = '\0';
+    if (!y) return refuse(sim, "scn_sim_set_state: y is NULL");
+    if (n != scn_sim_state_size(sim))
+        return refuse(sim, "scn_sim_set_state: n = %d is not the state size, %d", n, scn_sim_state_size(sim));
     if (sim->in_callback) return SCN_ERR_STATE;
     for (int i = 0; i < n; i++)
-        if (!isfinite(y[i])) return SCN_ERR_ARGUMENT;
+        if (!isfinite(y[i])) return refuse(sim, "scn_sim_set_state: y[%d] is not finite", i);
     int rc = sim->ops->set_state(sim->engine, y);
     if (rc == 0) sim->need_restart = 1; /* the modes follow the new state (sync_modes) */
     return rc;
@@ -448,8 +463,11 @@ int scn_sim_set_state(scn_sim *sim, const double *y, int n)
 
 int scn_sim_set_demand(scn_sim *sim, scn_axis axis, double angle)
 {
-    if (!sim || (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) || !isfinite(angle))
-        return SCN_ERR_ARGUMENT;
+    if (!sim) return SCN_ERR_ARGUMENT;
+    sim->refusal[0] = '\0';
+    if (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION)
+        return refuse(sim, "scn_sim_set_demand: axis %d is not SCN_AXIS_AZIMUTH (0) or SCN_AXIS_ELEVATION (1)", (int)axis);
+    if (!isfinite(angle)) return refuse(sim, "scn_sim_set_demand: the angle is not finite");
     if (sim->in_callback) return SCN_ERR_STATE;
     sim->disc.fixed_override[axis] = 1;
     sim->disc.override_angle[axis] = angle;
@@ -462,18 +480,15 @@ int scn_sim_set_controller(scn_sim *sim, scn_axis axis, scn_controller_fn fn, do
                            void *user_data)
 {
     if (!sim) return SCN_ERR_ARGUMENT;
-    if (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION) {
-        snprintf(sim->refusal, sizeof sim->refusal, "scn_sim_set_controller: axis %d is not SCN_AXIS_AZIMUTH (0) or "
-                 "SCN_AXIS_ELEVATION (1)", (int)axis);
-        return SCN_ERR_ARGUMENT;
-    }
+    sim->refusal[0] = '\0';
+    if (axis != SCN_AXIS_AZIMUTH && axis != SCN_AXIS_ELEVATION)
+        return refuse(sim, "scn_sim_set_controller: axis %d is not SCN_AXIS_AZIMUTH (0) or SCN_AXIS_ELEVATION (1)",
+                      (int)axis);
     /* every sample is an integrator stop: above SCN_CONTROLLER_RATE_MAX_HZ the run would be
      * all restarts, and the sample grid would come near the time resolution of a long run */
-    if (fn && !(rate_hz > 0 && rate_hz <= SCN_CONTROLLER_RATE_MAX_HZ)) {
-        snprintf(sim->refusal, sizeof sim->refusal, "scn_sim_set_controller: rate_hz %g is out of range: it must be "
-                 "in (0, %g] Hz", rate_hz, SCN_CONTROLLER_RATE_MAX_HZ);
-        return SCN_ERR_ARGUMENT;
-    }
+    if (fn && !(rate_hz > 0 && rate_hz <= SCN_CONTROLLER_RATE_MAX_HZ))
+        return refuse(sim, "scn_sim_set_controller: rate_hz %g is out of range: it must be in (0, %g] Hz", rate_hz,
+                      SCN_CONTROLLER_RATE_MAX_HZ);
     if (sim->in_callback) return SCN_ERR_STATE;
     sim_controller *c = &sim->ctrl[axis];
     if (fn) {

@@ -152,6 +152,21 @@ static int controller_axis_7_says(fixture *f)
     int rc = scn_sim_set_controller(f->sim, (scn_axis)7, ctrl_zero, 100, NULL);
     return strstr(scn_sim_last_refusal(f->sim), "axis 7") ? rc : 1;
 }
+/* a refusal of another setter replaces the controller's, and a call that succeeds clears it */
+static int last_refusal_follows_the_last_call(fixture *f)
+{
+    if (scn_sim_set_controller(f->sim, SCN_AXIS_AZIMUTH, ctrl_zero, 1e9, NULL) != SCN_ERR_ARGUMENT) return 1;
+    int rc = scn_sim_set_demand(f->sim, (scn_axis)7, 0.0);
+    if (!strstr(scn_sim_last_refusal(f->sim), "scn_sim_set_demand: axis 7")) return 1;
+    double y[256];
+    int n = scn_sim_state_size(f->sim);
+    scn_sim_get_state(f->sim, y, n);
+    y[2] = NAN;
+    if (scn_sim_set_state(f->sim, y, n) != SCN_ERR_ARGUMENT) return 1;
+    if (!strstr(scn_sim_last_refusal(f->sim), "y[2] is not finite")) return 1;
+    if (scn_sim_set_demand(f->sim, SCN_AXIS_AZIMUTH, 0.01) || scn_sim_last_refusal(f->sim)[0]) return 1;
+    return rc;
+}
 static int last_refusal_null(fixture *f) { (void)f; return scn_sim_last_refusal(NULL)[0] ? 1 : 0; }
 static int last_refusal_none(fixture *f) { return scn_sim_last_refusal(f->sim)[0] ? 1 : 0; }
 static int controller_remove_none(fixture *f) { return scn_sim_set_controller(f->sim, SCN_AXIS_ELEVATION, NULL, 0, NULL); }
@@ -504,6 +519,7 @@ static const misuse table[] = {
     {"scn_sim_set_controller(rate 1e9)", controller_rate_1ghz, SCN_ERR_ARGUMENT},
     {"scn_sim_set_controller(rate SCN_CONTROLLER_RATE_MAX_HZ)", controller_rate_max, 0},
     {"scn_sim_set_controller(axis 7), its refusal", controller_axis_7_says, SCN_ERR_ARGUMENT},
+    {"scn_sim_last_refusal after other setters", last_refusal_follows_the_last_call, SCN_ERR_ARGUMENT},
     {"scn_sim_last_refusal(NULL)", last_refusal_null, 0},
     {"scn_sim_last_refusal(nothing refused)", last_refusal_none, 0},
     {"scn_sim_set_controller(remove none)", controller_remove_none, 0},

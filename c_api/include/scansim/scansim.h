@@ -367,10 +367,11 @@ SCN_API double scn_sim_output_interval(const scn_sim *sim);
 /* The name of the engine that runs the simulation ("simbody"); "" for NULL. */
 SCN_API const char *scn_sim_engine(const scn_sim *sim);
 
-/* Why the last call on sim that takes no error record returned SCN_ERR_ARGUMENT, in one
- * sentence naming the argument and its range ("scn_sim_set_controller: rate_hz 1e+09 is out
- * of range: it must be in (0, 100000] Hz"); "" if none was refused, and for NULL. The text
- * stays until the next refusal. */
+/* Why the last of scn_sim_set_controller, scn_sim_set_demand and scn_sim_set_state (the
+ * setters that take no error record) returned
+ * SCN_ERR_ARGUMENT, in one sentence naming the argument and its range
+ * ("scn_sim_set_controller: rate_hz 1e+09 is out of range: it must be in (0, 100000] Hz");
+ * "" if that call was not refused, and for NULL. Each of those calls clears it first. */
 SCN_API const char *scn_sim_last_refusal(const scn_sim *sim);
 
 /* Back to the initial state of the scene at t = 0, as just after scn_sim_create: demands,
