@@ -141,6 +141,10 @@ int cmd_compare(int argc, char **argv)
     double a0, a1, b0, b1;
     span_of(&t[0], &a0, &a1);
     span_of(&t[1], &b0, &b1);
+    /* the coarser sample interval: ends closer than it are the same end (cmd_compare_core.c) */
+    const double grid = fmax(t[0].nrows > 1 ? (a1 - a0) / (double)(t[0].nrows - 1) : 0.0,
+                             t[1].nrows > 1 ? (b1 - b0) / (double)(t[1].nrows - 1) : 0.0);
+    const int same_end = fabs(a1 - b1) <= grid + 1e-9 * fmax(1.0, fmax(fabs(a1), fabs(b1)));
     rnd_table_free(&t[0]);
     rnd_table_free(&t[1]);
     if (over < 0) {
@@ -154,6 +158,9 @@ int cmd_compare(int argc, char **argv)
         printf("  no common time: A spans t = %g to %g s, B %g to %g s; nothing compared\n", a0, a1, b0, b1);
     else if (a0 == b0 && a1 == b1)
         printf("  compared over t = %g to %g s (both runs)\n", c0, c1);
+    else if (a0 == b0 && same_end)
+        printf("  compared over t = %g to %g s (both runs: they end within a sample interval, A at %g s, "
+               "B at %g s)\n", c0, c1, a1, b1);
     else
         printf("  compared over t = %g to %g s, the span both runs cover: %s (A spans %g to %g s, B %g to %g s)\n",
                c0, c1, a1 < b1 ? "A is shorter" : b1 < a1 ? "B is shorter" : "one starts later", a0, a1, b0, b1);

@@ -123,6 +123,7 @@ typedef struct series3 {
     double *t, *a, *b, *d;
     size_t n;
     double a_end, b0, b_end; /* a's last time, b's first and last */
+    double grid;             /* the coarser of the two sample intervals (mean) */
 } series3;
 
 static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b,
@@ -144,6 +145,9 @@ static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b
     s->a_end = rnd_table_at(ta, n - 1, tca);
     s->b0 = tb->nrows ? rnd_table_at(tb, 0, tcb) : NAN;
     s->b_end = tb->nrows ? rnd_table_at(tb, tb->nrows - 1, tcb) : NAN;
+    const double da = n > 1 ? (s->a_end - rnd_table_at(ta, 0, tca)) / (double)(n - 1) : 0.0;
+    const double db = tb->nrows > 1 ? (s->b_end - s->b0) / (double)(tb->nrows - 1) : 0.0;
+    s->grid = fmax(da, db);
     size_t hint = 0;
     for (size_t i = 0; i < n; i++) {
         s->t[i] = rnd_table_at(ta, i, tca);
@@ -208,6 +212,15 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
                       {.xlabel = "t (s)", .ylabel = ybot, .curves = bot, .ncurves = nb, .shared_x = 1}};
     snprintf(path, sizeof path, "%s/%s.png", dir, g->name);
     return rnd_plot_axes(path, 1000, 720, ax, 2, err, errlen);
+}
+
+/* Whether one run ends before the other: their last times differ by more than the coarser
+ * sample interval (runs to the same time on different output grids end together, though
+ * A's last sample inside B's span may come a sample before B's end). */
+static int one_ends_first(const cmd_cmp_row *r)
+{
+    const double slack = 1e-9 * fmax(1.0, fmax(fabs(r->a_end), fabs(r->b_end)));
+    return fabs(r->a_end - r->b_end) > r->grid + slack;
 }
 
 /* Whether t lies within [b0, b_end] (the interpolation's slack). */
@@ -290,12 +303,12 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
                 r->b_start = s[k].b0;
                 r->a_end = s[k].a_end;
                 r->b_end = s[k].b_end;
+                r->grid = s[k].grid;
                 snprintf(r->column, sizeof r->column, "%s", g->cols[k]);
             }
         }
         if (present && tol->kind != CMD_CMP_TOL_NONE) {
-            const double slack = 1e-9 * fmax(1.0, fabs(r->a_end));
-            int short_span = r->common && (r->t_to < r->a_end - slack || r->t_to < r->b_end - slack);
+            int short_span = r->common && one_ends_first(r);
             r->over = !r->common || r->nonfinite || !(r->max_abs <= r->tol) || (tol->same_span && short_span);
             over += r->over;
         }
@@ -319,8 +332,7 @@ static void row_note(const cmd_cmp_row *r, int span, char *buf, size_t len)
         if (r->nonfinite)
             k = (size_t)snprintf(buf, len, "%d non-finite samples from t = %.6g s, left out of max |diff|",
                                  r->nonfinite, r->t_nonfinite);
-        const double slack = 1e-9 * fmax(1.0, fabs(r->a_end));
-        if (span && k < len && (r->t_to < r->a_end - slack || r->t_to < r->b_end - slack))
+        if (span && k < len && one_ends_first(r))
             snprintf(buf + k, len - k, "%scompared to t = %.6g s: %s ends first (A at %.6g s, B at %.6g s)",
                      k ? "; " : "", r->t_to, r->a_end < r->b_end ? "A" : "B", r->a_end, r->b_end);
     }

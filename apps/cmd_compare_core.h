@@ -52,6 +52,7 @@ typedef struct cmd_cmp_row {
     double tol;       /* tolerance (NaN: none asked) */
     double floor;     /* the absolute part of a relative tolerance (NaN: none) */
     double t_from, t_to; /* the compared span (s): A's samples within B's times */
+    double grid; /* the coarser run's sample interval (s): ends closer than it are the same end */
     double a_start, b_start, a_end, b_end; /* each run's first and last time (of the tables
                                               holding the column) */
     int over;         /* max_abs > tol, or non-finite values, or (same_span) a short span */

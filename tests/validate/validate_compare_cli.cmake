@@ -51,6 +51,18 @@ foreach(order "a;short;B" "short;a;A")
   expect("compare.csv of ${x} ${y}: t_to and the note" csv MATCHES ",0,0.1[45][0-9]*,\"compared to t = 0.15 s: ${who} ends first")
 endforeach()
 
+# runs to the same time on different output grids (333 Hz ends at 0.2973 s, a sample before
+# 0.3 s) end together: neither is "shorter", no row says one ends first
+run(${SCANSIM} run ${SRC}/scenes/servo-step.yaml --until 0.3 --set output.plots=false --set output.rate=333
+    --out ${OUT}/grid)
+expect("run grid failed" rc EQUAL 0)
+run(${SCANSIM} compare ${OUT}/grid ${OUT}/a --columns alpha --rtol 1e-3 --out ${OUT}/gridcmp)
+expect("compare grid a: rc ${rc}" rc EQUAL 0)
+expect("compare grid a: both runs" out MATCHES "\\(both runs: they end within a sample interval")
+expect("compare grid a: no shorter run" NOT out MATCHES "shorter")
+file(READ ${OUT}/gridcmp/compare.csv csv)
+expect("compare.csv of grid a says one ends first" NOT csv MATCHES "ends first")
+
 # --rtol is relative: a 15 deg step against the 5 deg one (10 deg apart) is over at 1e-3
 run(${SCANSIM} run ${SRC}/scenes/servo-step.yaml --until 0.3 --set output.plots=false
     "--set=demand.azimuth.steps[0].angle_deg=15" --out ${OUT}/big)
