@@ -27,10 +27,10 @@ target_link_libraries(scansim_render PRIVATE scansim_yaml) # run_info.c: scene.r
 include(GNUInstallDirs)
 # render/'s insides that tests reach, as "render_test/<name>.h": the canvas's test hook
 # (render_canvas_prepare), the module loader (render_module_retry) and the figures' tick labels
-# (render_ticks).
+# and text meter (render_ticks).
 add_library(scansim_render_test_door INTERFACE)
 scansim_door(scansim_render_test_door NAME render_test HEADERS src/canvas_hook.h src/module_open.h
-  src/figure_ticks.h)
+  src/figure_ticks.h src/figure_text.h)
 # The module's code apart from its entry, as objects: the module is made of them, and a test that
 # must reach what the module hides (the canvas's test hook) links them itself.
 add_library(scansim_render_draw_code OBJECT ${RND_DRAW_SOURCES})

@@ -55,18 +55,47 @@ double fig_meter_width(fig_meter *m, double scale, const char *s)
     return w;
 }
 
-/* The length of s's longest prefix of at most n bytes that ends on a character (UTF-8) and not
- * inside an escape (a PLplot text escape starts with '#'). */
+/* The length of s's longest prefix of at most n bytes that ends on a character (UTF-8), not
+ * inside a PLplot text escape ("#[0x2022]", "#<...>", a lone '#') and not inside a super- or
+ * subscript ("#u3#d": cut before the "#u" if its "#d" is not in the prefix), so that the
+ * ellipsis after it is drawn as plain text. */
 static size_t cut_at(const char *s, size_t n)
 {
     while (n > 0 && ((unsigned char)s[n] & 0xC0) == 0x80) n--;
-    while (n > 0 && (s[n - 1] == '#' || s[n - 1] == ' ')) n--;
+    int level = 0;       /* superscript levels up (#u) minus down (#d) */
+    size_t opened = 0;   /* where the level last left 0 */
+    for (size_t i = 0; i < n;) {
+        if (s[i] != '#') {
+            i++;
+            continue;
+        }
+        if (i + 1 >= n) { /* a '#' whose escape the cut would split */
+            n = i;
+            break;
+        }
+        const char c = s[i + 1];
+        if (c == '[' || c == '<') { /* up to its closing bracket, which must be in the prefix */
+            const char *close = memchr(s + i, c == '[' ? ']' : '>', n - i);
+            if (!close) {
+                n = i;
+                break;
+            }
+            i = (size_t)(close - s) + 1;
+            continue;
+        }
+        if ((c == 'u' || c == 'd') && level == 0) opened = i;
+        if (c == 'u') level++;
+        if (c == 'd') level--;
+        i += 2;
+    }
+    if (level != 0) n = opened;
+    while (n > 0 && s[n - 1] == ' ') n--;
     return n;
 }
 
 void fig_meter_fit(fig_meter *m, double scale, const char *s, double max_px, char *out, size_t len)
 {
-    if (!len) return;
+    if (!out || !len) return;
     snprintf(out, len, "%s", s ? s : "");
     if (!s || fig_meter_width(m, scale, out) <= max_px) return;
     /* the longest prefix that fits, by bisection over its length in bytes */

@@ -8,6 +8,7 @@
 
 #include <string.h>
 
+#include "render_test/figure_text.h"
 #include "render_test/figure_ticks.h"
 
 static void label_at(const fig_ticks *t, double v, const char *want)
@@ -66,9 +67,37 @@ static void multiplier_in_the_label(void **st)
     assert_string_equal(out, "north (m)");
 }
 
+/* A label shortened to fit is cut before an escape it would split and before a superscript
+ * whose end it would lose: the ellipsis is plain text, never "#[0x20…" or a raised "…". */
+static void shortened_labels_keep_their_escapes_whole(void **st)
+{
+    (void)st;
+    fig_meter m;
+    assert_int_equal(fig_meter_open(&m, 4.0), 0);
+    const char *scaled = "north distance (×10#u3#d m)", *glyph = "marker #[0x2022] at the top";
+    char out[128];
+    const double full_s = fig_meter_width(&m, 0.8, scaled), full_g = fig_meter_width(&m, 0.8, glyph);
+    assert_true(full_s > 0 && full_g > 0);
+    int cuts = 0;
+    for (double f = 0.05; f < 1.0; f += 0.01) {
+        fig_meter_fit(&m, 0.8, scaled, f * full_s, out, sizeof out);
+        const char *up = strstr(out, "#u");
+        if (up) assert_non_null(strstr(up, "#d")); /* a superscript is closed before the cut */
+        fig_meter_fit(&m, 0.8, glyph, f * full_g, out, sizeof out);
+        const char *esc = strstr(out, "#[");
+        if (esc) assert_non_null(strchr(esc, ']'));
+        size_t n = strlen(out);
+        assert_false(n >= 4 && out[n - 4] == '#'); /* no lone '#' before the "…" (3 bytes) */
+        cuts += strstr(out, "…") != NULL;
+    }
+    assert_true(cuts > 50); /* most widths did cut */
+    fig_meter_close(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(intervals_and_powers),
-                                       cmocka_unit_test(multiplier_in_the_label)};
+                                       cmocka_unit_test(multiplier_in_the_label),
+                                       cmocka_unit_test(shortened_labels_keep_their_escapes_whole)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
