@@ -60,12 +60,22 @@ static void plant_field_to_key(const char *msg, char *out, size_t len)
     }
 }
 
-/* key's key_deg form ("aircraft.initial.pqr[1]" -> "aircraft.initial.pqr_deg[1]"). */
-static void deg_form(const char *key, char *out, size_t len)
+/* As fail, for a key given in its key_deg form: the error names that form
+ * ("aircraft.initial.pqr[1]" -> "aircraft.initial.pqr_deg[1]") at the key's line. */
+static int fail_in_deg(scn_error *err, const scene_keylines *kl, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static int fail_in_deg(scn_error *err, const scene_keylines *kl, const char *key, const char *fmt, ...)
 {
+    char msg[400], field[96];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
     const char *bracket = strchr(key, '[');
     size_t n = bracket ? (size_t)(bracket - key) : strlen(key);
-    snprintf(out, len, "%.*s_deg%s", (int)n, key, bracket ? bracket : "");
+    snprintf(field, sizeof field, "%.*s_deg%s", (int)n, key, bracket ? bracket : "");
+    return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field, "%s", msg);
 }
 
 /* Angles beyond their range (what: "the travel", "the bank range", ...): given in radians,
@@ -76,12 +86,9 @@ static int check_angle(scn_error *err, const scene_keylines *kl, const char *key
                        double limit, const char *what)
 {
     if (fabs(angle) <= limit * (1.0 + 1e-12)) return SCN_OK;
-    if (scene_keylines_in_deg(kl, key)) {
-        char field[96];
-        deg_form(key, field, sizeof field);
-        return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
-                             "%.1f deg is beyond %s (+-%.1f deg)", angle / SCN_DEG, what, limit / SCN_DEG);
-    }
+    if (scene_keylines_in_deg(kl, key))
+        return fail_in_deg(err, kl, key, "%.1f deg is beyond %s (+-%.1f deg)", angle / SCN_DEG, what,
+                           limit / SCN_DEG);
     return fail(err, kl, key,
                 "%.6g rad (%.1f deg) is beyond %s (+-%.1f deg; angles without _deg are "
                 "in radians: key_deg takes degrees)", angle, angle / SCN_DEG, what, limit / SCN_DEG);
@@ -98,12 +105,9 @@ static int check_rate(scn_error *err, const scene_keylines *kl, const char *key,
                       double limit, const char *what)
 {
     if (fabs(rate) <= limit) return SCN_OK;
-    if (scene_keylines_in_deg(kl, key)) {
-        char field[96];
-        deg_form(key, field, sizeof field);
-        return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
-                             "%.0f deg/s is beyond %s (%.0f deg/s)", rate / SCN_DEG, what, limit / SCN_DEG);
-    }
+    if (scene_keylines_in_deg(kl, key))
+        return fail_in_deg(err, kl, key, "%.0f deg/s is beyond %s (%.0f deg/s)", rate / SCN_DEG, what,
+                           limit / SCN_DEG);
     return fail(err, kl, key,
                 "%.6g rad/s (%.0f deg/s) is beyond %s (%.0f deg/s; rates without "
                 "_deg are in rad/s: key_deg takes deg/s)", rate, rate / SCN_DEG, what, limit / SCN_DEG);
@@ -221,11 +225,8 @@ static int check_sense(const scn_scene *s, const scene_keylines *kl, scn_error *
             /* the scan's reach, not the amplitude alone, is what leaves the travel */
             snprintf(key, sizeof key, "%s.amplitude", dname[a]);
             if (!scene_keylines_in_deg(kl, key)) return check_travel(err, kl, key, reach, sp[a]->travel);
-            char field[96];
-            deg_form(key, field, sizeof field);
-            return scn_error_set(err, SCN_ERR_PARAMETER, NULL, scene_keylines_find(kl, key), field,
-                                 "the scan reaches |center| + amplitude = %.1f deg, beyond the travel "
-                                 "(+-%.1f deg)", reach / SCN_DEG, sp[a]->travel / SCN_DEG);
+            return fail_in_deg(err, kl, key, "the scan reaches |center| + amplitude = %.1f deg, beyond the "
+                               "travel (+-%.1f deg)", reach / SCN_DEG, sp[a]->travel / SCN_DEG);
         }
     }
     const scene_flight *f = &s->aircraft.flight;
