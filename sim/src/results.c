@@ -405,7 +405,15 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
     fprintf(f, ",\n  \"status\": \"%s\",\n", rc == SCN_ERR_INTERRUPTED ? "interrupted" : rc ? "failed" : "ok");
     fprintf(f, "  \"message\": ");
     json_string(f, message ? message : "");
-    fprintf(f, ",\n  \"simulated_time_s\": %.9g,\n  \"wall_time_s\": %.6g,\n", t, wall);
+    /* the time reached in its shortest exact form: a run stopped at an output sample ends at
+     * the very time of timeseries.csv's last row (28.560000000000002, which %.9g rounded
+     * below the row's own time) */
+    char t_text[32];
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(t_text, sizeof t_text, "%.*g", prec, t);
+        if (strtod(t_text, NULL) == t) break;
+    }
+    fprintf(f, ",\n  \"simulated_time_s\": %s,\n  \"wall_time_s\": %.6g,\n", t_text, wall);
     fprintf(f, "  \"real_time_factor\": %.6g,\n  \"output_rows\": %ld,\n", wall > 0 ? t / wall : 0.0, r->rows);
     /* the engine's integrator; the Simbody engine's as solver.method chose it */
     const char *integrator = sim->ops->integrator;

@@ -56,17 +56,17 @@ int std_parse_figure(ydoc *d, yaml_node_t *n, const char *path, std_figure *f)
                             r ? r : "?");
         f->reduce = reductions[i].r;
         snprintf(k, sizeof k, "%s.from", path);
-        if ((v = ydoc_get(d, n, "from")) && std_ynum(d, v, k, &f->t_from)) return -1;
+        if ((v = ydoc_get(d, n, "from")) && ydoc_number(d, v, k, &f->t_from)) return -1;
         snprintf(k, sizeof k, "%s.to", path);
-        if ((v = ydoc_get(d, n, "to")) && std_ynum(d, v, k, &f->t_to)) return -1;
+        if ((v = ydoc_get(d, n, "to")) && ydoc_number(d, v, k, &f->t_to)) return -1;
         if (!(f->t_to > f->t_from)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be after from (%g s)", f->t_from);
         snprintf(k, sizeof k, "%s.bound", path);
         v = ydoc_get(d, n, "bound");
         if (f->reduce == STD_RED_TIME_ABOVE && !v) return ydoc_fail_line(d, f->line, YDOC_ERR_INPUT, k, "time_above needs a bound");
-        if (v && std_ynum(d, v, k, &f->bound)) return -1;
+        if (v && ydoc_number(d, v, k, &f->bound)) return -1;
     }
     snprintf(k, sizeof k, "%s.scale", path);
-    if ((v = ydoc_get(d, n, "scale")) && std_ynum(d, v, k, &f->scale)) return -1;
+    if ((v = ydoc_get(d, n, "scale")) && ydoc_number(d, v, k, &f->scale)) return -1;
     return 0;
 }
 

@@ -64,15 +64,6 @@ yaml_node_t *std_yroot(ydoc *d)
     return r;
 }
 
-int std_ynum(ydoc *d, const yaml_node_t *n, const char *key, double *out)
-{
-    const char *t = ydoc_text(n);
-    if (!t) return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "expected a number");
-    if (ydoc_parse_number(t, out))
-        return ydoc_fail(d, n, YDOC_ERR_INPUT, key, "'%s' is not a finite number", t);
-    return 0;
-}
-
 int std_ystr(ydoc *d, const yaml_node_t *n, const char *key, char *out, size_t len)
 {
     const char *t = ydoc_text(n);

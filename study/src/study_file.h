@@ -32,9 +32,9 @@ int std_file_load(std_file *f, const char *path, char *err, size_t errlen);
 /* The root node (a mapping), or NULL with the error reported. */
 yaml_node_t *std_yroot(ydoc *d);
 
-/* Read a scalar as a number (quoted or not) / a text of at most len - 1 bytes; key names it
- * in errors. Return 0 or -1. (A study file's booleans are ydoc_bool's, the scene's words.) */
-int std_ynum(ydoc *d, const yaml_node_t *n, const char *key, double *out);
+/* Read a scalar as a text of at most len - 1 bytes; key names it in errors. Returns 0 or -1.
+ * (A study file's numbers and booleans are ydoc_number's and ydoc_bool's, the scene's rules:
+ * a plain scalar, a quoted "5" is a string.) */
 int std_ystr(ydoc *d, const yaml_node_t *n, const char *key, char *out, size_t len);
 
 /* Resolve a path against the file's folder (absolute paths are kept). */

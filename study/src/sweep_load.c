@@ -41,7 +41,7 @@ static int parse_dist(ydoc *d, yaml_node_t *n, const char *path, std_param *p)
         char *end;
         double tol = t ? strtod(t, &end) : NAN;
         if (t && end != t && *end == '%' && end[1] == '\0') tol /= 100.0;
-        else if (std_ynum(d, v, k, &tol)) return -1;
+        else if (ydoc_number(d, v, k, &tol)) return -1;
         if (!(tol > 0 && tol < 1))
             return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "a relative tolerance in (0, 1), e.g. 0.1 or \"10%%\"; got %s", t);
         if (p->base == 0)
@@ -65,13 +65,13 @@ static int parse_dist(ydoc *d, yaml_node_t *n, const char *path, std_param *p)
         for (int i = 0; i < len; i++) {
             char ki[220];
             snprintf(ki, sizeof ki, "%s[%d]", k, i);
-            if (std_ynum(d, ydoc_seq_item(d, v, i), ki, &p->values[i])) return -1;
+            if (ydoc_number(d, ydoc_seq_item(d, v, i), ki, &p->values[i])) return -1;
         }
         return 0;
     }
     double a, b;
     if (len != 2) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, which == STD_DIST_UNIFORM ? "must be [lo, hi]" : "must be [mean, sd]");
-    if (std_ynum(d, ydoc_seq_item(d, v, 0), k, &a) || std_ynum(d, ydoc_seq_item(d, v, 1), k, &b)) return -1;
+    if (ydoc_number(d, ydoc_seq_item(d, v, 0), k, &a) || ydoc_number(d, ydoc_seq_item(d, v, 1), k, &b)) return -1;
     if (which == STD_DIST_UNIFORM) {
         if (!(b > a)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "hi (%g) must be above lo (%g)", b, a);
         p->lo = a;
@@ -118,7 +118,7 @@ static int parse_param(ydoc *d, yaml_node_t *n, int idx, std_sweep *sw)
             double lv;
             char lk[96];
             snprintf(lk, sizeof lk, "%s.levels", path);
-            if (std_ynum(d, v, lk, &lv)) return -1;
+            if (ydoc_number(d, v, lk, &lv)) return -1;
             if (!(lv >= 2 && lv <= 1e6 && lv == floor(lv))) return ydoc_fail(d, v, YDOC_ERR_INPUT, lk, "must be an integer >= 2");
             p->levels = (int)lv;
         }
@@ -154,14 +154,14 @@ static int parse_design(ydoc *d, yaml_node_t *root, std_sweep *sw)
     double x;
     if ((v = ydoc_get(d, n, "samples"))) {
         if (sw->design == STD_DESIGN_GRID) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.samples", "a grid's rows are its levels: no samples");
-        if (std_ynum(d, v, "design.samples", &x)) return -1;
+        if (ydoc_number(d, v, "design.samples", &x)) return -1;
         if (!(x >= 1 && x <= 1e8 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.samples", "must be an integer >= 1");
         sw->samples = (long)x;
     } else if (sw->design != STD_DESIGN_GRID)
         return ydoc_fail(d, n, YDOC_ERR_INPUT, "design.samples", "missing (number of runs)");
     sw->seed = 1;
     if ((v = ydoc_get(d, n, "seed"))) {
-        if (std_ynum(d, v, "design.seed", &x)) return -1;
+        if (ydoc_number(d, v, "design.seed", &x)) return -1;
         if (!(x >= 0 && x <= 4294967295.0 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "design.seed", "must be an integer in [0, 2^32)");
         sw->seed = (unsigned long)x;
     }
@@ -215,7 +215,7 @@ std_sweep *std_sweep_load(const char *path, char *err, size_t errlen)
         goto fail;
     sw->until = scn_scene_until(sw->base);
     if ((v = ydoc_get(d, root, "until"))) {
-        if (std_ynum(d, v, "until", &sw->until)) goto fail;
+        if (ydoc_number(d, v, "until", &sw->until)) goto fail;
         if (!(sw->until > 0)) {
             ydoc_fail(d, v, YDOC_ERR_INPUT, "until", "must be > 0 s");
             goto fail;

@@ -71,14 +71,14 @@ static int parse_param(ydoc *d, yaml_node_t *n, int i, std_tune *t)
     snprintf(p->name, sizeof p->name, "%s", p->key);
     if ((v = ydoc_get(d, n, "name")) && std_ystr(d, v, "name", p->name, sizeof p->name)) return -1;
     snprintf(k, sizeof k, "%s.min", path);
-    if (!(v = ydoc_get(d, n, "min")) || std_ynum(d, v, k, &p->lo))
+    if (!(v = ydoc_get(d, n, "min")) || ydoc_number(d, v, k, &p->lo))
         return v ? -1 : ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, k, "missing (the lower bound)");
     snprintf(k, sizeof k, "%s.max", path);
-    if (!(v = ydoc_get(d, n, "max")) || std_ynum(d, v, k, &p->hi))
+    if (!(v = ydoc_get(d, n, "max")) || ydoc_number(d, v, k, &p->hi))
         return v ? -1 : ydoc_fail_line(d, p->line, YDOC_ERR_INPUT, k, "missing (the upper bound)");
     if (!(p->hi > p->lo)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be above min (%g)", p->lo);
     snprintf(k, sizeof k, "%s.start", path);
-    if ((v = ydoc_get(d, n, "start")) && std_ynum(d, v, k, &p->base)) return -1;
+    if ((v = ydoc_get(d, n, "start")) && ydoc_number(d, v, k, &p->base)) return -1;
     if (p->base < p->lo || p->base > p->hi)
         return ydoc_fail_line(d, v ? ydoc_line(v) : p->line, YDOC_ERR_INPUT, k, "the start value %g is outside [%g, %g]", p->base, p->lo, p->hi);
     return 0;
@@ -106,9 +106,9 @@ static int parse_follow(ydoc *d, yaml_node_t *n, int i, std_tune *t)
         if (!strcmp(t->params[p].key, from) || !strcmp(t->params[p].name, from)) f->from = p;
     if (f->from < 0) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "'%s' is not one of the tuned parameters", from);
     snprintf(k, sizeof k, "%s.factor", path);
-    if ((v = ydoc_get(d, n, "factor")) && std_ynum(d, v, k, &f->factor)) return -1;
+    if ((v = ydoc_get(d, n, "factor")) && ydoc_number(d, v, k, &f->factor)) return -1;
     snprintf(k, sizeof k, "%s.offset", path);
-    if ((v = ydoc_get(d, n, "offset")) && std_ynum(d, v, k, &f->offset)) return -1;
+    if ((v = ydoc_get(d, n, "offset")) && ydoc_number(d, v, k, &f->offset)) return -1;
     return 0;
 }
 
@@ -176,20 +176,20 @@ static int parse_judge(ydoc *d, yaml_node_t *n, int i, std_tune *t)
     }
     if (j->kind == STD_JUDGE_STEP || j->kind == STD_JUDGE_SCAN || j->kind == STD_JUDGE_RATE) {
         snprintf(k, sizeof k, "%s.deg", path);
-        if (!(v = ydoc_get(d, n, "deg")) || std_ynum(d, v, k, &j->deg))
+        if (!(v = ydoc_get(d, n, "deg")) || ydoc_number(d, v, k, &j->deg))
             return v ? -1 : ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (step size or scan amplitude, deg; aircraft rate, deg/s)");
         if (j->deg == 0) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must not be 0");
         j->until = j->kind == STD_JUDGE_STEP ? 1.0 : j->kind == STD_JUDGE_RATE ? 2.0 : 8.0;
     }
     if (j->kind == STD_JUDGE_SCAN) {
         snprintf(k, sizeof k, "%s.hz", path);
-        if (!(v = ydoc_get(d, n, "hz")) || std_ynum(d, v, k, &j->hz))
+        if (!(v = ydoc_get(d, n, "hz")) || ydoc_number(d, v, k, &j->hz))
             return v ? -1 : ydoc_fail_line(d, j->line, YDOC_ERR_INPUT, k, "missing (scan frequency, Hz)");
         if (!(j->hz > 0)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be > 0");
     }
     snprintf(k, sizeof k, "%s.until", path);
     if ((v = ydoc_get(d, n, "until"))) {
-        if (std_ynum(d, v, k, &j->until)) return -1;
+        if (ydoc_number(d, v, k, &j->until)) return -1;
         if (!(j->until > 0)) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be > 0 s");
     }
     if (j->kind == STD_JUDGE_SCAN && !(j->until > 1.0 / j->hz))
@@ -245,14 +245,14 @@ static int parse_refs(ydoc *d, yaml_node_t *root, const char *what, std_tune *t,
         if (!strcmp(what, "cost")) {
             r->weight = 1;
             snprintf(k, sizeof k, "%s.weight", path);
-            if ((v = ydoc_get(d, it, "weight")) && std_ynum(d, v, k, &r->weight)) return -1;
+            if ((v = ydoc_get(d, it, "weight")) && ydoc_number(d, v, k, &r->weight)) return -1;
             continue;
         }
         yaml_node_t *mx = ydoc_get(d, it, "max"), *mn = ydoc_get(d, it, "min");
         if (!mx == !mn) return ydoc_fail(d, it, YDOC_ERR_INPUT, path, "give one of max: or min:");
         r->upper = mx != NULL;
         snprintf(k, sizeof k, "%s.%s", path, mx ? "max" : "min");
-        if (std_ynum(d, mx ? mx : mn, k, &r->bound)) return -1;
+        if (ydoc_number(d, mx ? mx : mn, k, &r->bound)) return -1;
     }
     return 0;
 }
@@ -289,13 +289,13 @@ static int parse_method(ydoc *d, yaml_node_t *root, std_tune *t)
         char k[48];
         snprintf(k, sizeof k, "method.%s", counts[w]);
         if (!(v = ydoc_get(d, m, counts[w]))) continue;
-        if (std_ynum(d, v, k, &x)) return -1;
+        if (ydoc_number(d, v, k, &x)) return -1;
         if (!(x >= 0 && x <= 1e6 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, k, "must be an integer >= 0");
         *cdst[w] = (int)x;
     }
     if ((v = ydoc_get(d, m, "seed"))) {
         double x;
-        if (std_ynum(d, v, "method.seed", &x)) return -1;
+        if (ydoc_number(d, v, "method.seed", &x)) return -1;
         if (!(x >= 0 && x == floor(x))) return ydoc_fail(d, v, YDOC_ERR_INPUT, "method.seed", "must be an integer >= 0");
         t->seed = (unsigned long)x;
     }

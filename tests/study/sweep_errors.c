@@ -46,7 +46,11 @@ static void test_errors(void **state)
            "errors.yaml:7: figures[0].reduce", "median");
     expect("design: {type: grid}\nparameters:\n  - {key: servo.azimuth.K_p, values: [1, x]}\n"
            "figures:\n  - {name: e, column: alpha, reduce: max}\n",
-           "errors.yaml:5: parameters[0].values[1]", "not a finite number");
+           "errors.yaml:5: parameters[0].values[1]", "expected a finite number, got 'x'");
+    /* a quoted number is a string, as in a scene file */
+    expect("design: {type: grid}\nparameters:\n  - {key: servo.azimuth.K_p, values: [1, \"2\"]}\n"
+           "figures:\n  - {name: e, column: alpha, reduce: max}\n",
+           "errors.yaml:5: parameters[0].values[1]", "expected a number");
     expect("design: {type: grid}\nset:\n  servo.azimuth.L_a: 0\nparameters:\n  - {key: servo.azimuth.K_p, values: [1]}\n"
            "figures:\n  - {name: e, column: alpha, reduce: max}\n",
            "errors.yaml:5: set.servo.azimuth.L_a", "L_a");

@@ -154,7 +154,7 @@ static void typed_reads_and_their_errors(void **st)
     assert_int_equal(l->kind, YDOC_ERR_INPUT);
     assert_int_equal(l->line, 2);
     assert_string_equal(l->key, "y");
-    assert_string_equal(l->message, "expected a number");
+    assert_string_equal(l->message, "expected a number, got the quoted text '2' (write a number without quotes)");
     assert_int_equal(ydoc_number(d, ydoc_get(d, root, "big"), "big", &v), SINK_STATUS);
     assert_int_equal(l->line, 8);
     assert_string_equal(l->message, "expected a finite number, got '1e999'");

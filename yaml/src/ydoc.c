@@ -272,9 +272,11 @@ int ydoc_check_keys(ydoc *d, const yaml_node_t *map, const char *path, const cha
 int ydoc_number(ydoc *d, const yaml_node_t *node, const char *path, double *out)
 {
     const char *s = ydoc_text(node);
-    if (!s || node->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
+    if (!s) return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a number");
+    if (node->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
         node->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE)
-        return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a number");
+        return ydoc_fail(d, node, YDOC_ERR_INPUT, path,
+                         "expected a number, got the quoted text '%s' (write a number without quotes)", s);
     if (ydoc_parse_number(s, out))
         return ydoc_fail(d, node, YDOC_ERR_INPUT, path, "expected a finite number, got '%s'", s);
     return 0;
