@@ -7,8 +7,8 @@
 # prelinked with the SUNDIALS 6 archives and every symbol except the engine's bg_* ones is made
 # local (scansim_prelink_sundials, cmake/ScansimHelpers.cmake).
 set(BG_SOURCES src/expr.c src/model.c src/load_yaml.c src/causality.c src/equations.c
-  src/zcp.c src/eval.c src/analyze.c src/analysis_free.c src/jacobian.c src/jac_kept.c src/linsol.c src/vexpr.c src/simulate.c src/initial.c src/report.c)
-add_library(scansim_bg_objs OBJECT ${BG_SOURCES} ${SCANSIM_NUM_NVECTOR_SOURCES})
+  src/zcp.c src/eval.c src/analyze.c src/analysis_free.c src/jacobian.c src/jac_kept.c src/vexpr.c src/simulate.c src/initial.c src/report.c)
+add_library(scansim_bg_objs OBJECT ${BG_SOURCES} ${SCANSIM_NUM_NVECTOR_SOURCES} ${SCANSIM_NUM_LU_SOURCES})
 # its sources name their private headers "bondgraph/src/...": the folder's parent, privately
 target_include_directories(scansim_bg_objs PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(scansim_bg_objs PRIVATE PkgConfig::YAML SUNDIALS::ida_static scansim_units scansim_numerics)
@@ -21,3 +21,4 @@ scansim_door(scansim_bg NAME bondgraph HEADERS bg.h)
 target_link_libraries(scansim_bg PUBLIC PkgConfig::YAML ${MATH_LIBRARY})
 # the YAML reader stays outside the prelinked object (its ydoc_* calls are left undefined there)
 target_link_libraries(scansim_bg PRIVATE scansim_yaml)
+target_link_libraries(scansim_bg PRIVATE scansim_numerics_lapack) # num_lu.c's dgetf2_

@@ -13,7 +13,7 @@ target_link_libraries(scansim_servo PUBLIC ${MATH_LIBRARY})
 # with `ld -r` and every symbol except the rig's public srv_* API is made local
 # (scansim_prelink_sundials, cmake/ScansimHelpers.cmake). Its CVODE calls are then bound
 # inside the object whatever the final link order.
-add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c ${SCANSIM_NUM_NVECTOR_SOURCES} rig/srv_rig_linsol.c rig/srv_bode.c
+add_library(scansim_servo_rig_objs OBJECT rig/srv_rig.c ${SCANSIM_NUM_NVECTOR_SOURCES} ${SCANSIM_NUM_LU_SOURCES} rig/srv_bode.c
   rig/srv_metrics.c)
 add_library(scansim_servo_rig_door INTERFACE) # the rig's door, for its objects and its library
 scansim_door(scansim_servo_rig_door NAME servo/rig HEADERS rig/srv_rig.h rig/srv_bode.h rig/srv_metrics.h)
@@ -24,4 +24,5 @@ scansim_prelink_sundials(NAME scansim_servo_rig OBJECTS scansim_servo_rig_objs
   KEEP "srv_*" OUTPUT_VAR SRV_RIG_PRELINKED)
 add_library(scansim_servo_rig STATIC ${SRV_RIG_PRELINKED})
 set_target_properties(scansim_servo_rig PROPERTIES LINKER_LANGUAGE C)
-target_link_libraries(scansim_servo_rig PUBLIC scansim_servo scansim_servo_rig_door ${MATH_LIBRARY})
+target_link_libraries(scansim_servo_rig PUBLIC scansim_servo scansim_servo_rig_door ${MATH_LIBRARY}
+  PRIVATE scansim_numerics_lapack)

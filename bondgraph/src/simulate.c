@@ -16,7 +16,7 @@
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "bondgraph/src/linsol.h"
+#include "numerics/num_lu.h"
 #include "numerics/num_nvector.h"
 
 struct bg_sim {
@@ -395,7 +395,7 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         bg_sim_destroy(s);
         return NULL;
     }
-    s->LS = bg_linsol_dense(n, s->ctx); /* SUNLinSol_Dense's loops, compiled (linsol.c) */
+    s->LS = num_lu_linsol(n, NULL, s->ctx); /* LAPACK's LU (numerics/num_lu.h) */
     if (!s->LS || IDAInit(s->mem, residual, 0.0, s->y, s->yp) ||
         IDASStolerances(s->mem, rtol, atol) || IDASetUserData(s->mem, s) ||
         IDASetLinearSolver(s->mem, s->LS, s->A) || (s->jac && IDASetJacFn(s->mem, jacobian)) ||

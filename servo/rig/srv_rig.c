@@ -1,7 +1,7 @@
 /* One servo axis on a rigid load inertia, integrated with CVODE BDF and root finding for the
  * mode switches. The maths is in srv_rig.h. */
 #include "servo/rig/srv_rig.h"
-#include "srv_rig_linsol.h" /* internal to the rig */
+#include "numerics/num_lu.h"
 #include "numerics/num_nvector.h"
 
 #include <cvode/cvode.h>
@@ -266,9 +266,10 @@ int srv_rig_run(const srv_rig_config *cfg, srv_rig_observer_fn obs, void *obs_us
     /* before any clone: CVODE's work vectors copy the table (numerics/num_nvector.h) */
     if (y) num_nvector_use_fast_ops(y);
     A = y ? SUNDenseMatrix(SRV_RIG_NSTATE, SRV_RIG_NSTATE, ctx) : NULL;
-    /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing:
-     * the Newton matrix is block triangular and only the coupled states need an LU */
-    LS = A ? srv_rig_linsol_new(ctx, RIG_NCOUPLED, SRV_RIG_NSTATE) : NULL;
+    /* psi and the energy integrals (the states from SRV_RIG_PSI on) are read by nothing: their
+     * columns of the Newton matrix are exactly unit (cv_linsys), so it is block triangular and
+     * the LU is of the coupled states only (numerics/num_lu.h) */
+    LS = A ? num_lu_linsol(SRV_RIG_NSTATE, NULL, ctx) : NULL;
     mem = LS ? CVodeCreate(CV_BDF, ctx) : NULL;
     c.mem = mem;
     ys = mem && obs ? N_VClone(y) : NULL;

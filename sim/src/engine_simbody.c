@@ -16,6 +16,7 @@
 
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "numerics/num_lu.h"
 #include "numerics/num_nvector.h"
 
 #include "error_internal.h"
@@ -178,7 +179,7 @@ static int sb_setup_cvode(sb_engine *e, scn_error *err)
     for (int ax = 0; ax < 2; ax++) srv_axis_tolerances(axis_params(e, ax), so->atol, a + sb_base[ax]);
     memset(N_VGetArrayPointer(e->y), 0, e->ny * sizeof(double));
     e->A = SUNDenseMatrix(e->ny, e->ny, e->ctx);
-    e->LS = sb_linsol_create(e->ny, &e->prof.linear, e->ctx);
+    e->LS = num_lu_linsol(e->ny, &e->prof.linear, e->ctx); /* the block LU, timed */
     e->kept.J = SUNDenseMatrix(e->ny, e->ny, e->ctx);
     if (!e->A || !e->LS || !e->kept.J)
         return scn_error_set(err, SCN_ERR_SOLVER, NULL, 0, NULL, "cannot create the dense solver");

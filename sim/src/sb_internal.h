@@ -1,6 +1,6 @@
 /* The Simbody engine's private parts, shared by its files (engine_simbody.c: the engine and
- * its CVODE set-up; sb_jacobian.c: the structured Newton Jacobian; sb_linsol.c: the timed
- * linear solver on the coupled block). Internal to sim/.
+ * its CVODE set-up; sb_jacobian.c: the structured Newton Jacobian; the timed linear solver on
+ * the coupled block is numerics/num_lu.h's). Internal to sim/.
  *
  * The CVODE state y (e->ny doubles) is
  *   [0, PLANT_NY)                   the plant (plant_simbody/plant.h layout)
@@ -12,9 +12,9 @@
  *                                   work, disturbance work, servo dissipation, work of the
  *                                   servo torques on the bodies)
  * (With the full dense LU the order mattered: energy integrals last, 2089 steps of
- * maneuver-hold; before the plan's states, 2201, the pivoting in another order. The block LU of
- * sb_linsol.c splits the energy columns, exactly unit vectors, off before factorising, so their
- * place no longer enters the pivoting; the order of the coupled states still does.) */
+ * maneuver-hold; before the plan's states, 2201, the pivoting in another order. The block LU
+ * (numerics/num_lu.h) splits the energy columns, exactly unit vectors, off before factorising,
+ * so their place no longer enters the pivoting; the order of the coupled states still does.) */
 #ifndef SCANSIM_SIM_SB_INTERNAL_H
 #define SCANSIM_SIM_SB_INTERNAL_H
 
@@ -79,7 +79,7 @@ typedef struct sb_engine {
     SUNMatrix J;              /* CVODE with a Jacobian function: the last Jacobian, from which
                                  sbi's linear-system function forms A (NULL otherwise) */
     sb_jac_fn jac;            /* that Jacobian function */
-    SUNLinearSolver LS;     /* the block LU of sb_linsol.c */
+    SUNLinearSolver LS;     /* the block LU of numerics/num_lu.h */
     N_Vector y, atol, scratch;
     N_Vector ewt;             /* error weights, for naming the state at fault on a failure */
     long tiny_steps;          /* steps in a row shorter than SB_MIN_STEP */
@@ -112,11 +112,6 @@ int sb_eval_controls(sb_engine *e, double t, const double *y, sb_eval *ev, doubl
 /* CVODE's Jacobian function for the structured Jacobian (sb_jacobian.c). */
 int sb_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user_data,
                 N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
-
-/* The dense direct solver for n x n dense Newton matrices that factorises only their coupled
- * block (the columns that are not exactly unit vectors, sb_linsol.c), timing its setups and
- * solves into *linear_s (s). Returns NULL if out of memory; SUNLinSolFree frees it. */
-SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx);
 
 /* The integrator (sb_integrator.c): CVODE BDF, or ARKStep's ESDIRK if esdirk, on e->y,
  * e->atol, e->LS and e->A (created before), with e as the callbacks' user data. Each returns
