@@ -1,50 +1,41 @@
-/* The Simbody engine's linear solver: a dense LU (LAPACK's dgetf2; the substitutions are
- * dgetrs's, written out) of only the coupled block of the Newton matrix A = I - gamma J, with
- * the wall time of its factorisations and solves added to the engine's profile (bench/ prints the split).
- *
- * Many columns of A are exactly a unit vector e_j: no right-hand side depends on state j (the
- * energy integrals; with the aircraft held fixed, its twelve states, whose derivatives are 0
- * and which nothing reads). With those columns p and the rest r, A is block lower triangular,
- * [A_rr 0; A_pr I] (A_rp = 0, A_pp = I), and A x = b is A_rr x_r = b_r, then
- * x_p = b_p - A_pr x_r: the LU is of the n_r x n_r block only (a 22 x 22 instead of 40 x 40 in
- * servo-step), which costs n_r^3 / 3 instead of n^3 / 3 multiplications, and every solve
- * n_r^2 + n_p n_r instead of n^2. The split is found anew at every setup, exactly (a column is
- * taken out only if it is exactly e_j, as I - gamma 0 is), so it is the same LU in exact
- * arithmetic for any Jacobian, difference quotients included; only the pivoting order of the
- * block may differ from a full LU's.
- *
- * LAPACK rather than SUNDIALS' SUNDlsMat_denseGETRF/GETRS: Debian's SUNDIALS 6 packages are
- * compiled without optimisation (every variable goes through the stack), and those loops cost
- * ~28 k instructions per solve of a 34 x 34; LAPACK (Debian's reference build, optimised)
- * does the same partial-pivoting LU (docs/solver-speed.md). Its solve with one right-hand
- * side, dlaswp and two dtrsv, is written out below: the reference BLAS's calls cost more than
- * the arithmetic at this size. */
+/* The block LU Newton solver (why and how: numerics/num_lu.h): LAPACK's dgetf2 on the coupled
+ * block; the substitutions with its factors are dgetrs's, written out. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include "numerics/num_lu.h"
+
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
+#include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "sb_internal.h"
-
 /* LAPACK's unblocked LU with partial pivoting (dgetf2: for a few tens of rows the blocked,
- * recursive dgetrf only adds calls). Fortran interface, column-major. The solves with its
- * factors are the loops below (lu_substitute). */
+ * recursive dgetrf only adds calls). Fortran interface, column-major; info > 0: U(info, info)
+ * is exactly zero (the factorisation is completed all the same). */
 extern void dgetf2_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 
-typedef struct sb_lu {
-    sunindextype n;    /* size of A */
-    sunindextype nr;   /* size of the coupled block */
-    sunindextype *r;   /* [nr] indices of the coupled block, ascending */
-    sunindextype *p;   /* [n - nr] indices of the unit columns, ascending */
-    int *piv;          /* [n] pivots of the block's LU (LAPACK's, 1-based) */
-    double *lu;        /* [n * n] the block's LU, column-major, nr x nr used */
-    double *xr;        /* [n] the block's right-hand side and solution */
-    sunindextype npr;  /* rows of A_pr that are not all zero ... */
-    sunindextype *pr;  /* [n - nr] ... their indices among p ... */
-    double *apr;       /* [n * n] ... and those rows of A_pr, row-major, npr x nr used */
-    double *linear_s;  /* the profile's linear-algebra time (s) */
+typedef struct num_lu {
+    sunindextype n;   /* size of A */
+    sunindextype nr;  /* size of the coupled block */
+    sunindextype *r;  /* [n] indices of the coupled block, ascending */
+    sunindextype *p;  /* [n] indices of the unit columns, ascending */
+    int *piv;         /* [n] pivots of the block's LU (LAPACK's, 1-based) */
+    double *lu;       /* [n * n] the block's LU, column-major, nr x nr used */
+    double *xr;       /* [n] the block's right-hand side and solution */
+    sunindextype npr; /* rows of A_pr that are not all zero ... */
+    sunindextype *pr; /* [n] ... their indices among p ... */
+    double *apr;      /* [n * n] ... and those rows of A_pr, row-major, npr x nr used */
+    double *seconds;  /* the profile's time (s), or NULL */
     sunindextype last_flag;
-} sb_lu;
+} num_lu;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static SUNLinearSolver_Type lu_gettype(SUNLinearSolver S)
 {
@@ -60,7 +51,7 @@ static SUNLinearSolver_ID lu_getid(SUNLinearSolver S)
 
 static int lu_initialize(SUNLinearSolver S)
 {
-    ((sb_lu *)S->content)->last_flag = SUNLS_SUCCESS;
+    ((num_lu *)S->content)->last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;
 }
 
@@ -73,11 +64,10 @@ static int unit_column(const double *a, sunindextype n, sunindextype j)
     return 1;
 }
 
-static int lu_setup(SUNLinearSolver S, SUNMatrix A)
+/* The split, the block's copy, the nonzero rows of A_pr and the block's LU of the column-major
+ * n x n a; returns dgetf2's info. */
+static int lu_factor(num_lu *c, const double *a)
 {
-    sb_lu *c = S->content;
-    const double t0 = sb_now();
-    const double *a = SUNDenseMatrix_Data(A);
     const sunindextype n = c->n;
     sunindextype nr = 0, np = 0;
     for (sunindextype j = 0; j < n; j++) {
@@ -87,29 +77,50 @@ static int lu_setup(SUNLinearSolver S, SUNMatrix A)
             c->r[nr++] = j;
     }
     c->nr = nr;
+    c->npr = 0;
+    int m = (int)nr, info = 0;
+    if (nr == n) { /* no unit column (IDA's matrices): the whole matrix, without the gathers */
+        memcpy(c->lu, a, (size_t)n * (size_t)n * sizeof *c->lu);
+        dgetf2_(&m, &m, c->lu, &m, c->piv, &info);
+        return info;
+    }
     for (sunindextype k = 0; k < nr; k++) {
         double *dst = c->lu + k * nr;
         const double *src = a + c->r[k] * n;
-        for (sunindextype i = 0; i < nr; i++) dst[i] = src[c->r[i]];
+        for (sunindextype i = 0; i < nr; i++)
+            dst[i] = src[c->r[i]];
     }
-    /* the rows of A_pr that the solves need: with a fixed aircraft its twelve rows are zero
-     * (nothing moves it), so only the energy integrals' rows are kept, contiguous */
-    c->npr = 0;
-    for (sunindextype m = 0; m < np; m++) {
-        const sunindextype i = c->p[m];
+    /* only the rows of A_pr that the solves need (a fixed aircraft's twelve are zero: nothing
+     * moves it), kept contiguous */
+    for (sunindextype k_p = 0; k_p < np; k_p++) {
+        const sunindextype i = c->p[k_p];
         double *row = c->apr + c->npr * nr;
         int any = 0;
         for (sunindextype k = 0; k < nr; k++) {
             row[k] = a[c->r[k] * n + i];
             any |= row[k] != 0.0;
         }
-        if (any) c->pr[c->npr++] = m;
+        if (any) c->pr[c->npr++] = k_p;
     }
-    int m = (int)nr, info = 0;
     if (m) dgetf2_(&m, &m, c->lu, &m, c->piv, &info);
-    c->last_flag = info; /* > 0: U(info, info) is exactly 0 */
-    *c->linear_s += sb_now() - t0;
-    return c->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+    return info;
+}
+
+static int lu_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    num_lu *c = S->content;
+    if (!A) return (int)(c->last_flag = SUNLS_MEM_NULL);
+    /* the content's macros once it is known to be dense (SUNDIALS' accessors are calls into
+     * the unoptimised library) */
+    if (SUNMatGetID(A) != SUNMATRIX_DENSE || SM_ROWS_D(A) != c->n || SM_COLUMNS_D(A) != c->n ||
+        !SM_DATA_D(A))
+        return (int)(c->last_flag = SUNLS_ILL_INPUT);
+    const double t0 = c->seconds ? now() : 0.0;
+    const int info = lu_factor(c, SM_DATA_D(A));
+    /* as SUNLinSol_Dense: the last flag is the (1-based) column of A with the zero pivot */
+    c->last_flag = info > 0 ? c->r[info - 1] + 1 : SUNLS_SUCCESS;
+    if (c->seconds) *c->seconds += now() - t0;
+    return info > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
 /* x = U^-1 L^-1 P x with dgetf2's factors (column-major lu, 1-based pivots), as LAPACK's
@@ -131,27 +142,38 @@ static void lu_substitute(const double *lu, const int *piv, sunindextype n, doub
         const double t = x[j];
         if (t == 0.0) continue;
         const double *col = lu + j * n;
-        for (sunindextype i = j + 1; i < n; i++) x[i] -= t * col[i];
+        for (sunindextype i = j + 1; i < n; i++)
+            x[i] -= t * col[i];
     }
     for (sunindextype j = n - 1; j >= 0; j--) { /* U */
         if (x[j] == 0.0) continue;
         const double *col = lu + j * n;
         x[j] /= col[j];
         const double t = x[j];
-        for (sunindextype i = 0; i < j; i++) x[i] -= t * col[i];
+        for (sunindextype i = 0; i < j; i++)
+            x[i] -= t * col[i];
     }
 }
 
 static int lu_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, sunrealtype tol)
 {
-    sb_lu *c = S->content;
+    num_lu *c = S->content;
     (void)A; /* the matrix of the last setup, whose A_pr rows are kept in c->apr */
     (void)tol;
-    const double t0 = sb_now();
+    const double t0 = c->seconds ? now() : 0.0;
     const double *b = N_VGetArrayPointer(bv);
     double *x = N_VGetArrayPointer(xv);
+    if (!x || !b) return (int)(c->last_flag = SUNLS_MEM_NULL);
     const sunindextype nr = c->nr, np = c->n - nr;
-    for (sunindextype k = 0; k < nr; k++) c->xr[k] = b[c->r[k]];
+    if (np == 0) { /* the whole matrix was factorised */
+        if (x != b) memcpy(x, b, (size_t)nr * sizeof *x);
+        lu_substitute(c->lu, c->piv, nr, x);
+        c->last_flag = SUNLS_SUCCESS;
+        if (c->seconds) *c->seconds += now() - t0;
+        return SUNLS_SUCCESS;
+    }
+    for (sunindextype k = 0; k < nr; k++)
+        c->xr[k] = b[c->r[k]];
     lu_substitute(c->lu, c->piv, nr, c->xr);
     /* x_p = b_p - A_pr x_r, before x is written (x and b may be one vector); a zero row of
      * A_pr leaves x_i = b_i */
@@ -160,20 +182,25 @@ static int lu_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, su
         double sum = b[i];
         if (q < c->npr && c->pr[q] == m) {
             const double *row = c->apr + q * nr;
-            for (sunindextype k = 0; k < nr; k++) sum -= row[k] * c->xr[k];
+            for (sunindextype k = 0; k < nr; k++)
+                sum -= row[k] * c->xr[k];
             q++;
         }
         x[i] = sum;
     }
-    for (sunindextype k = 0; k < nr; k++) x[c->r[k]] = c->xr[k];
+    for (sunindextype k = 0; k < nr; k++)
+        x[c->r[k]] = c->xr[k];
     c->last_flag = SUNLS_SUCCESS;
-    *c->linear_s += sb_now() - t0;
+    if (c->seconds) *c->seconds += now() - t0;
     return SUNLS_SUCCESS;
 }
 
-static sunindextype lu_lastflag(SUNLinearSolver S) { return ((sb_lu *)S->content)->last_flag; }
+static sunindextype lu_lastflag(SUNLinearSolver S)
+{
+    return ((num_lu *)S->content)->last_flag;
+}
 
-static void lu_content_free(sb_lu *c)
+static void lu_content_free(num_lu *c)
 {
     if (!c) return;
     free(c->r);
@@ -188,21 +215,22 @@ static void lu_content_free(sb_lu *c)
 
 static int lu_free(SUNLinearSolver S)
 {
-    if (!S) return 0;
+    if (!S) return SUNLS_SUCCESS;
     lu_content_free(S->content);
     S->content = NULL;
     SUNLinSolFreeEmpty(S);
-    return 0;
+    return SUNLS_SUCCESS;
 }
 
-SUNLinearSolver sb_linsol_create(int n, double *linear_s, SUNContext ctx)
+SUNLinearSolver num_lu_linsol(int n, double *seconds, SUNContext ctx)
 {
+    if (n < 1 || !ctx) return NULL;
     SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
-    sb_lu *c = S ? calloc(1, sizeof *c) : NULL;
+    num_lu *c = S ? calloc(1, sizeof *c) : NULL;
     if (c) {
         const size_t un = (size_t)n;
         c->n = n;
-        c->linear_s = linear_s;
+        c->seconds = seconds;
         c->r = malloc(un * sizeof *c->r);
         c->p = malloc(un * sizeof *c->p);
         c->piv = malloc(un * sizeof *c->piv);
