@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libsimbody-dev        # multibody plant (Simbody 3.7)
   libsundials-dev       # CVODE and ARKODE (Simbody engine) and IDA (bond-graph engine), static libs
-  liblapack-dev libblas-dev  # the Simbody engine's block LU (sim/src/sb_linsol.c; also Simbody's)
+  liblapack-dev libblas-dev  # the engines' and the rig's block LU (numerics/num_lu.h; also Simbody's)
   libosmesa6-dev        # off-screen OpenGL frames
   libcairo2-dev         # the frames' heads-up overlay (text and strip chart)
   fonts-dejavu-core     # the overlay's font (DejaVu Sans Mono, found through fontconfig)
