@@ -199,6 +199,8 @@ static int apply_events(bg_sim *s, const int *fired)
     return 0;
 }
 
+static void add_ida_counts(const bg_sim *s, bg_sim_counts *c);
+
 /* Restart after events: IDAReInit and consistent values at the current time. */
 static int restart(bg_sim *s, char *err, size_t errlen);
 
@@ -418,6 +420,10 @@ bg_sim *bg_sim_create(bg_model *m, const bg_sim_options *opt, char *err, size_t 
         YP = N_VGetArrayPointer(s->yp);
         if (!bg_ic_check(m, ic, Y, YP, atol, NULL, 0)) break;
         if ((rc = bg_ic_solve(m, ic, Y, YP))) break;
+        /* as restart() does: the counters so far kept, the kept Jacobian's parts dropped (the
+         * unknowns jumped) */
+        add_ida_counts(s, &s->before);
+        bg_kept_invalidate(s->kept);
         if (IDAReInit(s->mem, s->t, s->y, s->yp))
             rc = bg_fail(err, errlen, BG_ERR_SOLVER, m, 0, NULL, "IDAReInit failed");
         else
