@@ -26,8 +26,10 @@ add_test(NAME sim_cli_no_draw_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cl
   $<TARGET_FILE:scansim_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/no_draw_module)
 # What the commands say (servo step's "not settled", run --help's --engine, the option named
 # in a message, the example's overshoot)
+# (the examples are built as a user's program, without the sanitizers: under them the library
+# they load would need the ASan runtime preloaded, so that part is left out there)
 set(_example_pid "")
-if(TARGET example_pid_2khz)
+if(TARGET example_pid_2khz AND NOT SCANSIM_SANITIZE)
   set(_example_pid $<TARGET_FILE:example_pid_2khz>)
 endif()
 add_test(NAME sim_cli_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages.sh
