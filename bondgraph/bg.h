@@ -420,6 +420,13 @@ typedef int (*bg_root_fn)(void *user, double t, const double *outputs, int n, do
 int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn, void *user,
                      char *err, size_t errlen);
 
+/* on != 0: the root functions of bg_sim_set_roots read the unknowns only
+ * (bg_model_current_unknowns, set to IDA's trial point when they are called), not the output
+ * columns: they get outputs NULL and n 0, and the solver evaluates at each step only the
+ * equations the model's events need instead of every output column. off (the default) as
+ * bg_root_fn says. Returns 0 or BG_ERR_ARGUMENT (BG_ERR_NOMEM). */
+int bg_sim_roots_read_unknowns(bg_sim *s, int on);
+
 /* After bg_sim_advance returned BG_ROOT: found[k] = +1 where function k crossed rising, -1
  * falling, 0 not (nroots entries). Returns 0 or < 0. */
 int bg_sim_roots_found(const bg_sim *s, int *found);

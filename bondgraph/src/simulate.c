@@ -41,6 +41,8 @@ struct bg_sim {
     bg_root_fn root_fn;
     void *root_user;
     int *user_dir;    /* their directions */
+    int roots_unknowns; /* bg_sim_roots_read_unknowns: they read the unknowns, not outputs */
+    char *no_eqs;     /* no equation (the roots' need without events), for roots_unknowns */
     int *roots_found; /* model events then the user's functions, after a root */
     long events;      /* model events applied */
     double *outbuf;   /* output columns for the root functions (no allocation in a step) */
@@ -135,14 +137,16 @@ static int roots(realtype t, N_Vector yy, N_Vector yp, realtype *g, void *user)
 {
     bg_sim *s = user;
     bg_model *m = s->m;
-    /* IDA evaluates these at every step: without user functions (which read every output
-     * column) only the equations the conditions need */
-    if (bg_eval_needed(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp),
-                       s->nroots ? NULL : s->when_eqs) < 0)
+    /* IDA evaluates these at every step: without user functions of the outputs (which read
+     * every output column) only the equations the conditions need */
+    const int outs = s->nroots && !s->roots_unknowns;
+    const char *need = outs ? NULL : m->nevents ? s->when_eqs : s->no_eqs;
+    if (bg_eval_needed(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), need) < 0)
         return -1;
     for (int k = 0; k < m->nevents; k++)
         g[k] = bg_eval_expr(m, m->events[k].when, t);
     if (!s->nroots) return 0;
+    if (!outs) return s->root_fn(s->root_user, t, NULL, 0, g + m->nevents) < 0 ? -1 : 0;
     bg_outputs_from_vals(m, t, s->outbuf);
     return s->root_fn(s->root_user, t, s->outbuf, m->noutputs + 2, g + m->nevents) < 0 ? -1 : 0;
 }
@@ -209,6 +213,7 @@ void bg_sim_destroy(bg_sim *s)
     bg_jac_free(s->jac);
     bg_kept_free(s->kept);
     free(s->when_eqs);
+    free(s->no_eqs);
     free(s->sel_cols);
     free(s->sel_eqs);
     N_VDestroy(s->ewt);
@@ -611,6 +616,15 @@ int bg_sim_set_roots(bg_sim *s, int nroots, const int *direction, bg_root_fn fn,
     if (s->n == 0) return 0;
     int rc = init_roots(s);
     return rc ? bg_fail(err, errlen, rc, s->m, 0, NULL, "IDARootInit failed") : 0;
+}
+
+int bg_sim_roots_read_unknowns(bg_sim *s, int on)
+{
+    if (!s) return BG_ERR_ARGUMENT;
+    if (on && !s->no_eqs && s->m->neqs && !(s->no_eqs = calloc((size_t)s->m->neqs, 1)))
+        return BG_ERR_NOMEM;
+    s->roots_unknowns = !!on;
+    return 0;
 }
 
 long bg_sim_event_count(const bg_sim *s)

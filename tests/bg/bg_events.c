@@ -7,7 +7,8 @@
  * (2) a sampled controller: the same RC driven by a zero-order hold u_k = K (r - e_C(t_k))
  *     (a discrete variable) updated every Ts at a stop time: e_{k+1} = a e_k + (1 - a) u_k with a = exp(-Ts/(RC)),
  *     exact for a piecewise-constant input;
- * (3) the grouped Jacobian gives the same run as IDA's dense difference quotient. */
+ * (3) the grouped Jacobian gives the same run as IDA's dense difference quotient;
+ * (4) root functions of the unknowns (bg_sim_roots_read_unknowns) find (1)'s switches. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -34,9 +35,23 @@ static int thermostat_roots(void *user, double t, const double *out, int n, doub
     return 0;
 }
 
-static void thermostat_with_hysteresis(void **state)
+/* The same from the unknowns (bg_sim_roots_read_unknowns): e_C = q_C / C, C = 1e-3 F
+ * (thermostat.yaml); user is the model, its state C1 the charge. */
+static int thermostat_roots_of_q(void *user, double t, const double *out, int n, double *g)
 {
-    (void)state;
+    (void)t;
+    const bg_model *m = user;
+    const double *y = NULL;
+    bg_model_current_unknowns(m, &y, NULL);
+    if (out || n || !y) return -1; /* no output columns are given in this mode */
+    const double e = y[bg_model_state_index(m, "C1", 0)] / 1.0e-3;
+    g[0] = e - HIGH;
+    g[1] = e - LOW;
+    return 0;
+}
+
+static void thermostat_run(int of_unknowns)
+{
     bg_model *m = bgt_load("thermostat");
     assert_non_null(m);
     char err[512];
@@ -44,7 +59,9 @@ static void thermostat_with_hysteresis(void **state)
     bg_sim *s = bg_sim_create(m, &o, err, sizeof err);
     assert_non_null(s);
     const int dir[2] = {+1, -1}; /* off when rising through high, on when falling through low */
-    assert_int_equal(bg_sim_set_roots(s, 2, dir, thermostat_roots, NULL, err, sizeof err), 0);
+    if (of_unknowns) assert_int_equal(bg_sim_roots_read_unknowns(s, 1), 0);
+    assert_int_equal(bg_sim_set_roots(s, 2, dir, of_unknowns ? thermostat_roots_of_q : thermostat_roots,
+                                      m, err, sizeof err), 0);
     double want = RC * log(V0 / (V0 - HIGH)), worst_t = 0, worst_e = 0;
     int switches = 0;
     while (switches < 8) {
@@ -66,9 +83,9 @@ static void thermostat_with_hysteresis(void **state)
         want += heating ? RC * log(HIGH / LOW) : RC * log((V0 - LOW) / (V0 - HIGH));
         switches++;
     }
-    printf("thermostat: 8 switches, max |t - t_closed form| = %.2e s, |e_C - threshold| = %.2e "
-           "V (%ld steps)\n",
-           worst_t, worst_e, bg_sim_steps(s));
+    printf("thermostat (roots of the %s): 8 switches, max |t - t_closed form| = %.2e s, "
+           "|e_C - threshold| = %.2e V (%ld steps)\n",
+           of_unknowns ? "unknowns" : "outputs", worst_t, worst_e, bg_sim_steps(s));
     /* IDA locates a root to about 100 unit roundoffs of t (its root tolerance), the state at
      * rtol 1e-10: 1e-8 s and 1e-8 V are far above both and far below any wrong switching
      * (a missed hysteresis band moves the times by 40 ms) */
@@ -78,6 +95,20 @@ static void thermostat_with_hysteresis(void **state)
     assert_true(isnan(bg_sim_discrete(s, "nothing")));
     bg_sim_destroy(s);
     bg_model_destroy(m);
+}
+
+static void thermostat_with_hysteresis(void **state)
+{
+    (void)state;
+    thermostat_run(0);
+}
+
+/* bg_sim_roots_read_unknowns: the root functions of the unknowns find the same switches. */
+static void thermostat_roots_of_unknowns(void **state)
+{
+    (void)state;
+    thermostat_run(1);
+    assert_int_equal(bg_sim_roots_read_unknowns(NULL, 1), BG_ERR_ARGUMENT);
 }
 
 /* The RC with a sampled proportional controller on d(heat) used as the held voltage. */
@@ -178,6 +209,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(thermostat_with_hysteresis),
+        cmocka_unit_test(thermostat_roots_of_unknowns),
         cmocka_unit_test(sampled_controller_at_stop_times),
         cmocka_unit_test(grouped_jacobian_on_a_ladder),
         cmocka_unit_test(discrete_variable_errors),
