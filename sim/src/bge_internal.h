@@ -38,6 +38,8 @@ typedef struct bge_engine {
                            * count potential energy from the same zero); never integrated */
     int n, n_model, nxc;  /* unknowns: all, the graph's, the controls' (after the graph's) */
     int nroots;           /* SIM_NROOTS + the controls' */
+    int theta_root;       /* index of the Cardan-limit root in the graph solver's root
+                           * functions (after the controls'), -1 when the aircraft is held */
     int nout;             /* output columns */
     /* where the physical state sits in the unknowns */
     int i_eta, i_pos, i_alpha, i_epsilon, i_IGz, i_IAy, i_IB, i_I9, i_twist[2];

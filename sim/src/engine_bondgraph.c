@@ -17,9 +17,12 @@
  *   the graph's own events do) when the simulation decides a switch itself.
  * - Steps end at the next output sample (IDA interpolates there, no stop time), so sample() is
  *   always at the present time.
+ * - The Cardan limit: a root function stops the run where |theta| passes 89 deg, with the
+ *   Simbody engine's status (SCN_ERR_PLANT) and words (docs/model.md, section 7).
  * Not supported yet: user controllers (the graph has no external servo mode: a run with one
  * stops with SCN_ERR_STATE and a message) and the energy integrals (electrical input, control
  * and drag work), which the graph does not carry. */
+#include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -117,7 +120,8 @@ static int bge_external(void *user, double t, const double *y, double *ydot)
     return 0;
 }
 
-/* The controls' root functions (the mission's radar), at IDA's trial point. */
+/* The controls' root functions (the mission's radar), then the Cardan limit of the free
+ * aircraft (PLANT_THETA_MAX - |theta|, falling), at IDA's trial point. */
 static int bge_roots(void *user, double t, const double *outputs, int n, double *g)
 {
     (void)outputs;
@@ -126,8 +130,22 @@ static int bge_roots(void *user, double t, const double *outputs, int n, double 
     const double *y = NULL;
     bg_model_current_unknowns(e->m, &y, NULL);
     if (!y) return -1;
-    sim_controls_roots(e->sim, bge_controls_at(e, t, y), g);
+    if (e->nroots > SIM_NROOTS) sim_controls_roots(e->sim, bge_controls_at(e, t, y), g);
+    if (e->theta_root >= 0) g[e->theta_root] = PLANT_THETA_MAX - fabs(y[e->i_eta + 1]);
     return 0;
+}
+
+/* The Cardan limit, as the Simbody engine's plant refuses a state beyond it (plant.cpp,
+ * load_state): W(eta) has 1/cos(theta), singular at +-90 deg (docs/model.md). The message has
+ * the plant's words, so that both engines' failures read alike. */
+static int bge_theta_limit(bge_engine *e, double theta, double t)
+{
+    snprintf(e->sim->message, sizeof e->sim->message,
+             "bond-graph engine, the Cardan limit reached at t = %.9g s: aircraft elevation "
+             "theta = %.3f deg beyond +-89 deg: Cardan angles are singular at +-90 deg "
+             "(docs/model.md section 7)",
+             t, theta * 180.0 / SCN_PI);
+    return SCN_ERR_PLANT;
 }
 
 static const struct { const char *name; int what, comp; } bge_inputs[BGE_NCB] = {
@@ -242,10 +260,14 @@ static int bge_start(bge_engine *e, scn_error *err)
     e->starting = !!e->sim->mission; /* the restart before the first step is the real start */
     if (bg_sim_reset(e->s, msg, sizeof msg))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
-    int dir[SIM_MAX_ROOTS];
+    int dir[SIM_MAX_ROOTS + 1];
     sim_controls_root_directions(e->sim, dir);
-    if (e->nroots > SIM_NROOTS &&
-        bg_sim_set_roots(e->s, e->nroots - SIM_NROOTS, dir, bge_roots, e, msg, sizeof msg))
+    const int nbg = e->nroots - SIM_NROOTS + (e->theta_root >= 0);
+    if (e->theta_root >= 0) dir[e->theta_root] = -1; /* |theta| growing past the limit */
+    /* bge_roots reads the unknowns only: the solver need not evaluate every output column
+     * at each step for it (a third of a run's time) */
+    if (nbg > 0 && (bg_sim_roots_read_unknowns(e->s, 1) ||
+                    bg_sim_set_roots(e->s, nbg, dir, bge_roots, e, msg, sizeof msg)))
         return scn_error_set(err, SCN_ERR_SOLVER, e->model_path, 0, NULL, "%s", msg);
     for (int a = 0; a < 2; a++) e->graph_mode[a] = (int)lround(bg_sim_discrete(e->s, a ? "el_mode" : "az_mode"));
     memset(&e->seen, 0, sizeof e->seen);
@@ -281,6 +303,7 @@ static int bge_create(scn_sim *sim, void **self, scn_error *err)
     e->n = bg_model_current_unknowns(e->m, NULL, NULL);
     e->n_model = e->n - e->nxc;
     e->nroots = SIM_NROOTS + sim_controls_nroots(sim);
+    e->theta_root = s->aircraft.fixed ? -1 : e->nroots - SIM_NROOTS;
     e->nout = bg_model_output_count(e->m);
     e->c_y = calloc((size_t)e->n, sizeof *e->c_y);
     e->ybuf = calloc((size_t)e->n, sizeof *e->ybuf);
@@ -329,8 +352,12 @@ static int bge_step(void *self, double t_stop, double *t_reached, int roots[SIM_
     *t_reached = bg_sim_time(e->s);
     e->c_valid = 0;
     if (rc == BG_ROOT) {
-        int found[SIM_MAX_ROOTS] = {0};
+        int found[SIM_MAX_ROOTS + 1] = {0};
         bg_sim_roots_found(e->s, found);
+        if (e->theta_root >= 0 && found[e->theta_root]) {
+            bg_sim_state(e->s, e->ybuf, NULL);
+            return bge_theta_limit(e, e->ybuf[e->i_eta + 1], *t_reached);
+        }
         for (int k = SIM_NROOTS; k < e->nroots; k++) roots[k] = found[k - SIM_NROOTS];
     }
     int any = rc == BG_ROOT;
@@ -493,6 +520,11 @@ static void bge_get_state(void *self, double *y)
 static int bge_set_state(void *self, const double *y)
 {
     bge_engine *e = self;
+    if (fabs(y[e->i_eta + 1]) > PLANT_THETA_MAX) { /* as the Simbody engine's set_state */
+        snprintf(e->sim->message, sizeof e->sim->message,
+                 "theta = %.6g deg is beyond the Cardan limit of 89 deg", y[e->i_eta + 1] * 180.0 / SCN_PI);
+        return SCN_ERR_PLANT;
+    }
     e->c_valid = 0;
     return bg_sim_set_unknowns(e->s, y, e->n) ? SCN_ERR_ARGUMENT : SCN_OK;
 }

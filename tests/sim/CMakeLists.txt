@@ -17,3 +17,6 @@ scansim_add_test(NAME sim_long_flight SOURCES sim_long_flight.c LIBS scansim_cap
 # servo.start: trimmed, an equilibrium start on both engines (issue 15)
 scansim_add_test(NAME sim_trimmed_start SOURCES sim_trimmed_start.c LIBS scansim_capi)
 target_compile_definitions(sim_trimmed_start PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the Cardan limit |theta| > 89 deg stops both engines alike (docs/model.md, section 7)
+scansim_add_test(NAME sim_cardan_limit SOURCES sim_cardan_limit.c LIBS scansim_capi)
+target_compile_definitions(sim_cardan_limit PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
