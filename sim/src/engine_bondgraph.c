@@ -20,8 +20,9 @@
  * - The Cardan limit: a root function stops the run where |theta| passes 89 deg, with the
  *   Simbody engine's status (SCN_ERR_PLANT) and words (docs/model.md, section 7).
  * Not supported yet: user controllers (the graph has no external servo mode: a run with one
- * stops with SCN_ERR_STATE and a message) and the energy integrals (electrical input, control
- * and drag work), which the graph does not carry. */
+ * stops with SCN_ERR_STATE and a message) and the energy integrals (electrical input, control,
+ * drag and disturbance work, dissipation, the servos' work), which the graph does not carry:
+ * scn_sim_energy gives them as NaN (summary.json: null, and no balance residual). */
 #include "scansim/units.h"
 #include <math.h>
 #include <stdio.h>
@@ -435,6 +436,9 @@ static int bge_energy(void *self, scn_energy *out)
     out->kinetic = e->outbuf[e->col[BGE_COL_E_STORED]] - out->servo_stored;
     out->potential = bge_potential(e, phys);
     out->initial_total = e->sim->energy0;
+    /* the graph carries no integrals of the flows: not known, not 0 (scn_energy) */
+    out->electrical_in = out->control_work = out->drag_work = NAN;
+    out->disturbance_work = out->dissipated = out->servo_work = NAN;
     return SCN_OK;
 }
 

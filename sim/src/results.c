@@ -349,6 +349,21 @@ static void json_number(FILE *f, double v, double scale)
     else fputs("null", f);
 }
 
+/* v in its shortest form that reads back to the same double; null if not finite. */
+static void json_exact(FILE *f, double v)
+{
+    if (!isfinite(v)) {
+        fputs("null", f);
+        return;
+    }
+    char text[32];
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(text, sizeof text, "%.*g", prec, v);
+        if (strtod(text, NULL) == v) break;
+    }
+    fputs(text, f);
+}
+
 /* "response": per axis the peak and rms tracking error, the peak current and each step's
  * overshoot, 10-90 % rise and 2 % settling times (null where the run ended first). */
 static void write_response(FILE *f, const scn_results *r)
@@ -408,12 +423,9 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
     /* the time reached in its shortest exact form: a run stopped at an output sample ends at
      * the very time of timeseries.csv's last row (28.560000000000002, which %.9g rounded
      * below the row's own time) */
-    char t_text[32];
-    for (int prec = 1; prec <= 17; prec++) {
-        snprintf(t_text, sizeof t_text, "%.*g", prec, t);
-        if (strtod(t_text, NULL) == t) break;
-    }
-    fprintf(f, ",\n  \"simulated_time_s\": %s,\n  \"wall_time_s\": %.6g,\n", t_text, wall);
+    fprintf(f, ",\n  \"simulated_time_s\": ");
+    json_exact(f, t);
+    fprintf(f, ",\n  \"wall_time_s\": %.6g,\n", wall);
     fprintf(f, "  \"real_time_factor\": %.6g,\n  \"output_rows\": %ld,\n", wall > 0 ? t / wall : 0.0, r->rows);
     /* the engine's integrator; the Simbody engine's as solver.method chose it */
     const char *integrator = sim->ops->integrator;
@@ -426,14 +438,25 @@ static int write_summary(const scn_results *r, const char *path, scn_sim *sim, i
             integrator, st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.err_test_fails,
             st.nonlin_conv_fails, st.root_events, st.time_events, st.last_step);
     if (have_e) {
+        /* an integral the engine does not carry is NaN (the bond-graph engine's six), written
+         * null, and so is the residual built from it: no balance is claimed that was not
+         * computed. initial_total, the energy at t = 0 the change is counted from, and every
+         * term in its shortest exact form make the residual reproducible from this file alone
+         * (to rounding: a residual of 1e-3 J beside 3e8 J of drag work needs all 17 digits). */
         double in = e.electrical_in + e.control_work + e.drag_work + e.disturbance_work;
         double change = e.kinetic + e.potential + e.servo_stored - e.initial_total;
-        fprintf(f, ",\n  \"energy_J\": {\"kinetic\": %.9g, \"potential\": %.9g, \"servo_stored\": %.9g, "
-                   "\"electrical_in\": %.9g, \"control_work\": %.9g, \"drag_work\": %.9g, "
-                   "\"disturbance_work\": %.9g, \"dissipated\": %.9g, \"servo_work\": %.9g, "
-                   "\"balance_residual\": %.6g}",
-                e.kinetic, e.potential, e.servo_stored, e.electrical_in, e.control_work, e.drag_work,
-                e.disturbance_work, e.dissipated, e.servo_work, in - e.dissipated - change);
+        const struct { const char *name; double v; } en[] = {
+            {"kinetic", e.kinetic}, {"potential", e.potential}, {"servo_stored", e.servo_stored},
+            {"initial_total", e.initial_total}, {"electrical_in", e.electrical_in},
+            {"control_work", e.control_work}, {"drag_work", e.drag_work},
+            {"disturbance_work", e.disturbance_work}, {"dissipated", e.dissipated},
+            {"servo_work", e.servo_work}, {"balance_residual", in - e.dissipated - change}};
+        fprintf(f, ",\n  \"energy_J\": {");
+        for (size_t k = 0; k < sizeof en / sizeof en[0]; k++) {
+            fprintf(f, "%s\"%s\": ", k ? ", " : "", en[k].name);
+            json_exact(f, en[k].v);
+        }
+        fputc('}', f);
     }
     write_response(f, r);
     if (r->mission) sim_mission_stats_json(f, r->mission);

@@ -6,7 +6,11 @@
  * (a copy of the file with only the solver tolerances changed), three decades below the
  * asserted 1e-6 of the gross energy throughput (~3e8 J of drag and control work). At the
  * scene's own rtol 1e-6 the residual is a few 1e-7 of it, i.e. the size of the integration
- * error, which is why the check is not made there. */
+ * error, which is why the check is not made there.
+ * summary.json's energy_J (summary_energy_* below): the balance residual it writes is
+ * reproduced from its own terms and initial_total (the total at t = 0, as scn_sim_energy gave
+ * it before the run); the bond-graph engine, which carries none of the integrals, writes them
+ * and the residual as null, its stored energies as numbers. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,6 +18,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "scansim/scansim.h"
@@ -81,8 +86,100 @@ static void maneuver_hold_balances(void **st)
     scn_sim_destroy(sim);
 }
 
+/* The number after "key": in text, or NaN for null; fails if the key is missing. */
+static double json_field(const char *text, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = strstr(text, pat);
+    if (!p) fail_msg("summary.json has no %s", key);
+    p += strlen(pat);
+    if (!strncmp(p, "null", 4)) return NAN;
+    char *end;
+    double v = strtod(p, &end);
+    if (end == p) fail_msg("summary.json's %s is not a number: %.20s", key, p);
+    return v;
+}
+
+/* Run maneuver-hold on engine to 3 s (into the turn's roll-in) with its results; the energy
+ * section of summary.json into text. e0: scn_sim_energy at t = 0. */
+static void summary_of(const char *engine, char *text, size_t len, scn_energy *e0)
+{
+    scn_error err;
+    char buf[1024], dir[256];
+    scn_scene *scene = scn_scene_load(SCANSIM_SOURCE_DIR "/scenes/maneuver-hold.yaml", &err);
+    if (!scene) fail_msg("%s", scn_error_format(&err, buf, sizeof buf));
+    assert_int_equal(scn_scene_set_text(scene, "engine", engine, &err), 0);
+    assert_int_equal(scn_scene_set(scene, "output.plots", 0, &err), 0);
+    snprintf(dir, sizeof dir, "summary-energy-%s", engine);
+    scn_sim *sim = scn_sim_create(scene, &err);
+    if (!sim) fail_msg("%s", scn_error_format(&err, buf, sizeof buf));
+    scn_results *res = scn_results_open(scene, dir, &err);
+    scn_scene_free(scene);
+    if (!res) fail_msg("%s", scn_error_format(&err, buf, sizeof buf));
+    assert_int_equal(scn_sim_set_results(sim, res), 0);
+    assert_int_equal(scn_sim_energy(sim, e0), 0);
+    int rc = scn_sim_run_until(sim, 3.0, &err);
+    if (rc) fail_msg("%s", scn_error_format(&err, buf, sizeof buf));
+    assert_int_equal(scn_results_close(res, sim, 0, "", 0.0, &err), 0);
+    scn_sim_destroy(sim);
+    snprintf(buf, sizeof buf, "%s/summary.json", dir);
+    FILE *f = fopen(buf, "r");
+    assert_non_null(f);
+    size_t n = fread(text, 1, len - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    const char *en = strstr(text, "\"energy_J\"");
+    if (!en) fail_msg("%s has no energy_J", buf);
+    memmove(text, en, strlen(en) + 1);
+    printf("%s: %.600s\n", engine, text);
+}
+
+static void summary_energy_reproducible(void **st)
+{
+    (void)st;
+    static char text[65536];
+    scn_energy e0;
+    summary_of("simbody", text, sizeof text, &e0);
+    const double total0 = e0.kinetic + e0.potential + e0.servo_stored;
+    const double init = json_field(text, "initial_total");
+    assert_true(fabs(init - total0) <= 1e-12 * fabs(total0));
+    double kin = json_field(text, "kinetic"), pot = json_field(text, "potential");
+    double stored = json_field(text, "servo_stored"), el = json_field(text, "electrical_in");
+    double ctl = json_field(text, "control_work"), drag = json_field(text, "drag_work");
+    double dist = json_field(text, "disturbance_work"), diss = json_field(text, "dissipated");
+    double res = json_field(text, "balance_residual");
+    double in = el + ctl + drag + dist;
+    double again = in - diss - (kin + pot + stored - init);
+    double gross = fabs(el) + fabs(ctl) + fabs(drag) + fabs(dist) + fabs(diss);
+    printf("simbody: residual %.17g J written, %.17g J from the terms (gross %.3g J)\n", res, again, gross);
+    assert_true(isfinite(res) && gross > 1e5);
+    assert_true(fabs(again - res) <= 1e-14 * gross); /* the same doubles, the same sum */
+}
+
+static void summary_energy_bondgraph_nulls(void **st)
+{
+    (void)st;
+    static char text[65536];
+    scn_energy e0;
+    summary_of("bondgraph", text, sizeof text, &e0);
+    const double total0 = e0.kinetic + e0.potential + e0.servo_stored;
+    assert_true(fabs(json_field(text, "initial_total") - total0) <= 1e-12 * fabs(total0));
+    static const char *const stored[] = {"kinetic", "potential", "servo_stored"};
+    for (int k = 0; k < 3; k++) assert_true(isfinite(json_field(text, stored[k])));
+    static const char *const absent[] = {"electrical_in", "control_work", "drag_work",
+                                         "disturbance_work", "dissipated", "servo_work",
+                                         "balance_residual"};
+    for (int k = 0; k < 7; k++)
+        if (!isnan(json_field(text, absent[k]))) fail_msg("%s is not null", absent[k]);
+    /* the API says the same: NaN, not 0 */
+    assert_true(isnan(e0.electrical_in) && isnan(e0.dissipated) && isnan(e0.servo_work));
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(maneuver_hold_balances)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(maneuver_hold_balances),
+                                       cmocka_unit_test(summary_energy_reproducible),
+                                       cmocka_unit_test(summary_energy_bondgraph_nulls)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -248,7 +248,9 @@ SCN_API int scn_sensor_index(const char *name);
 /* Value of entry i in a sample; NaN for i out of range or s NULL. */
 SCN_API double scn_sensor_value(const scn_sensors *s, int i);
 
-/* Energy bookkeeping of the whole system since t = 0 (J); see docs/scene-format.md. */
+/* Energy bookkeeping of the whole system since t = 0 (J); see docs/scene-format.md. An
+ * integral the engine does not carry is NaN, not 0: the bond-graph engine gives the stored
+ * energies and initial_total only (docs/c-api.md). */
 typedef struct scn_energy {
     double kinetic, potential;   /* now, of the three bodies */
     double servo_stored;         /* now, in both axes (inductance, rotor, gearbox spring) */
