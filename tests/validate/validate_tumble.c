@@ -2,17 +2,25 @@
  * scanner scans, no gravity, drag or aircraft control). Nothing outside acts on the three bodies,
  * so
  *   - their total angular momentum about N's origin, sum of m r x v + R J omega, is constant;
- *   - their kinetic energy changes only by the work of the servo torques, the internal joint
- *     torques acting on the joint rates: dE_kin/dt = tau_az alpha' + tau_el epsilon'.
+ *   - their centre of mass moves uniformly, and their kinetic energy about it, Ec = the kinetic
+ *     energy less 1/2 M v_cm^2, changes only by the work of the servo torques, the internal
+ *     joint torques acting on the joint rates: dEc/dt = tau_az alpha' + tau_el epsilon'.
  * Both are computed here from the sensors with this test's own kinematics (docs/model.md
  * section 2: r_S, the CG offsets, the tensors read from the scene), not from either engine.
  *
  * Tolerances (docs/validation.md): a quantity computed from the states carries their error,
  * at most 1000 (rtol |value| + atol) after docs/validation.md's derivation; the scene runs at
  * rtol 1e-9, so the angular momentum must hold to 1000 * 1e-9 of its largest component's size.
- * The work integral is a trapezoid rule over the 1 ms samples: its error is at most
- * T h^2 / 12 max|P''| (P'' estimated from the samples' second differences), plus the same
- * 1000 rtol of the kinetic energy. */
+ * The energy check is on Ec (4.7e3 J), not on the whole kinetic energy (1.9e8 J at 200 m/s,
+ * whose 1000 rtol, 190 J, would be 90 times the servo work of 2.1 J and hide it). |Ec - Ec0 - W|
+ * must stay within the sum of
+ *   - the trapezoid rule's error over the 1 ms samples, h^2/12 integral |P''| dt (P'' from the
+ *     samples' second differences; the sum of each interval's h^3/12 |P''|), 1.4e-2 J;
+ *   - W's error from the torques' and the rates' (1000 rtol each): 2000 rtol integral |P| dt;
+ *   - Ec's: quadratic in the rates, so twice their relative error, 2000 rtol max Ec, and their
+ *     absolute error 1000 atol times the conjugate momenta (the angular momenta, <= |H|).
+ * That is 2.4e-2 J, 1.1 % of W: W with its sign flipped (8.0 J off), left out (4.0 J) or 2 %
+ * too small (8.0e-2 J) fails. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -78,8 +86,10 @@ static void cross(const double *a, const double *b, double *o)
     memcpy(o, t, sizeof t);
 }
 
-/* Angular momentum H about N's origin and kinetic energy of the three bodies from s. */
-static void momentum(const bodies *b, const scn_sensors *s, double *H, double *E)
+/* Angular momentum H about N's origin and kinetic energy Ec of the three bodies about their
+ * common centre of mass (Koenig: the kinetic energy less 1/2 M v_cm^2, v_cm the centre of
+ * mass' velocity, which no outside force changes here) from s. */
+static void momentum(const bodies *b, const scn_sensors *s, double *H, double *Ec)
 {
     double Rz[3][3], Ry[3][3], Rx[3][3], RNB[3][3], Ra[3][3], Re[3][3], RNG[3][3], RNA[3][3];
     rot(2, s->psi, Rz);
@@ -123,15 +133,16 @@ static void momentum(const bodies *b, const scn_sensors *s, double *H, double *E
     double hB[3], hG[3] = {b->JG[0] * wG[0], b->JG[1] * wG[1], b->JG[2] * wG[2]},
                   hA[3] = {b->JA[0] * wA[0], b->JA[1] * wA[1], b->JA[2] * wA[2]};
     mv((double(*)[3])b->JB, wB, hB);
-    *E = 0.5 * (wB[0] * hB[0] + wB[1] * hB[1] + wB[2] * hB[2] + wG[0] * hG[0] + wG[1] * hG[1] +
-                wG[2] * hG[2] + wA[0] * hA[0] + wA[1] * hA[1] + wA[2] * hA[2]);
-    double v2B = 0, v2G = 0, v2A = 0;
+    /* rotation about each body's CG, then each CG's motion relative to the centre of mass:
+     * the terms that change (1/2 M v_cm^2, 1.9e8 J at 200 m/s, would swamp them) */
+    *Ec = 0.5 * (wB[0] * hB[0] + wB[1] * hB[1] + wB[2] * hB[2] + wG[0] * hG[0] + wG[1] * hG[1] +
+                 wG[2] * hG[2] + wA[0] * hA[0] + wA[1] * hA[1] + wA[2] * hA[2]);
+    const double M = b->mB + b->mG + b->mA;
     for (int k = 0; k < 3; k++) {
-        v2B += s->vel[k] * s->vel[k];
-        v2G += vG[k] * vG[k];
-        v2A += vA[k] * vA[k];
+        const double vcm = (b->mB * s->vel[k] + b->mG * vG[k] + b->mA * vA[k]) / M;
+        const double uB = s->vel[k] - vcm, uG = vG[k] - vcm, uA = vA[k] - vcm;
+        *Ec += 0.5 * (b->mB * uB * uB + b->mG * uG * uG + b->mA * uA * uA);
     }
-    *E += 0.5 * (b->mB * v2B + b->mG * v2G + b->mA * v2A);
     mv(RNB, hB, hB);
     mv(RNG, hG, hG);
     mv(RNA, hA, hA);
@@ -160,7 +171,7 @@ static void conserves(const char *engine)
     if (!sim) fail_msg("%s", scn_error_format(&err, msg, sizeof msg));
     scn_scene_free(sc);
     const int n = (int)lround(T / h);
-    double H0[3], E0, Hmax = 0, dH = 0, W = 0, P_prev = 0, P_prev2 = 0, Pdd = 0, Emax = 0, dE = 0;
+    double H0[3], E0, Hmax = 0, dH = 0, W = 0, P_prev = 0, P_prev2 = 0, Pdd = 0, Pdd_int = 0, Emax = 0, dE = 0, Wabs = 0;
     double swing = 0; /* the joint angles must really move: the test would be empty otherwise */
     for (int k = 0; k <= n; k++) {
         if (k > 0) assert_int_equal(scn_sim_run_until(sim, k * h, &err), 0);
@@ -174,8 +185,13 @@ static void conserves(const char *engine)
             E0 = E;
         } else {
             W += 0.5 * h * (P + P_prev);
+            Wabs += 0.5 * h * (fabs(P) + fabs(P_prev));
         }
-        if (k >= 2) Pdd = fmax(Pdd, fabs(P - 2 * P_prev + P_prev2) / (h * h));
+        if (k >= 2) {
+            const double pdd = fabs(P - 2 * P_prev + P_prev2) / (h * h);
+            Pdd = fmax(Pdd, pdd);
+            Pdd_int += h * pdd;
+        }
         P_prev2 = P_prev;
         P_prev = P;
         for (int i = 0; i < 3; i++) {
@@ -187,10 +203,17 @@ static void conserves(const char *engine)
         swing = fmax(swing, fabs(s.alpha));
     }
     const double tolH = 1000 * (rtol * Hmax + atol);
-    const double tolE = T * h * h / 12 * Pdd + 1000 * (rtol * Emax + atol);
-    printf("%s: |H - H0| %.3e (tolerance %.3e, |H| %.3e); |dE_kin - W_servo| %.3e J (tolerance %.3e, "
-           "W_servo %.3e J); alpha swings to %.1f deg\n",
-           engine, dH, tolH, Hmax, dE, tolE, W, swing * SCN_R2D);
+    /* the trapezoid rule's error, the work's from the torques' and rates' errors (each at most
+     * 1000 rtol of its size: 2000 rtol of |P| integrated), and Ec's: quadratic in the rates, so
+     * twice their relative error 2000 rtol Ec, and their absolute part 1000 atol times the
+     * conjugate momenta dEc/domega = h, at most |H| */
+    const double tol_trap = h * h / 12 * Pdd_int, tol_W = 2000 * rtol * Wabs;
+    const double tol_Ec = 2000 * rtol * Emax + 1000 * atol * Hmax;
+    const double tolE = tol_trap + tol_W + tol_Ec;
+    printf("%s: |H - H0| %.3e (tolerance %.3e, |H| %.3e); |dEc - W_servo| %.3e J (tolerance %.3e = "
+           "trapezoid %.2e (T max|P''| %.2e) + work %.2e + Ec %.2e; Ec up to %.4g J, W_servo %.4g J); alpha swings to "
+           "%.1f deg\n",
+           engine, dH, tolH, Hmax, dE, tolE, tol_trap, T * h * h / 12 * Pdd, tol_W, tol_Ec, Emax, W, swing * SCN_R2D);
     assert_true(swing > 20 * SCN_DEG);
     assert_true(dH <= tolH);
     assert_true(dE <= tolE);
