@@ -22,14 +22,23 @@ static void group(cmd_cmp_group *g, const char *name, const char *unit, const ch
 
 int cmd_cmp_default_groups(cmd_cmp_group *g)
 {
-    group(&g[0], "position", "m", "x", "y", "z");
-    group(&g[1], "attitude", "rad", "psi", "theta", "phi");
-    group(&g[2], "joint_angles", "rad", "alpha", "epsilon", NULL);
-    group(&g[3], "joint_rates", "rad/s", "alpha_dot", "epsilon_dot", NULL);
-    group(&g[4], "currents", "A", "i_az", "i_el", NULL);
-    group(&g[5], "energy", "J", "E_kinetic", "E_potential", "E_servo");
-    for (int k = 0; k < 6; k++) g[k].floor = cmd_cmp_floor_of_unit(g[k].unit);
-    return 6;
+    int n = 0;
+    group(&g[n++], "position", "m", "x", "y", "z");
+    group(&g[n++], "velocity", "m/s", "vx", "vy", "vz");
+    group(&g[n++], "attitude", "rad", "psi", "theta", "phi");
+    group(&g[n++], "body_rates", "rad/s", "p", "q", "r");
+    group(&g[n++], "joint_angles", "rad", "alpha", "epsilon", NULL);
+    group(&g[n++], "joint_rates", "rad/s", "alpha_dot", "epsilon_dot", NULL);
+    group(&g[n++], "currents", "A", "i_az", "i_el", NULL);
+    group(&g[n++], "energy", "J", "E_kinetic_rel", "E_potential", "E_servo");
+    for (int k = 0; k < n; k++) {
+        g[k].floor = cmd_cmp_floor_of_unit(g[k].unit);
+        /* a flight's position and velocity, its kinetic and potential energy hold large
+         * constant parts (5 km, 250 m/s, 3e8 J) that the integrators carry without error */
+        g[k].from_start = !strcmp(g[k].name, "position") || !strcmp(g[k].name, "velocity") ||
+                          !strcmp(g[k].name, "energy");
+    }
+    return n;
 }
 
 double cmd_cmp_floor_of_unit(const char *unit)
@@ -183,7 +192,7 @@ static const char *plot_unit(const cmd_cmp_group *g, series3 *s, int ns)
     return deg;
 }
 
-static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int ns,
+static int plot_group(const char *dir, const cmd_cmp_group *g, int changes, series3 *s, int ns,
                       const char *la, const char *lb, char *err, size_t errlen)
 {
     rnd_curve top[2 * CMD_CMP_MAXCOLS], bot[CMD_CMP_MAXCOLS];
@@ -205,7 +214,7 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, series3 *s, int n
     char ytop[160], ybot[256], title[256], path[1200];
     /* a power of ten the values need is the figure's to write into these labels */
     const char *unit = plot_unit(g, s, ns);
-    snprintf(ytop, sizeof ytop, "%s (%s)", g->name, unit);
+    snprintf(ytop, sizeof ytop, changes ? "%s - at t = 0 (%s)" : "%s (%s)", g->name, unit);
     snprintf(ybot, sizeof ybot, "%s - %s (%s)", la, lb, unit);
     snprintf(title, sizeof title, "%s: %s (solid) and %s (dashed)", g->name, la, lb);
     rnd_axes ax[2] = {{.title = title, .ylabel = ytop, .curves = top, .ncurves = nt},
@@ -266,6 +275,13 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
         /* each column against its own tolerance (its own scale) over the span both runs
          * cover; the row shows the column nearest to (or furthest over) its tolerance */
         double worst = -1;
+        const int changes = present && g->from_start && tol->kind == CMD_CMP_TOL_SOLVER;
+        for (int k = 0; k < g->ncols && changes; k++) /* x(t) - x(0) in both runs */
+            for (size_t i = s[k].n; i-- > 0;) {
+                s[k].a[i] -= s[k].a[0];
+                s[k].b[i] -= s[k].b[0];
+                s[k].d[i] = s[k].a[i] - s[k].b[i];
+            }
         for (int k = 0; k < g->ncols && present; k++) {
             double scale = 0, dmax = 0, tmax = NAN, t_from = NAN, t_to = NAN, t_bad = NAN;
             int common = 0, bad = 0;
@@ -312,7 +328,7 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
             r->over = !r->common || r->nonfinite || !(r->max_abs <= r->tol) || (tol->same_span && short_span);
             over += r->over;
         }
-        int rc = present && plot_dir ? plot_group(plot_dir, g, s, g->ncols, label_a, label_b, err, errlen) : 0;
+        int rc = present && plot_dir ? plot_group(plot_dir, g, changes, s, g->ncols, label_a, label_b, err, errlen) : 0;
         for (int k = 0; k < g->ncols; k++) series_free(&s[k]);
         if (rc < 0) return -1;
     }

@@ -20,6 +20,9 @@ typedef struct cmd_cmp_group {
     int ncols;
     char cols[CMD_CMP_MAXCOLS][32];
     double floor;
+    int from_start; /* validate (CMD_CMP_TOL_SOLVER): compare the changes from the first sample,
+                     * x(t) - x(0), with the scale S their largest |value| (position, velocity,
+                     * energy: a large constant part carries no integration error) */
 } cmd_cmp_group;
 
 /* How the tolerance of a column is made from S, the largest |value| of it in either run. */
@@ -68,7 +71,8 @@ double cmd_cmp_floor_of_unit(const char *unit);
 int cmd_cmp_sidecar_unit(const char *csv_path, const char *name, char *unit, size_t len);
 
 /* The default groups of `validate` (and of `compare` without --columns): aircraft position,
- * attitude, joint angles, joint rates, motor currents, energy terms. Fills g (room for
+ * velocity, attitude, body rates, joint angles, joint rates, motor currents, energy terms
+ * (position, velocity and energy from_start). Fills g (room for
  * CMD_CMP_MAXGROUPS) and returns their number. */
 int cmd_cmp_default_groups(cmd_cmp_group *g);
 

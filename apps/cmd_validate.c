@@ -78,6 +78,18 @@ static int run_one(const char *path, const char *engine, double rtol, double unt
         return rc;
     }
     if (!(until > 0)) until = scn_scene_until(sc);
+    /* the whole mass, for the kinetic energy less 1/2 M v^2 (energy.csv's E_kinetic_rel) */
+    double M = 0;
+    static const char *const masses[3] = {"aircraft.mass", "gimbal.mass", "antenna.mass"};
+    for (int k = 0; k < 3; k++) {
+        double m = 0;
+        if (scn_scene_get(sc, masses[k], &m, &err)) {
+            fprintf(stderr, "scansim validate: %s: %s\n", path, scn_error_format(&err, msg, sizeof msg));
+            scn_scene_free(sc);
+            return 2;
+        }
+        M += m;
+    }
     mkdirs(dir);
     scn_results *res = scn_results_open(sc, dir, &err);
     scn_sim *sim = res ? scn_sim_create(sc, &err) : NULL;
@@ -97,14 +109,17 @@ static int run_one(const char *path, const char *engine, double rtol, double unt
         scn_sim_destroy(sim);
         return 1;
     }
-    static const rnd_csv_column energy_cols[4] = {
+    static const rnd_csv_column energy_cols[5] = {
         {"t", "s", "simulated time"},
         {"E_kinetic", "J", "kinetic energy of the aircraft, gimbal and antenna"},
-        {"E_potential", "J", "potential energy (gravity)"},
+        {"E_kinetic_rel", "J",
+         "E_kinetic - 1/2 M |v|^2 (M all three masses, v the aircraft CG velocity): rotation and the "
+         "scanner's motion relative to the aircraft CG"},
+        {"E_potential", "J", "potential energy (gravity; the Simbody plant's function on either engine)"},
         {"E_servo", "J", "energy stored in both servo axes"}};
     char uerr[2200];
-    fprintf(ef, "t,E_kinetic,E_potential,E_servo\n");
-    if (rnd_csv_write_units(epath, energy_cols, 4, uerr, sizeof uerr)) {
+    fprintf(ef, "t,E_kinetic,E_kinetic_rel,E_potential,E_servo\n");
+    if (rnd_csv_write_units(epath, energy_cols, 5, uerr, sizeof uerr)) {
         fprintf(stderr, "scansim validate: %s\n", uerr);
         fclose(ef);
         scn_results_close(res, sim, SCN_ERR_IO, "", 0.0, NULL);
@@ -118,8 +133,12 @@ static int run_one(const char *path, const char *engine, double rtol, double unt
         double t = until * k / ENERGY_POINTS;
         if (k > 0) rc = scn_sim_run_until(sim, t, &err);
         scn_energy e;
-        if (!rc && scn_sim_energy(sim, &e) == 0)
-            fprintf(ef, "%.17g,%.17g,%.17g,%.17g\n", scn_sim_time(sim), e.kinetic, e.potential, e.servo_stored);
+        scn_sensors s;
+        if (!rc && scn_sim_energy(sim, &e) == 0 && scn_sim_sensors(sim, &s) == 0) {
+            const double v2 = s.vel[0] * s.vel[0] + s.vel[1] * s.vel[1] + s.vel[2] * s.vel[2];
+            fprintf(ef, "%.17g,%.17g,%.17g,%.17g,%.17g\n", scn_sim_time(sim), e.kinetic,
+                    e.kinetic - 0.5 * M * v2, e.potential, e.servo_stored);
+        }
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     *wall = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);

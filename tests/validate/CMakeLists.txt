@@ -7,8 +7,9 @@ scansim_add_test(NAME validate_bondgraph_limits SOURCES validate_bondgraph_limit
 scansim_add_test(NAME validate_bg_kept_jacobian SOURCES validate_bg_kept_jacobian.c LIBS scansim_capi)
 target_compile_definitions(validate_bg_kept_jacobian PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # scansim validate end to end: each scene on both engines, exit 0 only when every signal group
-# is within its tolerance and the events agree within 1 ms.
-foreach(s servo-step maneuver-hold)
+# is within its tolerance and the events agree within 1 ms. search-orbit whole (120 s, ~2 s of
+# wall time): its currents are the tightest margin of the shipped scenes (0.85 of tolerance).
+foreach(s servo-step maneuver-hold search-orbit)
   add_test(NAME validate_${s} COMMAND scansim_cli validate ${PROJECT_SOURCE_DIR}/scenes/${s}.yaml
            --out ${CMAKE_CURRENT_BINARY_DIR}/${s})
 endforeach()
