@@ -1,7 +1,7 @@
 /* scansim validate [SCENE ...] [--rtol R] [--until T] [--out DIR]
  * Runs each scene on both engines (simbody, bondgraph) and compares them: one row per signal
- * group (largest absolute difference, when, tolerance), the events' sequence and times (within
- * 1 ms); DIR/validate.csv, DIR/<scene>/<engine>/ (each run's files, energy.csv) and
+ * group (its column nearest the tolerance: the difference, when, the tolerance; position,
+ * velocity and energy as changes from t = 0), the events' sequence and times (within 1 ms); DIR/validate.csv, DIR/<scene>/<engine>/ (each run's files, energy.csv) and
  * DIR/<scene>/<group>.png. Exit 0 when every group is within its tolerance, 1 when one is
  * over (or a run failed), 2 on bad usage. Tolerances: docs/validation.md. */
 #define _POSIX_C_SOURCE 200809L
@@ -30,8 +30,9 @@ static void usage(FILE *to)
 {
     fprintf(to, "usage: scansim validate [SCENE ...] [--rtol R] [--until T] [--out DIR]\n"
                 "  runs each scene (default: every shipped scene) on both engines and compares them:\n"
-                "  per signal group the largest difference, when, and the tolerance 1000 (rtol scale +\n"
-                "  atol) (docs/validation.md); the events in the same order within 1 ms\n"
+                "  per signal group the column nearest its tolerance 1000 (rtol scale + atol): its\n"
+                "  difference, when, the tolerance (position, velocity, energy: changes from t = 0;\n"
+                "  docs/validation.md); the events in the same order within 1 ms\n"
                 "  --rtol R   both engines at rtol R and atol R/100 (default: the scene's)\n"
                 "  --until T  simulate T s of each scene (default: the scene's until)\n"
                 "  --out DIR  DIR/validate.csv, DIR/<scene>/<group>.png, DIR/<scene>/<engine>/\n"
