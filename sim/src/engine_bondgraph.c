@@ -382,9 +382,14 @@ static void bge_physical_now(void *self, double *phys, double *xc)
 }
 
 /* The output columns (every one with all, else those of bge_locate but the energy's) and the
- * controls at the present time. */
+ * controls at the present time. Called between steps only (samples, the mode logic, energy),
+ * where the simulation may have changed the discrete state at the same (t, y) since the
+ * controls were cached (the mission started at t = 0, a demand set, an event): the cache is
+ * dropped, or the first sample of a mission scene showed the controls from before its start
+ * (alpha_rate_d NaN, u_az at -10 V) and the modes were chosen from stale demands. */
 static int bge_now(bge_engine *e, const sim_controls **c, double *phys, int all)
 {
+    e->c_valid = 0;
     if ((all ? bg_sim_outputs : bg_sim_outputs_selected)(e->s, e->outbuf)) return SCN_ERR_SOLVER;
     bg_sim_state(e->s, e->ybuf, NULL);
     *c = bge_controls_at(e, bg_sim_time(e->s), e->ybuf);

@@ -20,3 +20,7 @@ target_compile_definitions(sim_trimmed_start PRIVATE SCANSIM_SOURCE_DIR="${PROJE
 # the Cardan limit |theta| > 89 deg stops both engines alike (docs/model.md, section 7)
 scansim_add_test(NAME sim_cardan_limit SOURCES sim_cardan_limit.c LIBS scansim_capi)
 target_compile_definitions(sim_cardan_limit PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The first sample of a mission scene is the same on both engines (the bond-graph engine's
+# controls cache dropped between steps)
+scansim_add_test(NAME sim_first_sample SOURCES sim_first_sample.c LIBS scansim_capi)
+target_compile_definitions(sim_first_sample PRIVATE SCANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
