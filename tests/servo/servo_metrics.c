@@ -32,17 +32,25 @@ static double bisect(double (*f)(double), double target, double a, double b)
     return 0.5 * (a + b);
 }
 
+/* The analytic response y_of on n samples 10 us apart (2 s for 200001); the caller frees. */
+static void sample_analytic(size_t n, double **t, double **y)
+{
+    *t = malloc(n * sizeof **t);
+    *y = malloc(n * sizeof **y);
+    assert_non_null(*t);
+    assert_non_null(*y);
+    for (size_t k = 0; k < n; k++) {
+        (*t)[k] = 1e-5 * k;
+        (*y)[k] = y_of((*t)[k]);
+    }
+}
+
 static void test_second_order(void **state)
 {
     (void)state;
     size_t n = 200001;
-    double *t = malloc(n * sizeof *t), *y = malloc(n * sizeof *y);
-    assert_non_null(t);
-    assert_non_null(y);
-    for (size_t k = 0; k < n; k++) {
-        t[k] = 1e-5 * k;
-        y[k] = y_of(t[k]);
-    }
+    double *t, *y;
+    sample_analytic(n, &t, &y);
     srv_step_metrics m;
     assert_int_equal(srv_step_metrics_compute(t, y, y, n, 0, 0, 1, &m), 0);
     double os = 100 * exp(-3.14159265358979323846 * Z / sqrt(1 - Z * Z));
@@ -113,13 +121,8 @@ static void test_record_ends_too_soon(void **state)
 {
     (void)state;
     size_t n = 200001;
-    double *t = malloc(n * sizeof *t), *y = malloc(n * sizeof *y);
-    assert_non_null(t);
-    assert_non_null(y);
-    for (size_t k = 0; k < n; k++) {
-        t[k] = 1e-5 * k;
-        y[k] = y_of(t[k]);
-    }
+    double *t, *y;
+    sample_analytic(n, &t, &y);
     srv_step_metrics whole, cut;
     assert_int_equal(srv_step_metrics_compute(t, y, NULL, n, 0, 0, 1, &whole), 0);
     size_t k_cut = (size_t)(whole.settling_s / 1e-5) + 1000; /* 10 ms after */
