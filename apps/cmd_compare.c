@@ -23,7 +23,8 @@ static void usage(FILE *to)
                 "  the time span both cover (a shorter run is compared as far as it goes, and the output\n"
                 "  says so)\n"
                 "  --columns  one row and plot per column, in its unit from timeseries.units.csv\n"
-                "             (default: position, attitude, joint angles and rates, motor currents)\n"
+                "             (default: position, velocity, attitude, body rates, joint angles and\n"
+                "             rates, motor currents)\n"
                 "  --rtol R   relative tolerance, 0 < R < 1: a column passes when its largest |A - B|\n"
                 "             <= R S + floor, S its largest |value| in either run; the floor, for\n"
                 "             signals that stay near 0, per group (m 1e-3, rad 1e-6, rad/s 1e-5,\n"
@@ -141,10 +142,9 @@ int cmd_compare(int argc, char **argv)
     double a0, a1, b0, b1;
     span_of(&t[0], &a0, &a1);
     span_of(&t[1], &b0, &b1);
-    /* the coarser sample interval: ends closer than it are the same end (cmd_compare_core.c) */
-    const double grid = fmax(t[0].nrows > 1 ? (a1 - a0) / (double)(t[0].nrows - 1) : 0.0,
-                             t[1].nrows > 1 ? (b1 - b0) / (double)(t[1].nrows - 1) : 0.0);
-    const int same_end = fabs(a1 - b1) <= grid + 1e-9 * fmax(1.0, fmax(fabs(a1), fabs(b1)));
+    /* the same end on another output grid (cmd_cmp_one_ends_first) */
+    const int same_end = !cmd_cmp_one_ends_first(a1, t[0].nrows > 1 ? (a1 - a0) / (double)(t[0].nrows - 1) : 0.0,
+                                                 b1, t[1].nrows > 1 ? (b1 - b0) / (double)(t[1].nrows - 1) : 0.0);
     rnd_table_free(&t[0]);
     rnd_table_free(&t[1]);
     if (over < 0) {

@@ -132,7 +132,7 @@ typedef struct series3 {
     double *t, *a, *b, *d;
     size_t n;
     double a_end, b0, b_end; /* a's last time, b's first and last */
-    double grid;             /* the coarser of the two sample intervals (mean) */
+    double da, db;           /* each run's sample interval (mean) */
 } series3;
 
 static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b,
@@ -156,7 +156,8 @@ static int series_of(const rnd_table *a, const rnd_table *ea, const rnd_table *b
     s->b_end = tb->nrows ? rnd_table_at(tb, tb->nrows - 1, tcb) : NAN;
     const double da = n > 1 ? (s->a_end - rnd_table_at(ta, 0, tca)) / (double)(n - 1) : 0.0;
     const double db = tb->nrows > 1 ? (s->b_end - s->b0) / (double)(tb->nrows - 1) : 0.0;
-    s->grid = fmax(da, db);
+    s->da = da;
+    s->db = db;
     size_t hint = 0;
     for (size_t i = 0; i < n; i++) {
         s->t[i] = rnd_table_at(ta, i, tca);
@@ -223,13 +224,21 @@ static int plot_group(const char *dir, const cmd_cmp_group *g, int changes, seri
     return rnd_plot_axes(path, 1000, 720, ax, 2, err, errlen);
 }
 
-/* Whether one run ends before the other: their last times differ by more than the coarser
- * sample interval (runs to the same time on different output grids end together, though
- * A's last sample inside B's span may come a sample before B's end). */
+/* Whether one run ends before the other. Two runs sampled up to the same time T each end
+ * within their own sample interval d before it (T - d < end <= T), so the one that ends
+ * first is short only if it ends more than its own interval before the other: the same
+ * --until at 333 Hz and 1 kHz ends together, a 1 kHz run 0.8 s shorter than a 1 Hz one
+ * does not. */
+int cmd_cmp_one_ends_first(double a_end, double da, double b_end, double db)
+{
+    const double slack = 1e-9 * fmax(1.0, fmax(fabs(a_end), fabs(b_end)));
+    const double own = a_end < b_end ? da : db;
+    return fabs(a_end - b_end) > own + slack;
+}
+
 static int one_ends_first(const cmd_cmp_row *r)
 {
-    const double slack = 1e-9 * fmax(1.0, fmax(fabs(r->a_end), fabs(r->b_end)));
-    return fabs(r->a_end - r->b_end) > r->grid + slack;
+    return cmd_cmp_one_ends_first(r->a_end, r->da, r->b_end, r->db);
 }
 
 /* Whether t lies within [b0, b_end] (the interpolation's slack). */
@@ -319,7 +328,8 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
                 r->b_start = s[k].b0;
                 r->a_end = s[k].a_end;
                 r->b_end = s[k].b_end;
-                r->grid = s[k].grid;
+                r->da = s[k].da;
+                r->db = s[k].db;
                 snprintf(r->column, sizeof r->column, "%s", g->cols[k]);
             }
         }
@@ -327,6 +337,10 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
             int short_span = r->common && one_ends_first(r);
             r->over = !r->common || r->nonfinite || !(r->max_abs <= r->tol) || (tol->same_span && short_span);
             over += r->over;
+        } else if (!present && tol->kind == CMD_CMP_TOL_SOLVER) {
+            /* validate writes every group on both engines: one missing is a failure, not a pass */
+            r->over = 1;
+            over++;
         }
         int rc = present && plot_dir ? plot_group(plot_dir, g, changes, s, g->ncols, label_a, label_b, err, errlen) : 0;
         for (int k = 0; k < g->ncols; k++) series_free(&s[k]);
@@ -357,7 +371,7 @@ static void row_note(const cmd_cmp_row *r, int span, char *buf, size_t len)
 void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
 {
     if (scene) fprintf(out, "%s\n", scene);
-    fprintf(out, "  %-13s %-7s %-12s %12s %10s %12s  %s\n", "group", "unit", "column", "max |diff|",
+    fprintf(out, "  %-13s %-7s %-13s %12s %10s %12s  %s\n", "group", "unit", "column", "max |diff|",
             "at t (s)", "tolerance", "");
     for (int i = 0; i < n; i++) {
         const cmd_cmp_row *r = &rows[i];
@@ -365,13 +379,13 @@ void cmd_cmp_print(FILE *out, const char *scene, const cmd_cmp_row *rows, int n)
         char note[160];
         row_note(r, 0, note, sizeof note); /* the span: the caller's heading says it */
         if (!r->present || !r->common) { /* no difference to show: never a NaN */
-            fprintf(out, "  %-13s %-7s %-12s %12s %10s %12s  %s(%s)\n", r->group->name, unit,
+            fprintf(out, "  %-13s %-7s %-13s %12s %10s %12s  %s(%s)\n", r->group->name, unit,
                     r->present ? r->column : "-", "-", "-", "-", r->over ? "OVER " : "", note);
             continue;
         }
         char tol[32] = "-";
         if (!isnan(r->tol)) snprintf(tol, sizeof tol, "%.3g", r->tol);
-        fprintf(out, "  %-13s %-7s %-12s %12.3e %10.4g %12s  %s%s%s%s%s\n", r->group->name, unit,
+        fprintf(out, "  %-13s %-7s %-13s %12.3e %10.4g %12s  %s%s%s%s%s\n", r->group->name, unit,
                 r->column[0] ? r->column : r->group->cols[0], r->max_abs, r->t_at, tol,
                 isnan(r->tol) ? "" : r->over ? "OVER" : "ok", note[0] && !isnan(r->tol) ? " " : "",
                 note[0] ? "(" : "", note, note[0] ? ")" : "");

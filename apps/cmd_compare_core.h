@@ -55,7 +55,7 @@ typedef struct cmd_cmp_row {
     double tol;       /* tolerance (NaN: none asked) */
     double floor;     /* the absolute part of a relative tolerance (NaN: none) */
     double t_from, t_to; /* the compared span (s): A's samples within B's times */
-    double grid; /* the coarser run's sample interval (s): ends closer than it are the same end */
+    double da, db; /* each run's sample interval (s): cmd_cmp_one_ends_first */
     double a_start, b_start, a_end, b_end; /* each run's first and last time (of the tables
                                               holding the column) */
     int over;         /* max_abs > tol, or non-finite values, or (same_span) a short span */
@@ -95,6 +95,11 @@ int cmd_cmp_run(const rnd_table *a, const rnd_table *e_a, const rnd_table *b, co
                 const cmd_cmp_group *groups, int ngroups, const cmd_cmp_tol *tol,
                 const char *plot_dir, const char *label_a, const char *label_b, cmd_cmp_row *rows,
                 char *err, size_t errlen);
+
+/* 1 if the run that ends first (A ending at a_end with sample interval da, B at b_end with
+ * db) ends more than its own sample interval before the other: a shorter run, not the same
+ * run on another output grid. */
+int cmd_cmp_one_ends_first(double a_end, double da, double b_end, double db);
 
 /* Print the rows as a table to out (the scene's name heading them when scene is not NULL). A
  * row without common samples says so; one with non-finite values says when they start. */

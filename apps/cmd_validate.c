@@ -114,8 +114,9 @@ static int run_one(const char *path, const char *engine, double rtol, double unt
         {"t", "s", "simulated time"},
         {"E_kinetic", "J", "kinetic energy of the aircraft, gimbal and antenna"},
         {"E_kinetic_rel", "J",
-         "E_kinetic - 1/2 M |v|^2 (M all three masses, v the aircraft CG velocity): rotation and the "
-         "scanner's motion relative to the aircraft CG"},
+         "E_kinetic - 1/2 M |v|^2 (M all three masses, v the aircraft CG velocity): E_kinetic without "
+         "the part the velocity group checks; it holds the rotations, the scanner's motion relative "
+         "to the aircraft and the cross term v . (the gimbal's and antenna's momenta relative to it)"},
         {"E_potential", "J", "potential energy (gravity; the Simbody plant's function on either engine)"},
         {"E_servo", "J", "energy stored in both servo axes"}};
     char uerr[2200];

@@ -63,6 +63,15 @@ expect("compare grid a: no shorter run" NOT out MATCHES "shorter")
 file(READ ${OUT}/gridcmp/compare.csv csv)
 expect("compare.csv of grid a says one ends first" NOT csv MATCHES "ends first")
 
+# but a run that ends more than its own sample interval before the other is shorter, whatever
+# the other's interval: 1 kHz to 0.15 s against 1 Hz to 2 s
+run(${SCANSIM} run ${SRC}/scenes/servo-step.yaml --until 2 --set output.plots=false --set output.rate=1
+    --out ${OUT}/slow)
+expect("run slow failed" rc EQUAL 0)
+run(${SCANSIM} compare ${OUT}/slow ${OUT}/short --columns alpha --out ${OUT}/slowcmp)
+expect("compare slow short: rc ${rc}" rc EQUAL 0)
+expect("compare slow short: B is shorter" out MATCHES "B is shorter")
+
 # --rtol is relative: a 15 deg step against the 5 deg one (10 deg apart) is over at 1e-3
 run(${SCANSIM} run ${SRC}/scenes/servo-step.yaml --until 0.3 --set output.plots=false
     "--set=demand.azimuth.steps[0].angle_deg=15" --out ${OUT}/big)
